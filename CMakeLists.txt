@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.21)
+project(bumpview VERSION 0.1.0 LANGUAGES C CXX)
+
+# C17 for the core and the command; C++17 only in third_party_glue/.
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(BV_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(BV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+# Debian's OpenImageIO CMake package names tools of openimageio-tools that we do not need, so
+# the library is found through its pkg-config file instead.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(draco CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+set(BV_WARNINGS -Wall -Wextra -Wpedantic)
+if(BV_WERROR)
+    list(APPEND BV_WARNINGS -Werror)
+endif()
+if(BV_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Shaders are embedded into the binary so that it runs from any directory.
+set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag)
+set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
+string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
+add_custom_command(
+    OUTPUT ${BV_SHADER_C}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BV_SHADER_C} -DSOURCES=${BV_SHADER_ARGUMENT}
+            -P ${CMAKE_SOURCE_DIR}/scripts/embed_shaders.cmake
+    VERBATIM
+    DEPENDS ${BV_SHADERS} ${CMAKE_SOURCE_DIR}/scripts/embed_shaders.cmake
+    COMMENT "Embedding GLSL shaders")
+
+# The C++ glue: tinygltf (with Draco) and OpenImageIO behind extern "C" functions.
+add_library(bumpview_glue OBJECT
+    third_party_glue/tinygltf_impl.cpp
+    third_party_glue/gltf_write.cpp
+    third_party_glue/image_io.cpp)
+target_include_directories(bumpview_glue PRIVATE viewer/include viewer/src third_party_glue)
+# tinygltf's own code is not ours to fix; its warnings would bury ours.
+target_compile_options(bumpview_glue PRIVATE -Wall -Wextra)
+set_source_files_properties(third_party_glue/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohmann_json::nlohmann_json)
+
+# The static core library: viewer/ + samples' built-in scene + the glue.
+add_library(bumpview_core STATIC
+    viewer/src/egl_context.c
+    viewer/src/error.c
+    viewer/src/image.c
+    viewer/src/math3d.c
+    viewer/src/output_file.c
+    viewer/src/programs.c
+    viewer/src/render.c
+    viewer/src/scene.c
+    viewer/src/scene_data.c
+    viewer/src/scene_gpu.c
+    viewer/src/tangents_placeholder.c
+    viewer/src/target.c
+    samples/sample_scene.c
+    samples/sample_textures.c
+    ${BV_SHADER_C}
+    $<TARGET_OBJECTS:bumpview_glue>)
+target_include_directories(bumpview_core
+    PUBLIC viewer/include
+    PRIVATE viewer/src third_party_glue samples)
+target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNINGS}>)
+target_link_libraries(bumpview_core
+    PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
+
+add_executable(bumpview viewer/cli/main.c viewer/cli/options.c)
+target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
+target_link_libraries(bumpview PRIVATE bumpview_core)
+
+add_executable(write_sample_glb samples/write_sample_glb.c)
+target_compile_options(write_sample_glb PRIVATE ${BV_WARNINGS})
+target_link_libraries(write_sample_glb PRIVATE bumpview_core)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,48 @@
+// Surface-space (tangent-space) bump mapping, fragment stage: per-fragment Blinn-Phong with the
+// surface normal read from the normal map.
+
+in vec3 v_light_surface;
+in vec3 v_eye_surface;
+in vec2 v_uv0;
+
+uniform vec4 u_base_color;     // linear
+uniform vec3 u_light_color;    // linear
+uniform float u_normal_scale;  // glTF normalTexture.scale, applied to x and y
+uniform float u_shininess;     // Blinn-Phong exponent
+uniform float u_ambient;
+uniform sampler2D u_base_color_texture; // sRGB, decoded by the sampler
+uniform sampler2D u_normal_texture;     // linear RGB
+
+out vec4 o_color;
+
+vec3 surface_normal()
+{
+#ifdef HAS_NORMAL_MAP
+    // RGB stores (n + 1) / 2; glTF 3.9.3: scale x and y, then normalize.
+    vec3 n = texture(u_normal_texture, v_uv0).rgb * 2.0 - 1.0;
+    return normalize(vec3(n.xy * u_normal_scale, n.z));
+#else
+    return vec3(0.0, 0.0, 1.0);
+#endif
+}
+
+void main()
+{
+    vec3 l = normalize(v_light_surface);
+    vec3 v = normalize(v_eye_surface);
+    vec3 h = normalize(l + v);
+    vec3 n = surface_normal();
+
+    vec4 base = u_base_color;
+#ifdef HAS_BASE_COLOR_TEXTURE
+    base *= texture(u_base_color_texture, v_uv0);
+#endif
+
+    // step(0, N.L) with the geometric normal (0, 0, 1) kills light from behind the surface, which
+    // a perturbed normal alone would let through; the perturbed N.L is clamped as usual.
+    float facing = step(0.0, l.z);
+    float n_dot_l = max(dot(n, l), 0.0);
+    float specular = (n_dot_l > 0.0) ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
+    vec3 direct = facing * u_light_color * (base.rgb * n_dot_l + vec3(0.25 * specular));
+    o_color = vec4(base.rgb * u_ambient + direct, base.a);
+}

@@ -1,0 +1,223 @@
+// Binary glTF out through tinygltf: each primitive becomes a mesh, each draw a node.
+// Tangents we generated ourselves are left out, so that the file says what its source said.
+#include "glue.h"
+#include "png_memory.h"
+#include "tinygltf_config.h"
+
+extern "C" {
+#include "error.h"
+#include "output_file.h"
+}
+
+#include <algorithm>
+#include <exception>
+#include <fstream>
+#include <limits.h>
+#include <string>
+
+namespace {
+
+class glb_builder {
+public:
+    explicit glb_builder(const bvi_scene_data &data) : data_(data)
+    {
+        model_.asset.version = "2.0";
+        model_.asset.generator = "bumpview " BV_VERSION_STRING;
+        model_.buffers.emplace_back();
+    }
+
+    bool build(std::string &error)
+    {
+        for (uint32_t i = 0; i < data_.image_count; i++) {
+            if (!add_image(data_.images[i], error)) {
+                return false;
+            }
+        }
+        for (uint32_t i = 0; i < data_.material_count; i++) {
+            add_material(data_.materials[i]);
+        }
+        for (uint32_t i = 0; i < data_.primitive_count; i++) {
+            add_mesh(data_.primitives[i]);
+        }
+        tinygltf::Scene scene;
+        for (uint32_t i = 0; i < data_.draw_count; i++) {
+            scene.nodes.push_back(add_node(data_.draws[i]));
+        }
+        model_.scenes.push_back(scene);
+        model_.defaultScene = 0;
+        return true;
+    }
+
+    tinygltf::Model &model() { return model_; }
+
+private:
+    std::vector<unsigned char> &bytes() { return model_.buffers[0].data; }
+
+    int add_buffer_view(const void *data, size_t size, int target)
+    {
+        while (bytes().size() % 4 != 0) { // accessors need 4-byte aligned offsets
+            bytes().push_back(0);
+        }
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = bytes().size();
+        view.byteLength = size;
+        view.target = target;
+        const unsigned char *begin = static_cast<const unsigned char *>(data);
+        bytes().insert(bytes().end(), begin, begin + size);
+        model_.bufferViews.push_back(view);
+        return int(model_.bufferViews.size() - 1);
+    }
+
+    int add_accessor(const void *data, size_t count, int type, int components, int component_type,
+                     int target)
+    {
+        size_t element = 4 * size_t(components); // float and uint32 components alike
+        tinygltf::Accessor accessor;
+        accessor.bufferView = add_buffer_view(data, count * element, target);
+        accessor.componentType = component_type;
+        accessor.count = count;
+        accessor.type = type;
+        model_.accessors.push_back(accessor);
+        return int(model_.accessors.size() - 1);
+    }
+
+    bool add_image(const bvi_image &image, std::string &error)
+    {
+        std::vector<unsigned char> png;
+        if (!bvi_png_encode_append(image.width, image.height, image.channels, image.pixels, png,
+                                   error)) {
+            return false;
+        }
+        tinygltf::Image out;
+        out.mimeType = "image/png";
+        out.bufferView = add_buffer_view(png.data(), png.size(), 0);
+        model_.images.push_back(out);
+        return true;
+    }
+
+    static int gl_wrap(bvi_wrap wrap)
+    {
+        switch (wrap) {
+        case BVI_WRAP_CLAMP_TO_EDGE: return TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+        case BVI_WRAP_MIRRORED_REPEAT: return TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT;
+        case BVI_WRAP_REPEAT: break;
+        }
+        return TINYGLTF_TEXTURE_WRAP_REPEAT;
+    }
+
+    int add_texture(const bvi_texture_ref &ref)
+    {
+        tinygltf::Sampler sampler;
+        sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+        sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+        sampler.wrapS = gl_wrap(ref.wrap_s);
+        sampler.wrapT = gl_wrap(ref.wrap_t);
+        model_.samplers.push_back(sampler);
+        tinygltf::Texture texture;
+        texture.source = ref.image;
+        texture.sampler = int(model_.samplers.size() - 1);
+        model_.textures.push_back(texture);
+        return int(model_.textures.size() - 1);
+    }
+
+    void add_material(const bvi_material &material)
+    {
+        tinygltf::Material out;
+        auto &pbr = out.pbrMetallicRoughness;
+        pbr.baseColorFactor.assign(material.base_color_factor, material.base_color_factor + 4);
+        pbr.metallicFactor = 0.0;
+        pbr.roughnessFactor = 0.5;
+        if (material.base_color_texture.image >= 0) {
+            pbr.baseColorTexture.index = add_texture(material.base_color_texture);
+            pbr.baseColorTexture.texCoord = material.base_color_texture.texcoord;
+        }
+        if (material.normal_texture.image >= 0) {
+            out.normalTexture.index = add_texture(material.normal_texture);
+            out.normalTexture.texCoord = material.normal_texture.texcoord;
+            out.normalTexture.scale = material.normal_scale;
+        }
+        model_.materials.push_back(out);
+    }
+
+    void add_mesh(const bvi_primitive &p)
+    {
+        tinygltf::Primitive out;
+        out.mode = TINYGLTF_MODE_TRIANGLES;
+        out.material = p.material;
+        const int array = TINYGLTF_TARGET_ARRAY_BUFFER;
+        const int f = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        int position = add_accessor(p.positions, p.vertex_count, TINYGLTF_TYPE_VEC3, 3, f, array);
+        // glTF 3.7.2.1: POSITION accessors must carry min and max.
+        model_.accessors[position].minValues.assign(p.bounds_min, p.bounds_min + 3);
+        model_.accessors[position].maxValues.assign(p.bounds_max, p.bounds_max + 3);
+        out.attributes["POSITION"] = position;
+        if (p.normals) {
+            out.attributes["NORMAL"] = add_accessor(p.normals, p.vertex_count, TINYGLTF_TYPE_VEC3, 3, f, array);
+        }
+        if (p.tangents && !p.tangents_generated) {
+            out.attributes["TANGENT"] = add_accessor(p.tangents, p.vertex_count, TINYGLTF_TYPE_VEC4, 4, f, array);
+        }
+        if (p.uv0) {
+            out.attributes["TEXCOORD_0"] = add_accessor(p.uv0, p.vertex_count, TINYGLTF_TYPE_VEC2, 2, f, array);
+        }
+        out.indices = add_accessor(p.indices, p.index_count, TINYGLTF_TYPE_SCALAR, 1,
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                   TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        tinygltf::Mesh mesh;
+        mesh.primitives.push_back(out);
+        model_.meshes.push_back(mesh);
+    }
+
+    int add_node(const bvi_draw &draw)
+    {
+        tinygltf::Node node;
+        node.mesh = int(draw.primitive);
+        static const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+        if (!std::equal(draw.world, draw.world + 16, identity)) {
+            node.matrix.assign(draw.world, draw.world + 16);
+        }
+        model_.nodes.push_back(node);
+        return int(model_.nodes.size() - 1);
+    }
+
+    const bvi_scene_data &data_;
+    tinygltf::Model model_;
+};
+
+bv_result write_glb(const bvi_scene_data *data, const char *path, const char *temp_path)
+{
+    glb_builder builder(*data);
+    std::string error;
+    if (!builder.build(error)) {
+        return bvi_fail(BV_ERROR_IO, "%s: cannot encode an image: %s", path, error.c_str());
+    }
+    std::ofstream stream(temp_path, std::ios::binary | std::ios::trunc);
+    tinygltf::TinyGLTF writer;
+    if (!stream || !writer.WriteGltfSceneToStream(&builder.model(), stream, false, true) ||
+        !stream.flush()) {
+        return bvi_fail(BV_ERROR_IO, "%s: cannot write the binary glTF", path);
+    }
+    return BV_SUCCESS;
+}
+
+} // namespace
+
+extern "C" bv_result bvi_glue_write_glb(const bvi_scene_data *data, const char *path)
+{
+    char temp_path[PATH_MAX + 16];
+    bv_result result = bvi_output_begin(path, temp_path, sizeof temp_path);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    try {
+        result = write_glb(data, path, temp_path);
+    } catch (const std::exception &error) {
+        result = bvi_fail(BV_ERROR_IO, "%s: cannot write: %s", path, error.what());
+    }
+    if (result != BV_SUCCESS) {
+        bvi_output_discard(temp_path);
+        return result;
+    }
+    return bvi_output_commit(temp_path, path);
+}

@@ -1,0 +1,214 @@
+/* The bumpview command: a client of the thin C API (bumpview.h) and nothing else. */
+#include "bumpview.h"
+#include "options.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+enum exit_code {
+    EXIT_OK = 0,
+    EXIT_USAGE = 2,
+    EXIT_BAD_INPUT = 3,
+    EXIT_SYSTEM = 4,
+};
+
+static const char usage_text[] =
+    "usage: bumpview shot [FILE] --output PATH [options]\n"
+    "       bumpview --help | --version\n";
+
+static const char help_text[] =
+    "bumpview " BV_VERSION_STRING ": a glTF 2.0 viewer for normal mapping\n"
+    "\n"
+    "commands:\n"
+    "  shot [FILE] --output PATH   render headless (EGL) and write an image; without FILE,\n"
+    "                              the built-in sample (a brick panel and a bumpy sphere)\n"
+    "\n"
+    "shot options:\n"
+    "  -o, --output PATH           image to write; the format follows the extension (.png, .jpg,\n"
+    "                              .tif, .exr, ...); written whole or not at all\n"
+    "  --size WxH                  image size in pixels (default 640x480)\n"
+    "  --samples N                 MSAA samples (default 4; 1 = off)\n"
+    "  --yaw DEG --pitch DEG       orbit the camera about the scene (default 0, 0: from +Z)\n"
+    "  --distance D --fov DEG      camera distance (default: framed on the scene), vertical FOV (45)\n"
+    "  --light AZ,EL               key light direction in degrees: azimuth about +Y from +Z toward\n"
+    "                              +X, elevation above the horizon (default about -33,34)\n"
+    "  --normal-format F           rgb8 (the map as stored, default) or none (normal mapping off)\n"
+    "  --shininess S               Blinn-Phong exponent (default 16)\n"
+    "  --egl-platform P            auto (default), device or surfaceless; also BV_EGL_PLATFORM\n"
+    "  --timings                   print the time of each phase and the peak memory (stderr)\n"
+    "  -v, --verbose               print the EGL platform, OpenGL version, renderer, scene\n"
+    "\n"
+    "exit codes:\n"
+    "  0  success\n"
+    "  2  usage error\n"
+    "  3  bad input file\n"
+    "  4  rendering or system error (no EGL/OpenGL, output not writable, ...)\n";
+
+static int exit_code_for(bv_result result)
+{
+    switch (result) {
+    case BV_SUCCESS: return EXIT_OK;
+    case BV_ERROR_INVALID_ARGUMENT: return EXIT_USAGE;
+    case BV_ERROR_INVALID_FILE:
+    case BV_ERROR_UNSUPPORTED: return EXIT_BAD_INPUT;
+    case BV_ERROR_IO:
+    case BV_ERROR_NO_DISPLAY:
+    case BV_ERROR_GL:
+    case BV_ERROR_OUT_OF_MEMORY: break;
+    }
+    return EXIT_SYSTEM;
+}
+
+static int fail(bv_result result)
+{
+    fprintf(stderr, "bumpview: error: %s\n", bv_last_error());
+    return exit_code_for(result);
+}
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+typedef struct phase_clock {
+    bool enabled;
+    double started;
+} phase_clock;
+
+/* Prints the time since the previous phase ended. */
+static void phase_done(phase_clock *clock, const char *phase)
+{
+    double now = now_ms();
+    if (clock->enabled) {
+        fprintf(stderr, "timing: %-10s %9.3f ms\n", phase, now - clock->started);
+    }
+    clock->started = now;
+}
+
+static void print_log(bv_log_level level, const char *message, void *user_data)
+{
+    bool verbose = *(const bool *)user_data;
+    if (level == BV_LOG_WARNING) {
+        fprintf(stderr, "bumpview: warning: %s\n", message);
+    } else if (verbose) {
+        fprintf(stderr, "bumpview: %s\n", message);
+    }
+}
+
+static void print_context(const bv_context *context)
+{
+    bv_context_info info;
+    bv_context_get_info(context, &info);
+    fprintf(stderr, "bumpview: EGL platform: %s (%s)\n", info.platform, info.egl_vendor);
+    fprintf(stderr, "bumpview: OpenGL %d.%d: %s\n", info.gl_major, info.gl_minor, info.gl_version);
+    fprintf(stderr, "bumpview: renderer: %s\n", info.gl_renderer);
+}
+
+static void print_scene(const bv_scene *scene, const char *input)
+{
+    bv_scene_info info;
+    bv_scene_get_info(scene, &info);
+    fprintf(stderr,
+            "bumpview: scene %s: %u draws, %u primitives, %u triangles, %u images, bounds "
+            "(%g %g %g) to (%g %g %g)\n",
+            input ? input : "(built-in sample)", info.draw_count, info.primitive_count,
+            info.triangle_count, info.image_count, (double)info.bounds_min[0],
+            (double)info.bounds_min[1], (double)info.bounds_min[2], (double)info.bounds_max[0],
+            (double)info.bounds_max[1], (double)info.bounds_max[2]);
+}
+
+static bv_result render_and_write(const shot_options *options, bv_context *context,
+                                  bv_scene *scene, phase_clock *clock)
+{
+    bv_target *target = NULL;
+    bv_image image = {0};
+    bv_result result = bv_target_create(context, &options->target, &target);
+    if (result == BV_SUCCESS) {
+        phase_done(clock, "target");
+        result = bv_render(target, scene, &options->view);
+    }
+    if (result == BV_SUCCESS) {
+        phase_done(clock, "render");
+        result = bv_target_read_image(target, &image);
+    }
+    if (result == BV_SUCCESS) {
+        phase_done(clock, "read-back");
+        result = bv_image_write(&image, options->output);
+    }
+    if (result == BV_SUCCESS) {
+        phase_done(clock, "encode");
+    }
+    bv_image_free(&image);
+    bv_target_destroy(target);
+    return result;
+}
+
+static int run_shot(int argc, char **argv)
+{
+    shot_options options;
+    char error[512];
+    if (!parse_shot_options(argc, argv, &options, error, sizeof error)) {
+        fprintf(stderr, "bumpview: %s\n%s", error, usage_text);
+        return EXIT_USAGE;
+    }
+    phase_clock clock = {.enabled = options.timings, .started = now_ms()};
+    double start = clock.started;
+
+    bv_context *context = NULL;
+    bv_context_desc context_desc = {
+        .platform = options.platform, .log = print_log, .log_user_data = &options.verbose};
+    bv_result result = bv_context_create(&context_desc, &context);
+    if (result != BV_SUCCESS) {
+        return fail(result);
+    }
+    phase_done(&clock, "context");
+    if (options.verbose) {
+        print_context(context);
+    }
+
+    bv_scene *scene = NULL;
+    result = bv_scene_create(&(bv_scene_desc){.path = options.input}, &scene);
+    if (result == BV_SUCCESS) {
+        phase_done(&clock, "scene");
+        if (options.verbose) {
+            print_scene(scene, options.input);
+        }
+        result = render_and_write(&options, context, scene, &clock);
+    }
+    int code = (result == BV_SUCCESS) ? EXIT_OK : fail(result);
+    bv_scene_destroy(scene);
+    bv_context_destroy(context);
+    if (options.timings && code == EXIT_OK) {
+        struct rusage usage;
+        getrusage(RUSAGE_SELF, &usage);
+        fprintf(stderr, "timing: %-10s %9.3f ms\n", "total", now_ms() - start);
+        fprintf(stderr, "memory: peak %ld KiB\n", usage.ru_maxrss);
+    }
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "%s", usage_text);
+        return EXIT_USAGE;
+    }
+    const char *command = argv[1];
+    if (strcmp(command, "--help") == 0 || strcmp(command, "-h") == 0 || strcmp(command, "help") == 0) {
+        printf("%s", help_text);
+        return EXIT_OK;
+    }
+    if (strcmp(command, "--version") == 0) {
+        printf("bumpview %s\n", BV_VERSION_STRING);
+        return EXIT_OK;
+    }
+    if (strcmp(command, "shot") == 0) {
+        return run_shot(argc - 2, argv + 2);
+    }
+    fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
+    return EXIT_USAGE;
+}

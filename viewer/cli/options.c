@@ -1,0 +1,210 @@
+#include "options.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG_TO_RAD 0.017453292519943295
+
+typedef struct parser {
+    int argc;
+    char **argv;
+    int next;
+    char *error;
+    size_t error_size;
+} parser;
+
+static bool usage_error(parser *p, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(p->error, p->error_size, format, args);
+    va_end(args);
+    return false;
+}
+
+/* The value of `--name value` or `--name=value`; `arg` is the option as given. */
+static bool take_value(parser *p, const char *arg, const char *name, const char **value)
+{
+    size_t length = strlen(name);
+    if (arg[length] == '=') {
+        *value = arg + length + 1;
+        return true;
+    }
+    if (p->next >= p->argc) {
+        return usage_error(p, "%s needs a value", name);
+    }
+    *value = p->argv[p->next++];
+    return true;
+}
+
+static bool parse_float(parser *p, const char *name, const char *text, float *out)
+{
+    char *end = NULL;
+    errno = 0;
+    double value = strtod(text, &end);
+    if (end == text || *end != '\0' || errno != 0 || !isfinite(value)) {
+        return usage_error(p, "%s: '%s' is not a number", name, text);
+    }
+    *out = (float)value;
+    return true;
+}
+
+static bool parse_int(parser *p, const char *name, const char *text, int min, int max, int *out)
+{
+    char *end = NULL;
+    errno = 0;
+    long value = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno != 0 || value < min || value > max) {
+        return usage_error(p, "%s: '%s' is not a whole number from %d to %d", name, text, min, max);
+    }
+    *out = (int)value;
+    return true;
+}
+
+static bool parse_size(parser *p, const char *text, bv_target_desc *target)
+{
+    int width = 0, height = 0, used = 0;
+    if (sscanf(text, "%dx%d%n", &width, &height, &used) != 2 || text[used] != '\0' || width < 1 ||
+        height < 1 || width > 16384 || height > 16384) {
+        return usage_error(p, "--size: '%s' is not WIDTHxHEIGHT with sides from 1 to 16384", text);
+    }
+    target->width = width;
+    target->height = height;
+    return true;
+}
+
+/* --light AZ,EL in degrees: azimuth about +Y from +Z toward +X, elevation above the horizon. */
+static bool parse_light(parser *p, const char *text, float direction[3])
+{
+    double azimuth = 0.0, elevation = 0.0;
+    int used = 0;
+    if (sscanf(text, "%lf,%lf%n", &azimuth, &elevation, &used) != 2 || text[used] != '\0' ||
+        !isfinite(azimuth) || !(elevation >= -90.0 && elevation <= 90.0)) {
+        return usage_error(p, "--light: '%s' is not AZIMUTH,ELEVATION in degrees "
+                              "(elevation from -90 to 90)", text);
+    }
+    double az = azimuth * DEG_TO_RAD, el = elevation * DEG_TO_RAD;
+    direction[0] = (float)(cos(el) * sin(az));
+    direction[1] = (float)sin(el);
+    direction[2] = (float)(cos(el) * cos(az));
+    return true;
+}
+
+static bool parse_normal_format(parser *p, const char *text, bv_normal_format *out)
+{
+    if (strcmp(text, "rgb8") == 0) {
+        *out = BV_NORMAL_FORMAT_RGB8;
+    } else if (strcmp(text, "none") == 0) {
+        *out = BV_NORMAL_FORMAT_NONE;
+    } else {
+        return usage_error(p, "--normal-format: '%s' is not one of rgb8, none", text);
+    }
+    return true;
+}
+
+static bool parse_platform(parser *p, const char *text, bv_platform *out)
+{
+    if (strcmp(text, "auto") == 0) {
+        *out = BV_PLATFORM_AUTO;
+    } else if (strcmp(text, "device") == 0) {
+        *out = BV_PLATFORM_DEVICE;
+    } else if (strcmp(text, "surfaceless") == 0) {
+        *out = BV_PLATFORM_SURFACELESS;
+    } else {
+        return usage_error(p, "--egl-platform: '%s' is not one of auto, device, surfaceless", text);
+    }
+    return true;
+}
+
+static bool is_option(const char *arg, const char *name)
+{
+    size_t length = strlen(name);
+    return strncmp(arg, name, length) == 0 && (arg[length] == '\0' || arg[length] == '=');
+}
+
+static bool parse_one(parser *p, const char *arg, shot_options *out)
+{
+    const char *value = NULL;
+    bv_camera *camera = &out->view.camera;
+    if (strcmp(arg, "--verbose") == 0 || strcmp(arg, "-v") == 0) {
+        out->verbose = true;
+        return true;
+    }
+    if (strcmp(arg, "--timings") == 0) {
+        out->timings = true;
+        return true;
+    }
+    if (is_option(arg, "--output") || strcmp(arg, "-o") == 0) {
+        return take_value(p, arg, arg[1] == 'o' ? "-o" : "--output", &out->output);
+    }
+    if (is_option(arg, "--size")) {
+        return take_value(p, arg, "--size", &value) && parse_size(p, value, &out->target);
+    }
+    if (is_option(arg, "--samples")) {
+        return take_value(p, arg, "--samples", &value) &&
+               parse_int(p, "--samples", value, 1, 64, &out->target.samples);
+    }
+    if (is_option(arg, "--light")) {
+        return take_value(p, arg, "--light", &value) && parse_light(p, value, out->view.light_direction);
+    }
+    if (is_option(arg, "--yaw")) {
+        return take_value(p, arg, "--yaw", &value) && parse_float(p, "--yaw", value, &camera->yaw_deg);
+    }
+    if (is_option(arg, "--pitch")) {
+        return take_value(p, arg, "--pitch", &value) &&
+               parse_float(p, "--pitch", value, &camera->pitch_deg);
+    }
+    if (is_option(arg, "--distance")) {
+        return take_value(p, arg, "--distance", &value) &&
+               parse_float(p, "--distance", value, &camera->distance) &&
+               (camera->distance > 0.0f || usage_error(p, "--distance: must be positive"));
+    }
+    if (is_option(arg, "--fov")) {
+        return take_value(p, arg, "--fov", &value) && parse_float(p, "--fov", value, &camera->fov_deg) &&
+               ((camera->fov_deg > 0.0f && camera->fov_deg < 180.0f) ||
+                usage_error(p, "--fov: must be between 0 and 180 degrees"));
+    }
+    if (is_option(arg, "--shininess")) {
+        return take_value(p, arg, "--shininess", &value) &&
+               parse_float(p, "--shininess", value, &out->view.shininess) &&
+               (out->view.shininess > 0.0f || usage_error(p, "--shininess: must be positive"));
+    }
+    if (is_option(arg, "--normal-format")) {
+        return take_value(p, arg, "--normal-format", &value) &&
+               parse_normal_format(p, value, &out->view.normal_format);
+    }
+    if (is_option(arg, "--egl-platform")) {
+        return take_value(p, arg, "--egl-platform", &value) && parse_platform(p, value, &out->platform);
+    }
+    if (arg[0] == '-' && arg[1] != '\0') {
+        return usage_error(p, "unknown option '%s'", arg);
+    }
+    if (out->input) {
+        return usage_error(p, "more than one input file ('%s' and '%s')", out->input, arg);
+    }
+    out->input = arg;
+    return true;
+}
+
+bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, size_t error_size)
+{
+    parser p = {.argc = argc, .argv = argv, .error = error, .error_size = error_size};
+    *out = (shot_options){0};
+    while (p.next < argc) {
+        const char *arg = argv[p.next++];
+        if (!parse_one(&p, arg, out)) {
+            return false;
+        }
+    }
+    if (!out->output) {
+        return usage_error(&p, "--output PATH is required");
+    }
+    if (!*out->output) {
+        return usage_error(&p, "--output: the path is empty");
+    }
+    return true;
+}

@@ -1,0 +1,22 @@
+/* Command-line parsing for the bumpview command. */
+#ifndef BV_CLI_OPTIONS_H
+#define BV_CLI_OPTIONS_H
+
+#include "bumpview.h"
+
+#include <stdbool.h>
+
+typedef struct shot_options {
+    const char *input;  /* NULL: the built-in sample */
+    const char *output;
+    bv_target_desc target;
+    bv_view_desc view;
+    bv_platform platform;
+    bool verbose;
+    bool timings;
+} shot_options;
+
+/* Parses the arguments after "shot". On a usage error returns false with a message in `error`. */
+bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, size_t error_size);
+
+#endif

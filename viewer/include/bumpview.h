@@ -1,0 +1,167 @@
+/*
+ * bumpview: the thin C API.
+ *
+ * Shape (after sokol_gfx and cgltf):
+ *  - opaque handles made by bv_*_create and freed by bv_*_destroy;
+ *  - descriptor structs that the caller zero-initialises; zero always means the default, so
+ *    `bv_context_create(&(bv_context_desc){0}, &ctx)` is a complete call;
+ *  - every call that can fail returns a bv_result, and bv_last_error() then gives a message that
+ *    names the file and the problem (thread-local, valid until the next failing call);
+ *  - plain structs owned by the library are freed by one call (bv_image_free).
+ *
+ * A context owns an OpenGL context (headless, through EGL). Scenes are CPU data until their first
+ * render, which uploads them to that context. Destroy targets and scenes before their context.
+ */
+#ifndef BUMPVIEW_H
+#define BUMPVIEW_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define BV_VERSION_STRING "0.1.0"
+
+typedef enum bv_result {
+    BV_SUCCESS = 0,
+    BV_ERROR_INVALID_ARGUMENT,  /* a descriptor field or argument is out of range */
+    BV_ERROR_INVALID_FILE,      /* an input file is missing, unreadable or malformed */
+    BV_ERROR_UNSUPPORTED,       /* valid input that this build cannot handle */
+    BV_ERROR_IO,                /* an output file could not be written */
+    BV_ERROR_NO_DISPLAY,        /* no EGL display or OpenGL context could be had */
+    BV_ERROR_GL,                /* an OpenGL call failed */
+    BV_ERROR_OUT_OF_MEMORY,
+} bv_result;
+
+/* A short constant name for a result, e.g. "invalid file". */
+const char *bv_result_string(bv_result result);
+
+/* The message of the last call on this thread that failed; "" if none has. */
+const char *bv_last_error(void);
+
+/* ---- logging ------------------------------------------------------------------------------ */
+
+typedef enum bv_log_level {
+    BV_LOG_WARNING = 0,
+    BV_LOG_INFO,
+} bv_log_level;
+
+/* Warnings go to stderr unless a log callback is given; info messages only to the callback. */
+typedef void (*bv_log_fn)(bv_log_level level, const char *message, void *user_data);
+
+/* ---- context -------------------------------------------------------------------------------- */
+
+typedef enum bv_platform {
+    BV_PLATFORM_AUTO = 0,    /* the BV_EGL_PLATFORM variable if set, else device when a hardware
+                                device is present, else surfaceless */
+    BV_PLATFORM_DEVICE,      /* EGL_EXT_platform_device (NVIDIA and other hardware) */
+    BV_PLATFORM_SURFACELESS, /* EGL_MESA_platform_surfaceless (llvmpipe without a GPU) */
+} bv_platform;
+
+typedef struct bv_context_desc {
+    bv_platform platform;
+    bv_log_fn log;   /* NULL: warnings to stderr */
+    void *log_user_data;
+} bv_context_desc;
+
+typedef struct bv_context bv_context;
+
+typedef struct bv_context_info {
+    const char *platform;    /* "device" or "surfaceless" */
+    const char *egl_vendor;
+    const char *gl_version;  /* GL_VERSION */
+    const char *gl_renderer; /* GL_RENDERER */
+    int gl_major, gl_minor;
+    int max_samples;
+} bv_context_info;
+
+bv_result bv_context_create(const bv_context_desc *desc, bv_context **out_context);
+void bv_context_destroy(bv_context *context);
+/* Strings stay valid while the context lives. */
+void bv_context_get_info(const bv_context *context, bv_context_info *out_info);
+
+/* ---- scene ---------------------------------------------------------------------------------- */
+
+typedef struct bv_scene bv_scene;
+
+typedef struct bv_scene_desc {
+    const char *path; /* a .gltf or .glb file; NULL: the built-in sample */
+} bv_scene_desc;
+
+typedef struct bv_scene_info {
+    uint32_t draw_count;      /* node/primitive pairs drawn */
+    uint32_t primitive_count;
+    uint32_t triangle_count;  /* over all draws */
+    uint32_t image_count;
+    float bounds_min[3], bounds_max[3]; /* world-space bounds of what is drawn */
+} bv_scene_info;
+
+/* Builds the scene's CPU data; nothing touches OpenGL until the first render. */
+bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene);
+void bv_scene_destroy(bv_scene *scene);
+void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info);
+/* Writes the scene as a binary glTF file (images embedded as PNG). */
+bv_result bv_scene_write_glb(const bv_scene *scene, const char *path);
+
+/* ---- offscreen render target ---------------------------------------------------------------- */
+
+typedef struct bv_target bv_target;
+
+typedef struct bv_target_desc {
+    int width, height; /* 0: 640 x 480 */
+    int samples;       /* MSAA samples; 0: 4, clamped to what the context supports; 1: none */
+} bv_target_desc;
+
+bv_result bv_target_create(bv_context *context, const bv_target_desc *desc, bv_target **out_target);
+void bv_target_destroy(bv_target *target);
+
+/* ---- rendering -------------------------------------------------------------------------------- */
+
+typedef enum bv_normal_format {
+    BV_NORMAL_FORMAT_RGB8 = 0, /* the normal map as stored, RGB decoded as 2c - 1 */
+    BV_NORMAL_FORMAT_NONE,     /* normal mapping off: the interpolated normal */
+} bv_normal_format;
+
+typedef struct bv_camera {
+    float yaw_deg;    /* orbit about +Y, 0: looking from +Z toward -Z (glTF's front) */
+    float pitch_deg;  /* orbit elevation, positive looks down from above */
+    float distance;   /* from the target; 0: framed on the drawn scene's bounds */
+    float fov_deg;    /* vertical field of view; 0: 45 */
+} bv_camera;
+
+typedef struct bv_view_desc {
+    bv_camera camera;
+    /* Direction toward the key light, in world space; all zero: from the upper left front. */
+    float light_direction[3];
+    bv_normal_format normal_format;
+    float shininess; /* Blinn-Phong exponent; 0: 16 (the lecture's) */
+} bv_view_desc;
+
+/* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */
+bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc);
+
+/* ---- images ------------------------------------------------------------------------------------ */
+
+/* 8-bit pixels, top row first, channels interleaved; owned by the library. */
+typedef struct bv_image {
+    int width, height, channels;
+    uint8_t *pixels;
+} bv_image;
+
+/* Resolves the target and reads it back as sRGB-encoded RGB. */
+bv_result bv_target_read_image(bv_target *target, bv_image *out_image);
+/* Writes through OpenImageIO, the format chosen by the extension (.png, .jpg, .tif, .exr, ...).
+ * The file appears whole or not at all: a temporary beside it is renamed into place. */
+bv_result bv_image_write(const bv_image *image, const char *path);
+/* Reads an image file as 8 bits per channel, keeping its channel count. */
+bv_result bv_image_read(const char *path, bv_image *out_image);
+void bv_image_free(bv_image *image);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* BUMPVIEW_H */

@@ -1,0 +1,37 @@
+/* Internal: the headless OpenGL context and what the renderer caches in it. */
+#ifndef BV_CONTEXT_H
+#define BV_CONTEXT_H
+
+#include "bumpview.h"
+#include "gl.h"
+#include "programs.h"
+
+#include <EGL/egl.h>
+
+#define BVI_MAX_PROGRAMS 32
+
+struct bv_context {
+    EGLDisplay display;
+    EGLContext egl_context;
+    bv_platform platform;
+    bv_log_fn log;
+    void *log_user_data;
+    char egl_vendor[128];
+    char gl_version[256];
+    char gl_renderer[256];
+    int gl_major, gl_minor;
+    int max_samples;
+    const char *glsl_version_line; /* "#version 450 core\n" or "#version 330 core\n" */
+    bvi_program programs[BVI_MAX_PROGRAMS];
+    int program_count;
+};
+
+/* Makes the context current on this thread (each call of the API may come from another). */
+bv_result bvi_context_make_current(bv_context *context);
+void bvi_log(const bv_context *context, bv_log_level level, const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+#endif

@@ -1,0 +1,118 @@
+#include "scene.h"
+
+#include "error.h"
+#include "glue.h"
+#include "math3d.h"
+#include "sample_scene.h"
+#include "tangents.h"
+
+#include <float.h>
+#include <stdlib.h>
+
+static bv_result build_data(const bv_scene_desc *desc, bvi_scene_data *data)
+{
+    if (!desc->path) {
+        return bvi_sample_scene_build(data);
+    }
+    return bvi_fail(BV_ERROR_UNSUPPORTED,
+                    "%s: loading glTF files is not implemented yet (only the built-in sample "
+                    "renders in this version)",
+                    desc->path);
+}
+
+/* Tangents for normal-mapped primitives that have none (only those: others never need them). */
+static bv_result add_missing_tangents(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        bvi_primitive *primitive = &data->primitives[i];
+        bool normal_mapped = primitive->material >= 0 &&
+                             data->materials[primitive->material].normal_texture.image >= 0;
+        if (normal_mapped && !primitive->tangents) {
+            bv_result result = bvi_tangents_generate(primitive);
+            if (result != BV_SUCCESS) {
+                return result;
+            }
+        }
+    }
+    return BV_SUCCESS;
+}
+
+bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
+{
+    if (!desc || !out_scene) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_create: NULL argument");
+    }
+    *out_scene = NULL;
+    bv_scene *scene = calloc(1, sizeof *scene);
+    if (!scene) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
+    }
+    bv_result result = build_data(desc, &scene->data);
+    if (result == BV_SUCCESS) {
+        result = add_missing_tangents(&scene->data);
+    }
+    if (result != BV_SUCCESS) {
+        bv_scene_destroy(scene);
+        return result;
+    }
+    *out_scene = scene;
+    return BV_SUCCESS;
+}
+
+void bv_scene_destroy(bv_scene *scene)
+{
+    if (!scene) {
+        return;
+    }
+    bvi_scene_release_gpu(scene);
+    bvi_scene_data_free(&scene->data);
+    free(scene);
+}
+
+static void extend_bounds(const bvi_draw *draw, const bvi_primitive *primitive, float min[3],
+                          float max[3])
+{
+    for (int corner = 0; corner < 8; corner++) {
+        float local[3], world[3];
+        for (int axis = 0; axis < 3; axis++) {
+            local[axis] = (corner >> axis & 1) ? primitive->bounds_max[axis]
+                                               : primitive->bounds_min[axis];
+        }
+        bvi_mat4_transform_point(draw->world, local, world);
+        for (int axis = 0; axis < 3; axis++) {
+            if (world[axis] < min[axis]) min[axis] = world[axis];
+            if (world[axis] > max[axis]) max[axis] = world[axis];
+        }
+    }
+}
+
+void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
+{
+    const bvi_scene_data *data = &scene->data;
+    bv_scene_info info = {
+        .draw_count = data->draw_count,
+        .primitive_count = data->primitive_count,
+        .image_count = data->image_count,
+        .bounds_min = {FLT_MAX, FLT_MAX, FLT_MAX},
+        .bounds_max = {-FLT_MAX, -FLT_MAX, -FLT_MAX},
+    };
+    for (uint32_t i = 0; i < data->draw_count; i++) {
+        const bvi_primitive *primitive = &data->primitives[data->draws[i].primitive];
+        info.triangle_count += primitive->index_count / 3;
+        extend_bounds(&data->draws[i], primitive, info.bounds_min, info.bounds_max);
+    }
+    if (data->draw_count == 0) {
+        for (int axis = 0; axis < 3; axis++) {
+            info.bounds_min[axis] = info.bounds_max[axis] = 0.0f;
+        }
+    }
+    *out_info = info;
+}
+
+bv_result bv_scene_write_glb(const bv_scene *scene, const char *path)
+{
+    if (!scene || !path) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_write_glb: NULL argument");
+    }
+    return bvi_glue_write_glb(&scene->data, path);
+}

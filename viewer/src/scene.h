@@ -1,0 +1,29 @@
+/* Internal: a scene is its plain CPU data plus, once rendered, the GPU objects made from it. */
+#ifndef BV_SCENE_H
+#define BV_SCENE_H
+
+#include "context.h"
+#include "scene_data.h"
+
+typedef struct bvi_gpu_primitive {
+    GLuint vertex_array, vertex_buffer, index_buffer;
+    bool uploaded;
+} bvi_gpu_primitive;
+
+/* Images are uploaded on first use, in the colour space of that use. */
+typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
+
+struct bv_scene {
+    bvi_scene_data data;
+    bv_context *context; /* the context its GPU objects live in; NULL before the first render */
+    bvi_gpu_primitive *gpu_primitives;        /* data.primitive_count */
+    GLuint (*gpu_textures)[2];                /* data.image_count, by bvi_color_space */
+};
+
+/* GPU upload on demand (scene_gpu.c); the context must be current. */
+bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context);
+bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out);
+bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, GLuint *out);
+void bvi_scene_release_gpu(bv_scene *scene);
+
+#endif

@@ -1,0 +1,56 @@
+#include "scene_data.h"
+
+#include <float.h>
+#include <stdlib.h>
+
+static void free_primitive(bvi_primitive *primitive)
+{
+    free(primitive->positions);
+    free(primitive->normals);
+    free(primitive->tangents);
+    free(primitive->uv0);
+    free(primitive->indices);
+}
+
+void bvi_scene_data_free(bvi_scene_data *data)
+{
+    if (!data) {
+        return;
+    }
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        free_primitive(&data->primitives[i]);
+    }
+    for (uint32_t i = 0; i < data->image_count; i++) {
+        free(data->images[i].pixels);
+    }
+    free(data->primitives);
+    free(data->materials);
+    free(data->images);
+    free(data->draws);
+    *data = (bvi_scene_data){0};
+}
+
+void bvi_primitive_compute_bounds(bvi_primitive *primitive)
+{
+    for (int axis = 0; axis < 3; axis++) {
+        primitive->bounds_min[axis] = FLT_MAX;
+        primitive->bounds_max[axis] = -FLT_MAX;
+    }
+    for (uint32_t v = 0; v < primitive->vertex_count; v++) {
+        for (int axis = 0; axis < 3; axis++) {
+            float value = primitive->positions[3 * v + axis];
+            if (value < primitive->bounds_min[axis]) primitive->bounds_min[axis] = value;
+            if (value > primitive->bounds_max[axis]) primitive->bounds_max[axis] = value;
+        }
+    }
+}
+
+bvi_material bvi_material_default(void)
+{
+    return (bvi_material){
+        .base_color_factor = {1.0f, 1.0f, 1.0f, 1.0f},
+        .base_color_texture = {.image = -1},
+        .normal_texture = {.image = -1},
+        .normal_scale = 1.0f,
+    };
+}

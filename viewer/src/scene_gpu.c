@@ -1,0 +1,161 @@
+/* GPU upload of a scene, on demand: a primitive when it is first drawn, an image when a drawn
+ * material first samples it, in the colour space of that use. */
+#include "scene.h"
+
+#include "error.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context)
+{
+    if (scene->context == context) {
+        return BV_SUCCESS;
+    }
+    if (scene->context) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
+                        "a scene renders in the context it was first rendered in");
+    }
+    const bvi_scene_data *data = &scene->data;
+    scene->gpu_primitives = calloc(data->primitive_count ? data->primitive_count : 1,
+                                   sizeof *scene->gpu_primitives);
+    scene->gpu_textures = calloc(data->image_count ? data->image_count : 1,
+                                 sizeof *scene->gpu_textures);
+    if (!scene->gpu_primitives || !scene->gpu_textures) {
+        free(scene->gpu_primitives);
+        free(scene->gpu_textures);
+        scene->gpu_primitives = NULL;
+        scene->gpu_textures = NULL;
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "scene upload: out of memory");
+    }
+    scene->context = context;
+    return BV_SUCCESS;
+}
+
+/* One buffer holds the attribute arrays back to back: positions, normals, tangents, uv0. */
+static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
+{
+    size_t n = p->vertex_count;
+    struct {
+        const float *data;
+        int components;
+        GLuint location;
+    } attributes[] = {
+        {p->positions, 3, BVI_ATTRIBUTE_POSITION},
+        {p->normals, 3, BVI_ATTRIBUTE_NORMAL},
+        {p->tangents, 4, BVI_ATTRIBUTE_TANGENT},
+        {p->uv0, 2, BVI_ATTRIBUTE_UV0},
+    };
+    size_t total = 0;
+    for (size_t i = 0; i < sizeof attributes / sizeof attributes[0]; i++) {
+        total += attributes[i].data ? n * attributes[i].components * sizeof(float) : 0;
+    }
+
+    glGenVertexArrays(1, &gpu->vertex_array);
+    glBindVertexArray(gpu->vertex_array);
+    glGenBuffers(1, &gpu->vertex_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu->vertex_buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)total, NULL, GL_STATIC_DRAW);
+    size_t offset = 0;
+    for (size_t i = 0; i < sizeof attributes / sizeof attributes[0]; i++) {
+        if (!attributes[i].data) {
+            continue; /* the renderer sets a constant value for a missing attribute */
+        }
+        size_t bytes = n * attributes[i].components * sizeof(float);
+        glBufferSubData(GL_ARRAY_BUFFER, (GLintptr)offset, (GLsizeiptr)bytes, attributes[i].data);
+        glEnableVertexAttribArray(attributes[i].location);
+        glVertexAttribPointer(attributes[i].location, attributes[i].components, GL_FLOAT, GL_FALSE,
+                              0, (const void *)(uintptr_t)offset);
+        offset += bytes;
+    }
+    glGenBuffers(1, &gpu->index_buffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu->index_buffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(p->index_count * sizeof(uint32_t)),
+                 p->indices, GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    gpu->uploaded = true;
+}
+
+bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out)
+{
+    bvi_gpu_primitive *gpu = &scene->gpu_primitives[primitive];
+    if (!gpu->uploaded) {
+        upload_primitive(&scene->data.primitives[primitive], gpu);
+        GLenum error = glGetError();
+        if (error != GL_NO_ERROR) {
+            return bvi_fail(BV_ERROR_GL, "upload of primitive %u failed (GL error 0x%x)",
+                            primitive, error);
+        }
+    }
+    *out = gpu->vertex_array;
+    return BV_SUCCESS;
+}
+
+static bool internal_format(int channels, bvi_color_space space, GLenum *internal, GLenum *format)
+{
+    static const GLenum formats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+    static const GLenum linear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+    if (channels < 1 || channels > 4) {
+        return false;
+    }
+    *format = formats[channels - 1];
+    /* OpenGL has sRGB formats for RGB and RGBA only; 1- and 2-channel colour stays linear. */
+    *internal = (space == BVI_SRGB && channels == 3)   ? GL_SRGB8
+                : (space == BVI_SRGB && channels == 4) ? GL_SRGB8_ALPHA8
+                                                       : linear[channels - 1];
+    return true;
+}
+
+/* Mipmaps come from glGenerateMipmap for now; normal maps get CPU-built chains of renormalized
+ * vectors with the storage formats (issue 5). */
+bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space space, GLuint *out)
+{
+    GLuint *texture = &scene->gpu_textures[image_index][space];
+    if (*texture) {
+        *out = *texture;
+        return BV_SUCCESS;
+    }
+    const bvi_image *image = &scene->data.images[image_index];
+    GLenum internal, format;
+    if (!internal_format(image->channels, space, &internal, &format)) {
+        return bvi_fail(BV_ERROR_UNSUPPORTED, "image %d has %d channels", image_index,
+                        image->channels);
+    }
+    glGenTextures(1, texture);
+    glBindTexture(GL_TEXTURE_2D, *texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)internal, image->width, image->height, 0, format,
+                 GL_UNSIGNED_BYTE, image->pixels);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        return bvi_fail(BV_ERROR_GL, "upload of image %d (%dx%d) failed (GL error 0x%x)",
+                        image_index, image->width, image->height, error);
+    }
+    *out = *texture;
+    return BV_SUCCESS;
+}
+
+void bvi_scene_release_gpu(bv_scene *scene)
+{
+    if (scene->context && bvi_context_make_current(scene->context) == BV_SUCCESS) {
+        for (uint32_t i = 0; i < scene->data.primitive_count; i++) {
+            bvi_gpu_primitive *gpu = &scene->gpu_primitives[i];
+            if (gpu->uploaded) {
+                glDeleteVertexArrays(1, &gpu->vertex_array);
+                glDeleteBuffers(1, &gpu->vertex_buffer);
+                glDeleteBuffers(1, &gpu->index_buffer);
+            }
+        }
+        for (uint32_t i = 0; i < scene->data.image_count; i++) {
+            glDeleteTextures(2, scene->gpu_textures[i]);
+        }
+    }
+    free(scene->gpu_primitives);
+    free(scene->gpu_textures);
+    scene->gpu_primitives = NULL;
+    scene->gpu_textures = NULL;
+    scene->context = NULL;
+}

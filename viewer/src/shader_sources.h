@@ -1,0 +1,10 @@
+/* Internal: the GLSL sources of shaders/, embedded at build time (scripts/embed_shaders.cmake)
+ * so that the binary runs from any directory. Each lacks its #version line, which the context
+ * prepends with the feature #defines. */
+#ifndef BV_SHADER_SOURCES_H
+#define BV_SHADER_SOURCES_H
+
+extern const char bvi_shader_bump_vert[];
+extern const char bvi_shader_bump_frag[];
+
+#endif

@@ -1,0 +1,159 @@
+#include "target.h"
+
+#include "error.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define DEFAULT_WIDTH 640
+#define DEFAULT_HEIGHT 480
+#define DEFAULT_SAMPLES 4
+
+static GLuint make_renderbuffer(GLenum format, int samples, int width, int height)
+{
+    GLuint renderbuffer = 0;
+    glGenRenderbuffers(1, &renderbuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
+    if (samples > 1) {
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+    } else {
+        glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    return renderbuffer;
+}
+
+/* Colour is stored sRGB-encoded (GL_FRAMEBUFFER_SRGB encodes the shader's linear output), which
+ * is what image files expect; the MSAA resolve then averages in linear space. */
+static bv_result build_framebuffers(bv_target *target)
+{
+    int w = target->width, h = target->height;
+    target->draw_color = make_renderbuffer(GL_SRGB8_ALPHA8, target->samples, w, h);
+    target->draw_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, target->samples, w, h);
+    glGenFramebuffers(1, &target->draw_framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, target->draw_framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              target->draw_color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              target->draw_depth);
+    GLenum draw_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+
+    target->resolve_color = make_renderbuffer(GL_SRGB8_ALPHA8, 1, w, h);
+    glGenFramebuffers(1, &target->resolve_framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, target->resolve_framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              target->resolve_color);
+    GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    GLenum error = glGetError();
+    if (draw_status != GL_FRAMEBUFFER_COMPLETE || resolve_status != GL_FRAMEBUFFER_COMPLETE ||
+        error != GL_NO_ERROR) {
+        return bvi_fail(BV_ERROR_GL,
+                        "cannot make a %dx%d render target with %d samples (framebuffer status "
+                        "0x%x / 0x%x, GL error 0x%x)",
+                        w, h, target->samples, draw_status, resolve_status, error);
+    }
+    return BV_SUCCESS;
+}
+
+bv_result bv_target_create(bv_context *context, const bv_target_desc *desc, bv_target **out_target)
+{
+    if (!context || !desc || !out_target) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_target_create: NULL argument");
+    }
+    *out_target = NULL;
+    bv_result result = bvi_context_make_current(context);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    int width = desc->width ? desc->width : DEFAULT_WIDTH;
+    int height = desc->height ? desc->height : DEFAULT_HEIGHT;
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    if (width < 1 || height < 1 || width > max_size || height > max_size) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
+                        "render target size %dx%d: each side must be 1 to %d", width, height,
+                        max_size);
+    }
+    if (desc->samples < 0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "render target samples %d: must be >= 0",
+                        desc->samples);
+    }
+    int samples = desc->samples ? desc->samples : DEFAULT_SAMPLES;
+    if (samples > context->max_samples) {
+        samples = context->max_samples;
+    }
+
+    bv_target *target = calloc(1, sizeof *target);
+    if (!target) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_target_create: out of memory");
+    }
+    *target = (bv_target){.context = context, .width = width, .height = height, .samples = samples};
+    result = build_framebuffers(target);
+    if (result != BV_SUCCESS) {
+        bv_target_destroy(target);
+        return result;
+    }
+    *out_target = target;
+    return BV_SUCCESS;
+}
+
+void bv_target_destroy(bv_target *target)
+{
+    if (!target) {
+        return;
+    }
+    if (bvi_context_make_current(target->context) == BV_SUCCESS) {
+        GLuint framebuffers[] = {target->draw_framebuffer, target->resolve_framebuffer};
+        GLuint renderbuffers[] = {target->draw_color, target->draw_depth, target->resolve_color};
+        glDeleteFramebuffers(2, framebuffers);
+        glDeleteRenderbuffers(3, renderbuffers);
+    }
+    free(target);
+}
+
+bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
+{
+    if (!target || !out_image) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_target_read_image: NULL argument");
+    }
+    *out_image = (bv_image){0};
+    bv_result result = bvi_context_make_current(target->context);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    int w = target->width, h = target->height;
+    size_t row_bytes = (size_t)w * 3;
+    uint8_t *pixels = malloc(row_bytes * (size_t)h);
+    if (!pixels) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "read-back of %dx%d pixels: out of memory", w, h);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->draw_framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target->resolve_framebuffer);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->resolve_framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        free(pixels);
+        return bvi_fail(BV_ERROR_GL, "read-back of %dx%d pixels failed (GL error 0x%x)", w, h,
+                        error);
+    }
+    /* OpenGL's first row is the bottom one; image files start at the top. */
+    uint8_t *swap = malloc(row_bytes);
+    if (!swap) {
+        free(pixels);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "read-back: out of memory");
+    }
+    for (int top = 0, bottom = h - 1; top < bottom; top++, bottom--) {
+        memcpy(swap, pixels + (size_t)top * row_bytes, row_bytes);
+        memcpy(pixels + (size_t)top * row_bytes, pixels + (size_t)bottom * row_bytes, row_bytes);
+        memcpy(pixels + (size_t)bottom * row_bytes, swap, row_bytes);
+    }
+    free(swap);
+    *out_image = (bv_image){.width = w, .height = h, .channels = 3, .pixels = pixels};
+    return BV_SUCCESS;
+}

@@ -1,0 +1,16 @@
+/* Internal: the offscreen render target, multisampled and resolved before read-back. */
+#ifndef BV_TARGET_H
+#define BV_TARGET_H
+
+#include "context.h"
+
+struct bv_target {
+    bv_context *context;
+    int width, height, samples;
+    GLuint draw_framebuffer;  /* multisampled when samples > 1 */
+    GLuint draw_color, draw_depth;
+    GLuint resolve_framebuffer; /* single-sampled, read back */
+    GLuint resolve_color;
+};
+
+#endif
