@@ -1,1 +1,24 @@
+# ctest suites. Each test that renders needs only EGL and Mesa (no GPU, no display).
 
+add_executable(test_render test_render.c)
+target_compile_options(test_render PRIVATE ${BV_WARNINGS})
+target_link_libraries(test_render PRIVATE bumpview_core m)
+add_test(NAME api.render COMMAND test_render ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(test_sample_glb test_sample_glb.c)
+target_compile_options(test_sample_glb PRIVATE ${BV_WARNINGS})
+add_test(NAME sample.write_glb COMMAND write_sample_glb ${CMAKE_CURRENT_BINARY_DIR}/sample.glb)
+add_test(NAME sample.glb_contents COMMAND test_sample_glb ${CMAKE_CURRENT_BINARY_DIR}/sample.glb)
+set_tests_properties(sample.glb_contents PROPERTIES DEPENDS sample.write_glb)
+
+# Command-line behaviour: one ctest test per case of tests/cli/cli_test.sh.
+set(BV_CLI_CASES
+    help version no_arguments unknown_command unknown_option bad_size missing_output
+    shot_size shot_from_other_directory deterministic_files verbose_info platform_device
+    platform_bad_environment unwritable_directory output_is_directory unknown_extension_no_partial
+    no_egl_vendor input_file_not_supported)
+foreach(case IN LISTS BV_CLI_CASES)
+    add_test(NAME cli.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${case}
+                     $<TARGET_FILE:bumpview> ${CMAKE_CURRENT_BINARY_DIR}/cli-work)
+endforeach()

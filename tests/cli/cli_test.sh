@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Command-line tests of bumpview: cli_test.sh CASE BUMPVIEW WORK_DIR
+# Each case runs the command, checks exit code, messages and files, and exits non-zero on failure.
+set -u
+case_name=$1
+bumpview=$2
+work=$3/$case_name
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work" || exit 1
+
+failures=0
+fail() { echo "FAIL [$case_name]: $*" >&2; failures=$((failures + 1)); }
+
+# run ARGS...: runs bumpview, leaving the exit code in $rc and the output in out.txt / err.txt.
+run() { "$bumpview" "$@" >out.txt 2>err.txt; rc=$?; }
+expect_rc() { [ "$rc" -eq "$1" ] || fail "exit code $rc, expected $1; stderr: $(cat err.txt)"; }
+expect_err() { grep -q -- "$1" err.txt || fail "stderr lacks '$1': $(cat err.txt)"; }
+expect_out() { grep -q -- "$1" out.txt || fail "stdout lacks '$1': $(cat out.txt)"; }
+
+# PNG width and height from the IHDR chunk (bytes 16..23, big-endian).
+png_size() {
+    local b
+    b=($(od -An -tu1 -j16 -N8 "$1"))
+    echo "$(( (b[0] << 24) | (b[1] << 16) | (b[2] << 8) | b[3] ))x$(( (b[4] << 24) | (b[5] << 16) | (b[6] << 8) | b[7] ))"
+}
+
+case $case_name in
+help)
+    run --help; expect_rc 0; expect_out "exit codes"; expect_out "3  bad input file" ;;
+version)
+    run --version; expect_rc 0; expect_out "^bumpview [0-9]" ;;
+no_arguments)
+    run; expect_rc 2; expect_err "usage:" ;;
+unknown_command)
+    run frobnicate; expect_rc 2; expect_err "unknown command 'frobnicate'"; expect_err "usage:" ;;
+unknown_option)
+    run shot --output a.png --bogus; expect_rc 2; expect_err "unknown option '--bogus'"; expect_err "usage:"
+    [ ! -e a.png ] || fail "a usage error still wrote a.png" ;;
+bad_size)
+    run shot --output a.png --size 0x10; expect_rc 2; expect_err "WIDTHxHEIGHT"
+    run shot --output a.png --size 64; expect_rc 2
+    run shot --output a.png --light 10; expect_rc 2; expect_err "AZIMUTH,ELEVATION"
+    run shot --output a.png --fov 0; expect_rc 2 ;;
+missing_output)
+    run shot; expect_rc 2; expect_err "--output PATH is required"; expect_err "usage:" ;;
+shot_size)
+    run shot --output shot.png --size 200x150; expect_rc 0
+    [ -s shot.png ] || fail "shot.png not written"
+    [ "$(png_size shot.png)" = "200x150" ] || fail "shot.png is $(png_size shot.png), expected 200x150" ;;
+shot_from_other_directory)
+    # The shaders are in the binary: it renders from a directory with nothing in it.
+    mkdir -p elsewhere && cd elsewhere && run shot -o ../far.png --size 64x48; expect_rc 0
+    [ "$(png_size ../far.png)" = "64x48" ] || fail "far.png is $(png_size ../far.png)" ;;
+deterministic_files)
+    run shot --output one.png --size 160x120; expect_rc 0
+    run shot --output two.png --size 160x120; expect_rc 0
+    cmp -s one.png two.png || fail "two runs wrote different files" ;;
+verbose_info)
+    run shot --output v.png --size 64x48 --verbose --egl-platform surfaceless; expect_rc 0
+    expect_err "EGL platform: surfaceless"; expect_err "OpenGL [34]\.[0-9]"; expect_err "renderer: "
+    expect_err "built shader variant" ;;
+platform_device)
+    # Mesa exposes its software rasterizer as an EGL device too, so forcing the device platform
+    # works on a machine without a GPU.
+    run shot --output d.png --size 64x48 --verbose --egl-platform device; expect_rc 0
+    expect_err "EGL platform: device"
+    BV_EGL_PLATFORM=surfaceless run shot --output e.png --size 64x48 --verbose; expect_rc 0
+    expect_err "EGL platform: surfaceless" ;;
+platform_bad_environment)
+    BV_EGL_PLATFORM=vulkan run shot --output a.png; expect_rc 2; expect_err "BV_EGL_PLATFORM=vulkan" ;;
+unwritable_directory)
+    run shot --output missing-dir/shot.png --size 32x32; expect_rc 4
+    expect_err "missing-dir/shot.png: cannot write"
+    [ ! -e missing-dir ] || fail "missing-dir was created"
+    : > plainfile
+    run shot --output plainfile/shot.png --size 32x32; expect_rc 4; expect_err "plainfile/shot.png" ;;
+output_is_directory)
+    mkdir adir
+    run shot --output adir --size 32x32; expect_rc 4; expect_err "adir: cannot write: it is a directory"
+    [ -z "$(ls -A adir)" ] || fail "files left in adir: $(ls -A adir)" ;;
+unknown_extension_no_partial)
+    mkdir out
+    run shot --output out/shot.notanimageformat --size 32x32; expect_rc 4
+    expect_err "out/shot.notanimageformat: cannot write"
+    [ -z "$(ls -A out)" ] || fail "partial or temporary files left: $(ls -A out)" ;;
+no_egl_vendor)
+    # GLVND finds no vendor library: no display, a hint naming the packages, exit 4.
+    __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json run shot --output a.png; expect_rc 4
+    expect_err "no EGL display"; expect_err "libegl-mesa0"
+    [ ! -e a.png ] || fail "a.png written without a context" ;;
+input_file_not_supported)
+    echo '{}' > scene.gltf
+    run shot scene.gltf --output a.png; expect_rc 3; expect_err "scene.gltf" ;;
+*)
+    fail "unknown case" ;;
+esac
+
+[ "$failures" -eq 0 ] && echo "PASS [$case_name]"
+exit $((failures > 0))
