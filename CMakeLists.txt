@@ -52,7 +52,7 @@ add_library(bumpview_glue OBJECT
     third_party_glue/image_io.cpp)
 target_include_directories(bumpview_glue PRIVATE viewer/include viewer/src third_party_glue)
 # tinygltf's own code is not ours to fix; its warnings would bury ours.
-target_compile_options(bumpview_glue PRIVATE -Wall -Wextra)
+target_compile_options(bumpview_glue PRIVATE ${BV_WARNINGS})
 set_source_files_properties(third_party_glue/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohmann_json::nlohmann_json)
 

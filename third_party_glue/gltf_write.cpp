@@ -4,15 +4,10 @@
 #include "png_memory.h"
 #include "tinygltf_config.h"
 
-extern "C" {
-#include "error.h"
-#include "output_file.h"
-}
+#include "write_output.h"
 
 #include <algorithm>
-#include <exception>
 #include <fstream>
-#include <limits.h>
 #include <string>
 
 namespace {
@@ -205,19 +200,5 @@ bv_result write_glb(const bvi_scene_data *data, const char *path, const char *te
 
 extern "C" bv_result bvi_glue_write_glb(const bvi_scene_data *data, const char *path)
 {
-    char temp_path[PATH_MAX + 16];
-    bv_result result = bvi_output_begin(path, temp_path, sizeof temp_path);
-    if (result != BV_SUCCESS) {
-        return result;
-    }
-    try {
-        result = write_glb(data, path, temp_path);
-    } catch (const std::exception &error) {
-        result = bvi_fail(BV_ERROR_IO, "%s: cannot write: %s", path, error.what());
-    }
-    if (result != BV_SUCCESS) {
-        bvi_output_discard(temp_path);
-        return result;
-    }
-    return bvi_output_commit(temp_path, path);
+    return bvi_write_output(path, [&](const char *temp_path) { return write_glb(data, path, temp_path); });
 }

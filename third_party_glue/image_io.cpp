@@ -2,10 +2,7 @@
 #include "glue.h"
 #include "png_memory.h"
 
-extern "C" {
-#include "error.h"
-#include "output_file.h"
-}
+#include "write_output.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -13,7 +10,6 @@ extern "C" {
 #include <cstdlib>
 #include <cstring>
 #include <exception>
-#include <limits.h>
 #include <memory>
 #include <string>
 
@@ -38,6 +34,9 @@ bv_result write_through(const char *path, const char *temp_path, int width, int 
     }
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
+    // zlib level 3 instead of PNG's usual 6: measured on a 1920x1080 screenshot, encoding takes
+    // 83 ms instead of 185 ms for a file 12% larger; screenshots are written far more than kept.
+    spec.attribute("png:compressionLevel", 3);
     if (!output->open(temp_path, spec) ||
         !output->write_image(OIIO::TypeDesc::UINT8, pixels) || !output->close()) {
         return bvi_fail(BV_ERROR_IO, "%s: cannot write: %s", path, last_oiio_error(output.get()).c_str());
@@ -50,21 +49,9 @@ bv_result write_through(const char *path, const char *temp_path, int width, int 
 extern "C" bv_result bvi_glue_image_write(const char *path, int width, int height, int channels,
                                           const uint8_t *pixels)
 {
-    char temp_path[PATH_MAX + 16];
-    bv_result result = bvi_output_begin(path, temp_path, sizeof temp_path);
-    if (result != BV_SUCCESS) {
-        return result;
-    }
-    try {
-        result = write_through(path, temp_path, width, height, channels, pixels);
-    } catch (const std::exception &error) {
-        result = bvi_fail(BV_ERROR_IO, "%s: cannot write: %s", path, error.what());
-    }
-    if (result != BV_SUCCESS) {
-        bvi_output_discard(temp_path);
-        return result;
-    }
-    return bvi_output_commit(temp_path, path);
+    return bvi_write_output(path, [&](const char *temp_path) {
+        return write_through(path, temp_path, width, height, channels, pixels);
+    });
 }
 
 static bv_result read_image(const char *path, bvi_image *out)

@@ -5,7 +5,6 @@
 #include "programs.h"
 
 #include <EGL/eglext.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,15 +20,6 @@ typedef struct egl_entry_points {
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display;
 } egl_entry_points;
 
-/* EGL displays are per process and not reference counted: terminating one that another
- * bv_context still uses would break it, so contexts count their users. */
-#define MAX_DISPLAYS 8
-static struct {
-    EGLDisplay display;
-    int users;
-} display_users[MAX_DISPLAYS];
-static pthread_mutex_t display_users_lock = PTHREAD_MUTEX_INITIALIZER;
-
 static bool has_extension(const char *list, const char *name)
 {
     size_t length = strlen(name);
@@ -41,42 +31,6 @@ static bool has_extension(const char *list, const char *name)
         }
     }
     return false;
-}
-
-static bool add_display_user(EGLDisplay display)
-{
-    bool added = false;
-    pthread_mutex_lock(&display_users_lock);
-    for (int i = 0; i < MAX_DISPLAYS && !added; i++) {
-        if (display_users[i].display == display) {
-            display_users[i].users++;
-            added = true;
-        }
-    }
-    for (int i = 0; i < MAX_DISPLAYS && !added; i++) {
-        if (display_users[i].users == 0) {
-            display_users[i].display = display;
-            display_users[i].users = 1;
-            added = true;
-        }
-    }
-    pthread_mutex_unlock(&display_users_lock);
-    return added;
-}
-
-/* Returns true when the caller was the display's last user and should terminate it. */
-static bool remove_display_user(EGLDisplay display)
-{
-    bool last = false;
-    pthread_mutex_lock(&display_users_lock);
-    for (int i = 0; i < MAX_DISPLAYS; i++) {
-        if (display_users[i].display == display && display_users[i].users > 0) {
-            last = (--display_users[i].users == 0);
-            break;
-        }
-    }
-    pthread_mutex_unlock(&display_users_lock);
-    return last;
 }
 
 static bv_result platform_from_environment(bv_platform *platform)
@@ -256,10 +210,6 @@ bv_result bv_context_create(const bv_context_desc *desc, bv_context **out_contex
         return bvi_fail(BV_ERROR_NO_DISPLAY, "no EGL display: eglInitialize failed (0x%x); %s",
                         (unsigned)eglGetError(), SOFTWARE_RENDERING_HINT);
     }
-    if (!add_display_user(context->display)) {
-        free(context);
-        return bvi_fail(BV_ERROR_NO_DISPLAY, "too many EGL displays in one process");
-    }
     if (!eglBindAPI(EGL_OPENGL_API) ||
         (context->egl_context = create_gl_context(context->display)) == EGL_NO_CONTEXT) {
         result = bvi_fail(BV_ERROR_NO_DISPLAY,
@@ -299,9 +249,9 @@ void bv_context_destroy(bv_context *context)
         eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(context->display, context->egl_context);
     }
-    if (context->display != EGL_NO_DISPLAY && remove_display_user(context->display)) {
-        eglTerminate(context->display);
-    }
+    /* The display is not terminated: EGL displays are shared by the whole process, so
+     * eglTerminate would also end any other user's (the host application's, another
+     * bv_context's), and initializing it again later is a no-op. */
     free(context);
 }
 
