@@ -48,7 +48,11 @@ add_custom_command(
 # The C++ glue: tinygltf (with Draco) and OpenImageIO behind extern "C" functions.
 add_library(bumpview_glue OBJECT
     third_party_glue/tinygltf_impl.cpp
+    third_party_glue/gltf_accessor.cpp
+    third_party_glue/gltf_fs.cpp
+    third_party_glue/gltf_load.cpp
     third_party_glue/gltf_write.cpp
+    third_party_glue/image_decode.cpp
     third_party_glue/image_io.cpp)
 target_include_directories(bumpview_glue PRIVATE viewer/include viewer/src third_party_glue)
 # tinygltf's own code is not ours to fix; its warnings would bury ours.
@@ -60,6 +64,7 @@ target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohman
 add_library(bumpview_core STATIC
     viewer/src/egl_context.c
     viewer/src/error.c
+    viewer/src/flat_normals.c
     viewer/src/image.c
     viewer/src/math3d.c
     viewer/src/output_file.c

@@ -16,9 +16,17 @@ set(BV_CLI_CASES
     help version no_arguments unknown_command unknown_option bad_size missing_output
     shot_size shot_from_other_directory deterministic_files verbose_info platform_device
     platform_bad_environment unwritable_directory output_is_directory unknown_extension_no_partial
-    no_egl_vendor input_file_not_supported)
+    no_egl_vendor)
 foreach(case IN LISTS BV_CLI_CASES)
     add_test(NAME cli.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${case}
                      $<TARGET_FILE:bumpview> ${CMAKE_CURRENT_BINARY_DIR}/cli-work)
 endforeach()
+
+# The shared Khronos sample models (read in place, never copied). Tests that need them exit 77,
+# which ctest reports as skipped with the reason; .ci/run refuses to run without them.
+set(BV_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH "the shared Khronos sample models")
+
+add_subdirectory(assets)
+add_subdirectory(corpus)
+add_subdirectory(bench)

@@ -15,6 +15,21 @@ bv_result bvi_glue_image_write(const char *path, int width, int height, int chan
                                const uint8_t *pixels);
 bv_result bvi_glue_image_read(const char *path, bvi_image *out);
 
+typedef struct bvi_load_options {
+    const char *path;
+    int scene; /* -1: the file's default scene (else 0) */
+    bool allow_outside_uris;
+    uint64_t max_buffer_bytes;
+    uint32_t max_image_side;
+    bv_log_fn log; /* warnings; NULL: stderr */
+    void *log_user_data;
+} bvi_load_options;
+
+/* Loads a .gltf or .glb file (gltf_load.cpp) into `out`, converting only what the drawn scene
+ * reaches and decoding only the images its materials use. */
+bv_result bvi_glue_load_gltf(const bvi_load_options *options, bvi_scene_data *out,
+                             bv_load_report *report);
+
 /* A scene as binary glTF through tinygltf (gltf_write.cpp); images embedded as PNG. */
 bv_result bvi_glue_write_glb(const bvi_scene_data *data, const char *path);
 

@@ -77,7 +77,7 @@ static bv_result read_image(const char *path, bvi_image *out)
         return bvi_fail(BV_ERROR_INVALID_FILE, "%s: cannot read image: %s", path,
                         input->geterror().c_str());
     }
-    *out = bvi_image{spec.width, spec.height, spec.nchannels, pixels};
+    *out = bvi_image{spec.width, spec.height, spec.nchannels, pixels, 0};
     return BV_SUCCESS;
 }
 

@@ -89,9 +89,6 @@ no_egl_vendor)
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json run shot --output a.png; expect_rc 4
     expect_err "no EGL display"; expect_err "libegl-mesa0"
     [ ! -e a.png ] || fail "a.png written without a context" ;;
-input_file_not_supported)
-    echo '{}' > scene.gltf
-    run shot scene.gltf --output a.png; expect_rc 3; expect_err "scene.gltf" ;;
 *)
     fail "unknown case" ;;
 esac

@@ -36,6 +36,11 @@ static const char help_text[] =
     "                              +X, elevation above the horizon (default about -33,34)\n"
     "  --normal-format F           rgb8 (the map as stored, default) or none (normal mapping off)\n"
     "  --shininess S               Blinn-Phong exponent (default 16)\n"
+    "  --scene N                   draw scene N instead of the file's default scene\n"
+    "  --allow-outside-uris        let URIs reach files outside the asset's folder (refused by\n"
+    "                              default, symbolic links included)\n"
+    "  --max-buffer-size MIB       largest buffer, data: URI or image file read (default 1024)\n"
+    "  --max-image-size PIXELS     largest image side decoded (default 16384)\n"
     "  --egl-platform P            auto (default), device or surfaceless; also BV_EGL_PLATFORM\n"
     "  --timings                   print the time of each phase and the peak memory (stderr)\n"
     "  -v, --verbose               print the EGL platform, OpenGL version, renderer, scene\n"
@@ -108,17 +113,37 @@ static void print_context(const bv_context *context)
     fprintf(stderr, "bumpview: renderer: %s\n", info.gl_renderer);
 }
 
+static void print_counts(const char *what, const bv_load_counts *counts)
+{
+    fprintf(stderr, "bumpview:   %-10s %6u loaded (%.1f KiB), %6u skipped (%.1f KiB)\n", what,
+            counts->loaded, (double)counts->loaded_bytes / 1024.0, counts->skipped,
+            (double)counts->skipped_bytes / 1024.0);
+}
+
 static void print_scene(const bv_scene *scene, const char *input)
 {
     bv_scene_info info;
     bv_scene_get_info(scene, &info);
     fprintf(stderr,
-            "bumpview: scene %s: %u draws, %u primitives, %u triangles, %u images, bounds "
-            "(%g %g %g) to (%g %g %g)\n",
+            "bumpview: scene %s: %u draws, %u primitives, %u triangles, %u materials, %u images, "
+            "%u cameras, %u lights; bounds (%g %g %g) to (%g %g %g)\n",
             input ? input : "(built-in sample)", info.draw_count, info.primitive_count,
-            info.triangle_count, info.image_count, (double)info.bounds_min[0],
-            (double)info.bounds_min[1], (double)info.bounds_min[2], (double)info.bounds_max[0],
-            (double)info.bounds_max[1], (double)info.bounds_max[2]);
+            info.triangle_count, info.material_count, info.image_count, info.camera_count,
+            info.light_count, (double)info.bounds_min[0], (double)info.bounds_min[1],
+            (double)info.bounds_min[2], (double)info.bounds_max[0], (double)info.bounds_max[1],
+            (double)info.bounds_max[2]);
+    if (input) {
+        const bv_load_report *load = &info.load;
+        print_counts("nodes", &load->nodes);
+        print_counts("primitives", &load->primitives);
+        print_counts("accessors", &load->accessors);
+        print_counts("images", &load->images);
+        fprintf(stderr,
+                "bumpview:   parse %.1f ms, convert %.1f ms, image decode %.1f ms (%d threads), "
+                "%u warnings\n",
+                load->parse_ms, load->convert_ms, load->image_decode_ms, load->image_threads,
+                load->warnings);
+    }
 }
 
 static bv_result render_and_write(const shot_options *options, bv_context *context,
@@ -171,7 +196,10 @@ static int run_shot(int argc, char **argv)
     }
 
     bv_scene *scene = NULL;
-    result = bv_scene_create(&(bv_scene_desc){.path = options.input}, &scene);
+    options.scene.path = options.input;
+    options.scene.log = print_log;
+    options.scene.log_user_data = &options.verbose;
+    result = bv_scene_create(&options.scene, &scene);
     if (result == BV_SUCCESS) {
         phase_done(&clock, "scene");
         if (options.verbose) {

@@ -177,6 +177,29 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         return take_value(p, arg, "--normal-format", &value) &&
                parse_normal_format(p, value, &out->view.normal_format);
     }
+    if (is_option(arg, "--scene")) {
+        out->scene.override_scene = true;
+        return take_value(p, arg, "--scene", &value) &&
+               parse_int(p, "--scene", value, 0, 1 << 30, &out->scene.scene);
+    }
+    if (strcmp(arg, "--allow-outside-uris") == 0) {
+        out->scene.allow_outside_uris = true;
+        return true;
+    }
+    if (is_option(arg, "--max-buffer-size")) {
+        int mib = 0;
+        bool ok = take_value(p, arg, "--max-buffer-size", &value) &&
+                  parse_int(p, "--max-buffer-size", value, 1, 1 << 20, &mib);
+        out->scene.max_buffer_bytes = (uint64_t)mib << 20;
+        return ok;
+    }
+    if (is_option(arg, "--max-image-size")) {
+        int side = 0;
+        bool ok = take_value(p, arg, "--max-image-size", &value) &&
+                  parse_int(p, "--max-image-size", value, 1, 1 << 20, &side);
+        out->scene.max_image_side = (uint32_t)side;
+        return ok;
+    }
     if (is_option(arg, "--egl-platform")) {
         return take_value(p, arg, "--egl-platform", &value) && parse_platform(p, value, &out->platform);
     }

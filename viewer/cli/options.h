@@ -9,6 +9,7 @@
 typedef struct shot_options {
     const char *input;  /* NULL: the built-in sample */
     const char *output;
+    bv_scene_desc scene; /* path filled from input */
     bv_target_desc target;
     bv_view_desc view;
     bv_platform platform;

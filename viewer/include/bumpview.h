@@ -88,18 +88,49 @@ void bv_context_get_info(const bv_context *context, bv_context_info *out_info);
 typedef struct bv_scene bv_scene;
 
 typedef struct bv_scene_desc {
-    const char *path; /* a .gltf or .glb file; NULL: the built-in sample */
+    const char *path;          /* a .gltf or .glb file; NULL: the built-in sample */
+    bool override_scene;       /* draw `scene` instead of the file's default scene */
+    int scene;
+    bool allow_outside_uris;   /* let URIs reach files outside the asset's own folder */
+    uint64_t max_buffer_bytes; /* per buffer, data: URI or image file; 0: 1 GiB */
+    uint32_t max_image_side;   /* pixels; 0: 16384 */
+    bv_log_fn log;             /* warnings while loading; NULL: to stderr */
+    void *log_user_data;
 } bv_scene_desc;
+
+/* What loading converted and what it skipped because the drawn scene does not reach it. */
+typedef struct bv_load_counts {
+    uint32_t loaded, skipped;
+    uint64_t loaded_bytes, skipped_bytes;
+} bv_load_counts;
+
+typedef struct bv_load_report {
+    bv_load_counts nodes;      /* bytes: 0 */
+    bv_load_counts primitives; /* bytes: the vertex and index data converted */
+    bv_load_counts accessors;  /* bytes: as stored in the file */
+    bv_load_counts images;     /* bytes: decoded pixels (loaded) or encoded file bytes (skipped) */
+    uint32_t warnings;
+    double parse_ms;           /* JSON, buffers and Draco decoding (tinygltf) */
+    double convert_ms;         /* to the plain C scene */
+    double image_decode_ms;    /* wall time of the (parallel) image decoding */
+    int image_threads;
+} bv_load_report;
 
 typedef struct bv_scene_info {
     uint32_t draw_count;      /* node/primitive pairs drawn */
     uint32_t primitive_count;
     uint32_t triangle_count;  /* over all draws */
+    uint32_t material_count;
     uint32_t image_count;
+    uint32_t camera_count;
+    uint32_t light_count;
     float bounds_min[3], bounds_max[3]; /* world-space bounds of what is drawn */
+    bv_load_report load;      /* all zero for the built-in sample */
 } bv_scene_info;
 
-/* Builds the scene's CPU data; nothing touches OpenGL until the first render. */
+/* Loads the file (or builds the sample) into CPU data; nothing touches OpenGL until the first
+ * render. Only what the drawn scene reaches is converted and only the images its materials use
+ * are decoded. */
 bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene);
 void bv_scene_destroy(bv_scene *scene);
 void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info);

@@ -1,6 +1,7 @@
 #include "scene.h"
 
 #include "error.h"
+#include "flat_normals.h"
 #include "glue.h"
 #include "math3d.h"
 #include "sample_scene.h"
@@ -9,15 +10,42 @@
 #include <float.h>
 #include <stdlib.h>
 
-static bv_result build_data(const bv_scene_desc *desc, bvi_scene_data *data)
+#define DEFAULT_MAX_BUFFER_BYTES (1ull << 30)
+#define DEFAULT_MAX_IMAGE_SIDE 16384u
+
+static bv_result build_data(const bv_scene_desc *desc, bvi_scene_data *data, bv_load_report *report)
 {
     if (!desc->path) {
         return bvi_sample_scene_build(data);
     }
-    return bvi_fail(BV_ERROR_UNSUPPORTED,
-                    "%s: loading glTF files is not implemented yet (only the built-in sample "
-                    "renders in this version)",
-                    desc->path);
+    bvi_load_options options = {
+        .path = desc->path,
+        .scene = desc->override_scene ? desc->scene : -1,
+        .allow_outside_uris = desc->allow_outside_uris,
+        .max_buffer_bytes = desc->max_buffer_bytes ? desc->max_buffer_bytes : DEFAULT_MAX_BUFFER_BYTES,
+        .max_image_side = desc->max_image_side ? desc->max_image_side : DEFAULT_MAX_IMAGE_SIDE,
+        .log = desc->log,
+        .log_user_data = desc->log_user_data,
+    };
+    if (desc->override_scene && desc->scene < 0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: scene %d does not exist", desc->path,
+                        desc->scene);
+    }
+    return bvi_glue_load_gltf(&options, data, report);
+}
+
+/* Flat normals where a primitive has none (the spec's MUST). */
+static bv_result add_missing_normals(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        if (!data->primitives[i].normals) {
+            bv_result result = bvi_flat_normals_generate(&data->primitives[i]);
+            if (result != BV_SUCCESS) {
+                return result;
+            }
+        }
+    }
+    return BV_SUCCESS;
 }
 
 /* Tangents for normal-mapped primitives that have none (only those: others never need them). */
@@ -47,7 +75,10 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
     if (!scene) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
     }
-    bv_result result = build_data(desc, &scene->data);
+    bv_result result = build_data(desc, &scene->data, &scene->load_report);
+    if (result == BV_SUCCESS) {
+        result = add_missing_normals(&scene->data);
+    }
     if (result == BV_SUCCESS) {
         result = add_missing_tangents(&scene->data);
     }
@@ -92,7 +123,11 @@ void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
     bv_scene_info info = {
         .draw_count = data->draw_count,
         .primitive_count = data->primitive_count,
+        .material_count = data->material_count,
         .image_count = data->image_count,
+        .camera_count = data->camera_count,
+        .light_count = data->light_count,
+        .load = scene->load_report,
         .bounds_min = {FLT_MAX, FLT_MAX, FLT_MAX},
         .bounds_max = {-FLT_MAX, -FLT_MAX, -FLT_MAX},
     };

@@ -15,6 +15,7 @@ typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
 
 struct bv_scene {
     bvi_scene_data data;
+    bv_load_report load_report;
     bv_context *context; /* the context its GPU objects live in; NULL before the first render */
     bvi_gpu_primitive *gpu_primitives;        /* data.primitive_count */
     GLuint (*gpu_textures)[2];                /* data.image_count, by bvi_color_space */

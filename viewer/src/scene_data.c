@@ -9,6 +9,8 @@ static void free_primitive(bvi_primitive *primitive)
     free(primitive->normals);
     free(primitive->tangents);
     free(primitive->uv0);
+    free(primitive->uv1);
+    free(primitive->colors);
     free(primitive->indices);
 }
 
@@ -27,6 +29,8 @@ void bvi_scene_data_free(bvi_scene_data *data)
     free(data->materials);
     free(data->images);
     free(data->draws);
+    free(data->cameras);
+    free(data->lights);
     *data = (bvi_scene_data){0};
 }
 
@@ -50,7 +54,15 @@ bvi_material bvi_material_default(void)
     return (bvi_material){
         .base_color_factor = {1.0f, 1.0f, 1.0f, 1.0f},
         .base_color_texture = {.image = -1},
+        .metallic_factor = 1.0f,
+        .roughness_factor = 1.0f,
+        .metallic_roughness_texture = {.image = -1},
         .normal_texture = {.image = -1},
         .normal_scale = 1.0f,
+        .occlusion_texture = {.image = -1},
+        .occlusion_strength = 1.0f,
+        .emissive_texture = {.image = -1},
+        .emissive_strength = 1.0f,
+        .alpha_cutoff = 0.5f,
     };
 }

@@ -11,10 +11,17 @@
 extern "C" {
 #endif
 
+/* How a scene's materials use an image, which decides the colour space of its upload. */
+typedef enum bvi_image_use {
+    BVI_USE_SRGB = 1u << 0,   /* base colour, emissive */
+    BVI_USE_LINEAR = 1u << 1, /* normal, metallic-roughness, occlusion */
+} bvi_image_use;
+
 /* An 8-bit image as decoded, top row first. */
 typedef struct bvi_image {
     int width, height, channels;
     uint8_t *pixels;
+    uint32_t uses; /* bvi_image_use bits */
 } bvi_image;
 
 typedef enum bvi_wrap {
@@ -23,18 +30,46 @@ typedef enum bvi_wrap {
     BVI_WRAP_MIRRORED_REPEAT,
 } bvi_wrap;
 
-/* A material's use of an image: -1 in `image` means no texture. */
+/* KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv. */
+typedef struct bvi_texture_transform {
+    bool present;
+    float offset[2];
+    float rotation; /* radians, counter-clockwise in UV space */
+    float scale[2];
+} bvi_texture_transform;
+
+/* A material's use of an image: -1 in `image` means no texture. Filters are glTF's (= OpenGL's)
+ * enum values, 0 where the sampler leaves them to the viewer. */
 typedef struct bvi_texture_ref {
     int image;
     int texcoord;
     bvi_wrap wrap_s, wrap_t;
+    int mag_filter, min_filter;
+    bvi_texture_transform transform;
 } bvi_texture_ref;
+
+typedef enum bvi_alpha_mode {
+    BVI_ALPHA_OPAQUE = 0,
+    BVI_ALPHA_MASK,
+    BVI_ALPHA_BLEND,
+} bvi_alpha_mode;
 
 typedef struct bvi_material {
     float base_color_factor[4]; /* linear */
     bvi_texture_ref base_color_texture; /* sRGB */
+    float metallic_factor, roughness_factor;
+    bvi_texture_ref metallic_roughness_texture; /* linear: G roughness, B metallic */
     bvi_texture_ref normal_texture;     /* linear, tangent space, RGB = (n + 1) / 2 */
     float normal_scale;
+    bvi_texture_ref occlusion_texture;  /* linear, R */
+    float occlusion_strength;
+    bvi_texture_ref emissive_texture;   /* sRGB */
+    float emissive_factor[3];
+    float emissive_strength;            /* KHR_materials_emissive_strength, 1 by default */
+    bvi_alpha_mode alpha_mode;
+    float alpha_cutoff;
+    bool double_sided;
+    bool unlit;                         /* KHR_materials_unlit */
 } bvi_material;
 
 /* One triangle list. Attribute arrays hold vertex_count entries; tangents may be NULL. */
@@ -45,6 +80,8 @@ typedef struct bvi_primitive {
     float *tangents;  /* xyzw, w = +1 or -1: bitangent = cross(normal, tangent.xyz) * w */
     bool tangents_generated; /* by us, not from the source: exporters leave them out */
     float *uv0;       /* uv, glTF convention: (0, 0) is the image's first (top-left) texel */
+    float *uv1;
+    float *colors;    /* rgba, linear (COLOR_0; vec3 sources get alpha 1) */
     uint32_t index_count;
     uint32_t *indices;
     int material;
@@ -56,6 +93,33 @@ typedef struct bvi_draw {
     float world[16]; /* column-major */
 } bvi_draw;
 
+typedef enum bvi_camera_type { BVI_CAMERA_PERSPECTIVE = 0, BVI_CAMERA_ORTHOGRAPHIC } bvi_camera_type;
+
+/* A camera as placed in the drawn scene: it looks down -Z of its world matrix. */
+typedef struct bvi_camera {
+    bvi_camera_type type;
+    float yfov, aspect_ratio;  /* perspective; aspect 0 when the file leaves it to the viewport */
+    float xmag, ymag;          /* orthographic */
+    float znear, zfar;         /* zfar 0: infinite */
+    float world[16];
+} bvi_camera;
+
+typedef enum bvi_light_type {
+    BVI_LIGHT_DIRECTIONAL = 0,
+    BVI_LIGHT_POINT,
+    BVI_LIGHT_SPOT,
+} bvi_light_type;
+
+/* A KHR_lights_punctual light as placed in the drawn scene: it points down -Z. */
+typedef struct bvi_light {
+    bvi_light_type type;
+    float color[3];
+    float intensity;
+    float range; /* 0: infinite */
+    float inner_cone_angle, outer_cone_angle;
+    float world[16];
+} bvi_light;
+
 typedef struct bvi_scene_data {
     bvi_primitive *primitives;
     uint32_t primitive_count;
@@ -65,6 +129,10 @@ typedef struct bvi_scene_data {
     uint32_t image_count;
     bvi_draw *draws;
     uint32_t draw_count;
+    bvi_camera *cameras;
+    uint32_t camera_count;
+    bvi_light *lights;
+    uint32_t light_count;
 } bvi_scene_data;
 
 void bvi_scene_data_free(bvi_scene_data *data);
