@@ -112,9 +112,13 @@ static bv_result build_materials(bvi_scene_data *data)
     }
     data->material_count = MATERIAL_COUNT;
     bvi_material brick = bvi_material_default();
+    brick.metallic_factor = 0.0f;
+    brick.roughness_factor = 0.8f;
     brick.base_color_texture.image = IMAGE_BRICK_ALBEDO;
     brick.normal_texture.image = IMAGE_BRICK_NORMAL;
     bvi_material bumps = bvi_material_default();
+    bumps.metallic_factor = 0.0f;
+    bumps.roughness_factor = 0.4f;
     bumps.base_color_factor[0] = 0.62f;
     bumps.base_color_factor[1] = 0.42f;
     bumps.base_color_factor[2] = 0.20f;

@@ -121,8 +121,8 @@ private:
         tinygltf::Material out;
         auto &pbr = out.pbrMetallicRoughness;
         pbr.baseColorFactor.assign(material.base_color_factor, material.base_color_factor + 4);
-        pbr.metallicFactor = 0.0;
-        pbr.roughnessFactor = 0.5;
+        pbr.metallicFactor = material.metallic_factor;
+        pbr.roughnessFactor = material.roughness_factor;
         if (material.base_color_texture.image >= 0) {
             pbr.baseColorTexture.index = add_texture(material.base_color_texture);
             pbr.baseColorTexture.texCoord = material.base_color_texture.texcoord;
