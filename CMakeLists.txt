@@ -73,7 +73,8 @@ add_library(bumpview_core STATIC
     viewer/src/scene.c
     viewer/src/scene_data.c
     viewer/src/scene_gpu.c
-    viewer/src/tangents_placeholder.c
+    viewer/src/mikktspace.c
+    viewer/src/tangents.c
     viewer/src/target.c
     samples/sample_scene.c
     samples/sample_textures.c

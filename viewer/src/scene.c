@@ -53,13 +53,22 @@ static bv_result add_missing_tangents(bvi_scene_data *data)
 {
     for (uint32_t i = 0; i < data->primitive_count; i++) {
         bvi_primitive *primitive = &data->primitives[i];
-        bool normal_mapped = primitive->material >= 0 &&
-                             data->materials[primitive->material].normal_texture.image >= 0;
-        if (normal_mapped && !primitive->tangents) {
-            bv_result result = bvi_tangents_generate(primitive);
-            if (result != BV_SUCCESS) {
-                return result;
-            }
+        if (primitive->material < 0 || primitive->tangents) {
+            continue;
+        }
+        const bvi_texture_ref *ref = &data->materials[primitive->material].normal_texture;
+        if (ref->image < 0) {
+            continue;
+        }
+        bool owned = false;
+        float *uvs = bvi_tangent_uvs(primitive, ref, &owned);
+        bvi_tangent_stats stats;
+        bv_result result = bvi_tangents_generate(primitive, uvs, &stats);
+        if (owned) {
+            free(uvs);
+        }
+        if (result != BV_SUCCESS) {
+            return result;
         }
     }
     return BV_SUCCESS;

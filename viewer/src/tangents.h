@@ -5,7 +5,21 @@
 #include "bumpview.h"
 #include "scene_data.h"
 
-/* Fills primitive->tangents (xyzw per vertex) from positions, normals and uv0. */
-bv_result bvi_tangents_generate(bvi_primitive *primitive);
+typedef struct bvi_tangent_stats {
+    uint32_t split_vertices;       /* vertices added where corners needed different tangents */
+    uint32_t degenerate_triangles;
+    uint32_t fallback_corners;     /* no tangent defined there: a perpendicular to the normal */
+} bvi_tangent_stats;
+
+/* The coordinates the normal texture `ref` samples with on this primitive: its UV set through
+ * its KHR_texture_transform (uv' = T * R * S * uv). Returns the set itself when untransformed
+ * (*owned false), else a new array for the caller to free; NULL when the set is missing or
+ * memory ran out. */
+float *bvi_tangent_uvs(const bvi_primitive *primitive, const bvi_texture_ref *ref, bool *owned);
+
+/* Fills primitive->tangents (xyzw per vertex) with MikkTSpace tangents from its positions,
+ * normals and `uvs` (the normal texture's coordinates, transformed as it samples them),
+ * splitting only the vertices whose corners need different tangents. */
+bv_result bvi_tangents_generate(bvi_primitive *primitive, const float *uvs, bvi_tangent_stats *stats);
 
 #endif
