@@ -93,14 +93,19 @@ static vec3 vec3_unit_scale(vec3 v)
     return (vec3){ldexpf(v.x, -exponent), ldexpf(v.y, -exponent), ldexpf(v.z, -exponent)};
 }
 
-/* The reference's Normalize (v times 1 / |v|), after the exact scaling; zero stays zero. */
+/* The reference's Normalize (v times 1 / |v|); zero stays zero. Only where |v|^2 would leave
+ * float's normal range is v scaled first, so everywhere else nothing differs, not even the cost. */
 static vec3 vec3_normalize(vec3 v)
 {
     if (!vec3_not_zero(v)) {
         return v;
     }
-    vec3 u = vec3_unit_scale(v);
-    return vec3_scale(1.0f / sqrtf(vec3_dot(u, u)), u);
+    float length_sq = vec3_dot(v, v);
+    if (!(length_sq > 1e-30f && length_sq < 1e30f)) {
+        v = vec3_unit_scale(v);
+        length_sq = vec3_dot(v, v);
+    }
+    return vec3_scale(1.0f / sqrtf(length_sq), v);
 }
 
 /* v minus its component along n, normalized when not zero. */
@@ -140,8 +145,11 @@ typedef struct mikk {
     uint32_t group_count;
     uint32_t *group_members;  /* triangle * 3 + corner, contiguous per group */
     uint32_t member_count;
-    uint32_t *stack;
-    tspace *corner_tspace;    /* 3 per triangle */
+    uint32_t group_capacity;
+    uint32_t *stack;          /* the flood fill's, as deep as the busiest vertex needs */
+    uint8_t *finite;          /* per vertex: all its attributes finite */
+    float *out;               /* the caller's 4 floats per corner */
+    uint8_t *defined;         /* per corner: got a MikkTSpace tangent */
 } mikk;
 
 /* ---- 1. welding ------------------------------------------------------------------------------- */
@@ -175,7 +183,7 @@ static bool vertex_is_finite(const bvi_mikk_input *in, uint32_t v)
 }
 
 /* representative[v]: the first vertex whose position, normal and uv equal v's. */
-static bool weld_vertices(const bvi_mikk_input *in, uint32_t *representative)
+static bool weld_vertices(const bvi_mikk_input *in, uint32_t *representative, uint8_t *finite)
 {
     uint32_t capacity = 1;
     while (capacity < 2 * in->vertex_count + 1) {
@@ -188,7 +196,8 @@ static bool weld_vertices(const bvi_mikk_input *in, uint32_t *representative)
     memset(slots, 0xff, (size_t)capacity * sizeof *slots);
     for (uint32_t v = 0; v < in->vertex_count; v++) {
         representative[v] = v;
-        if (!vertex_is_finite(in, v)) {
+        finite[v] = vertex_is_finite(in, v);
+        if (!finite[v]) {
             continue; /* NaN equals nothing, not even itself */
         }
         uint32_t key[8];
@@ -223,7 +232,7 @@ static void init_triangle(mikk *m, uint32_t t)
     const uint32_t *w = &m->welded[3 * t];
     *info = (triangle_info){.neighbor = {-1, -1, -1}, .group = {-1, -1, -1},
                             .flags = FLAG_GROUP_WITH_ANY};
-    bool finite = vertex_is_finite(in, w[0]) && vertex_is_finite(in, w[1]) && vertex_is_finite(in, w[2]);
+    bool finite = m->finite[w[0]] && m->finite[w[1]] && m->finite[w[2]];
     if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2] || !finite) {
         info->flags |= FLAG_DEGENERATE;
         return;
@@ -319,6 +328,15 @@ static void find_neighbors(mikk *m)
     }
 }
 
+/* Writes a tangent space into corner k's output (glTF's w is the reference's sign negated). */
+static void store_corner(mikk *m, uint32_t k, const tspace *ts)
+{
+    float *out = &m->out[4 * (size_t)k];
+    out[0] = ts->os.x, out[1] = ts->os.y, out[2] = ts->os.z;
+    out[3] = ts->orient_preserving ? -1.0f : 1.0f;
+    m->defined[k] = ts->defined;
+}
+
 /* ---- 5. groups ------------------------------------------------------------------------------------------ */
 
 static int corner_of(const mikk *m, uint32_t t, uint32_t vertex)
@@ -365,8 +383,18 @@ static void flood_group(mikk *m, uint32_t g, uint32_t start_triangle, int start_
     grp->count = m->member_count - grp->first;
 }
 
-static void build_groups(mikk *m)
+static bool build_groups(mikk *m)
 {
+    uint32_t busiest = 0;
+    for (uint32_t v = 0; v < m->in->vertex_count; v++) {
+        uint32_t degree = m->incident_start[v + 1] - m->incident_start[v];
+        busiest = degree > busiest ? degree : busiest;
+    }
+    /* Every triangle a fill adds pushes at most two neighbours. */
+    m->stack = malloc(((size_t)busiest * 2 + 4) * sizeof *m->stack);
+    if (!m->stack) {
+        return false;
+    }
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         triangle_info *info = &m->info[t];
         if (info->flags & (FLAG_DEGENERATE | FLAG_GROUP_WITH_ANY)) {
@@ -376,6 +404,15 @@ static void build_groups(mikk *m)
             if (info->group[c] >= 0) {
                 continue;
             }
+            if (m->group_count == m->group_capacity) {
+                uint32_t capacity = m->group_capacity ? 2 * m->group_capacity : 1024;
+                group *grown = realloc(m->groups, (size_t)capacity * sizeof *grown);
+                if (!grown) {
+                    return false;
+                }
+                m->groups = grown;
+                m->group_capacity = capacity;
+            }
             uint32_t g = m->group_count++;
             m->groups[g] = (group){.vertex = m->welded[3 * t + c],
                                    .first = m->member_count,
@@ -383,28 +420,37 @@ static void build_groups(mikk *m)
             flood_group(m, g, t, c);
         }
     }
+    return true;
 }
 
 /* ---- 6. a group's tangent ----------------------------------------------------------------------------- */
 
-/* The angle-weighted sum over the members that have a UV direction, at the group's vertex. */
-static tspace eval_tspace(const mikk *m, const uint32_t *members, uint32_t count, vec3 n, bool orient)
+/* A group member's tangent and bitangent projected at the group's vertex. */
+typedef struct projected {
+    vec3 os, ot;
+} projected;
+
+/* The angle-weighted sum of the members' projected tangents (p[i], of members[i]) over those
+ * that have a UV direction, at the group's vertex. `subset`, when not NULL, lists which members
+ * take part (count of them), else all `count` do. */
+static tspace eval_tspace(const mikk *m, const uint32_t *members, const projected *p,
+                          const uint32_t *subset, uint32_t count, vec3 n, bool orient)
 {
     const float *positions = m->in->positions;
     vec3 sum = {0.0f, 0.0f, 0.0f};
-    for (uint32_t i = 0; i < count; i++) {
+    for (uint32_t s = 0; s < count; s++) {
+        uint32_t i = subset ? subset[s] : s;
         uint32_t t = members[i] / 3, c = members[i] % 3;
         if (m->info[t].flags & FLAG_GROUP_WITH_ANY) {
             continue;
         }
-        vec3 os = vec3_project(m->info[t].os, n);
         vec3 p0 = vec3_load(&positions[3 * m->welded[3 * t + (c + 2) % 3]]);
         vec3 p1 = vec3_load(&positions[3 * m->welded[3 * t + c]]);
         vec3 p2 = vec3_load(&positions[3 * m->welded[3 * t + (c + 1) % 3]]);
         vec3 v1 = vec3_project(vec3_sub(p0, p1), n), v2 = vec3_project(vec3_sub(p2, p1), n);
         float cosine = fmaxf(-1.0f, fminf(1.0f, vec3_dot(v1, v2)));
-        float angle = (float)acos(cosine);
-        sum = vec3_add(sum, vec3_scale(angle, os));
+        float angle = acosf(cosine);
+        sum = vec3_add(sum, vec3_scale(angle, p[i].os));
     }
     tspace result = {.orient_preserving = orient};
     result.defined = vec3_not_zero(sum);
@@ -414,23 +460,22 @@ static tspace eval_tspace(const mikk *m, const uint32_t *members, uint32_t count
 
 /* With the reference's default threshold (180 degrees), two members split only when their
  * projected tangents or bitangents point exactly opposite and neither groups with any. */
-static bool members_compatible(const mikk *m, uint32_t a, uint32_t b, vec3 n)
+static bool members_compatible(const mikk *m, const uint32_t *members, const projected *p,
+                               uint32_t a, uint32_t b)
 {
-    uint32_t ta = a / 3, tb = b / 3;
+    uint32_t ta = members[a] / 3, tb = members[b] / 3;
     if (ta == tb || ((m->info[ta].flags | m->info[tb].flags) & FLAG_GROUP_WITH_ANY)) {
         return true;
     }
-    vec3 os_a = vec3_project(m->info[ta].os, n), ot_a = vec3_project(m->info[ta].ot, n);
-    vec3 os_b = vec3_project(m->info[tb].os, n), ot_b = vec3_project(m->info[tb].ot, n);
-    return vec3_dot(os_a, os_b) > -1.0f && vec3_dot(ot_a, ot_b) > -1.0f;
+    return vec3_dot(p[a].os, p[b].os) > -1.0f && vec3_dot(p[a].ot, p[b].ot) > -1.0f;
 }
 
-static bool group_is_one_subgroup(const mikk *m, const group *g, vec3 n)
+static bool group_is_one_subgroup(const mikk *m, const group *g, const projected *p)
 {
     const uint32_t *members = &m->group_members[g->first];
     for (uint32_t i = 0; i < g->count; i++) {
         for (uint32_t j = i + 1; j < g->count; j++) {
-            if (!members_compatible(m, members[i], members[j], n)) {
+            if (!members_compatible(m, members, p, i, j)) {
                 return false;
             }
         }
@@ -456,43 +501,58 @@ static bool vertex_normal(const mikk *m, uint32_t v, vec3 *n)
 
 /* The rare case of opposite tangents in one group: each member's subgroup is the set of members
  * compatible with it. Members with equal sets get equal tangents, so each is evaluated alone. */
-static bool eval_subgroups(mikk *m, const group *g, vec3 n, uint32_t *scratch)
+static void eval_subgroups(mikk *m, const group *g, vec3 n, const projected *p, uint32_t *scratch)
 {
     const uint32_t *members = &m->group_members[g->first];
     for (uint32_t i = 0; i < g->count; i++) {
         uint32_t count = 0;
         for (uint32_t j = 0; j < g->count; j++) {
-            if (members_compatible(m, members[i], members[j], n)) {
-                scratch[count++] = members[j];
+            if (members_compatible(m, members, p, i, j)) {
+                scratch[count++] = j;
             }
         }
-        m->corner_tspace[members[i]] = eval_tspace(m, scratch, count, n, g->orient_preserving);
+        tspace ts = eval_tspace(m, members, p, scratch, count, n, g->orient_preserving);
+        store_corner(m, members[i], &ts);
     }
-    return true;
 }
 
 static bool eval_groups(mikk *m)
 {
-    uint32_t *scratch = malloc((size_t)m->member_count * sizeof *scratch + 1);
-    if (!scratch) {
+    uint32_t largest = 0;
+    for (uint32_t gi = 0; gi < m->group_count; gi++) {
+        largest = m->groups[gi].count > largest ? m->groups[gi].count : largest;
+    }
+    uint32_t *scratch = malloc((size_t)largest * sizeof *scratch + 1);
+    projected *p = malloc((size_t)largest * sizeof *p + 1);
+    if (!scratch || !p) {
+        free(scratch);
+        free(p);
         return false;
     }
     for (uint32_t gi = 0; gi < m->group_count; gi++) {
         const group *g = &m->groups[gi];
+        const uint32_t *members = &m->group_members[g->first];
         vec3 n;
         if (!vertex_normal(m, g->vertex, &n)) {
             continue; /* a zero normal: no tangent plane; the corners get the fallback */
         }
-        if (!group_is_one_subgroup(m, g, n)) {
-            eval_subgroups(m, g, n, scratch);
+        /* Bitangents matter only to split subgroups, which takes two members. */
+        for (uint32_t i = 0; i < g->count; i++) {
+            const triangle_info *info = &m->info[members[i] / 3];
+            p[i].os = vec3_project(info->os, n);
+            p[i].ot = g->count > 1 ? vec3_project(info->ot, n) : info->ot;
+        }
+        if (g->count > 1 && !group_is_one_subgroup(m, g, p)) {
+            eval_subgroups(m, g, n, p, scratch);
             continue;
         }
-        tspace ts = eval_tspace(m, &m->group_members[g->first], g->count, n, g->orient_preserving);
+        tspace ts = eval_tspace(m, members, p, NULL, g->count, n, g->orient_preserving);
         for (uint32_t i = 0; i < g->count; i++) {
-            m->corner_tspace[m->group_members[g->first + i]] = ts;
+            store_corner(m, members[i], &ts);
         }
     }
     free(scratch);
+    free(p);
     return true;
 }
 
@@ -518,7 +578,8 @@ static bool copy_to_degenerate(mikk *m)
         for (uint32_t c = 0; c < 3; c++) {
             uint32_t source = first_good[m->welded[3 * t + c]];
             if (source != UINT32_MAX) {
-                m->corner_tspace[3 * t + c] = m->corner_tspace[source];
+                memcpy(&m->out[4 * (size_t)(3 * t + c)], &m->out[4 * (size_t)source], 4 * sizeof(float));
+                m->defined[3 * t + c] = m->defined[source];
             }
         }
     }
@@ -539,20 +600,16 @@ static vec3 fallback_tangent(const float *normal)
     return vec3_project(axis, n);
 }
 
-static void write_corners(const mikk *m, float *corner_tangents, uint8_t *corner_defined,
-                          uint32_t *fallbacks)
+/* Corners without a tangent get the fallback, with w = +1. */
+static void fill_undefined(mikk *m, uint32_t *fallbacks)
 {
     for (uint32_t k = 0; k < 3 * m->triangle_count; k++) {
-        const tspace *ts = &m->corner_tspace[k];
-        float *out = &corner_tangents[4 * k];
-        if (corner_defined) {
-            corner_defined[k] = ts->defined;
+        if (!m->defined[k]) {
+            vec3 t = fallback_tangent(&m->in->normals[3 * m->in->indices[k]]);
+            float *out = &m->out[4 * (size_t)k];
+            out[0] = t.x, out[1] = t.y, out[2] = t.z, out[3] = 1.0f;
+            (*fallbacks)++;
         }
-        vec3 tangent = ts->defined ? ts->os : fallback_tangent(&m->in->normals[3 * m->in->indices[k]]);
-        out[0] = tangent.x, out[1] = tangent.y, out[2] = tangent.z;
-        /* glTF's w is the reference's sign negated; a fallback gets +1 */
-        out[3] = (ts->defined && ts->orient_preserving) ? -1.0f : 1.0f;
-        *fallbacks += !ts->defined;
     }
 }
 
@@ -565,25 +622,26 @@ static void free_mikk(mikk *m)
     free(m->groups);
     free(m->group_members);
     free(m->stack);
-    free(m->corner_tspace);
+    free(m->finite);
 }
 
 bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangents,
                                  uint8_t *corner_defined, bvi_mikk_stats *stats)
 {
-    mikk m = {.in = in, .triangle_count = in->index_count / 3};
+    mikk m = {.in = in, .triangle_count = in->index_count / 3, .out = corner_tangents};
     *stats = (bvi_mikk_stats){0};
     size_t corners = (size_t)m.triangle_count * 3;
+    uint8_t *own_defined = corner_defined ? NULL : malloc(corners + 1);
+    m.defined = corner_defined ? corner_defined : own_defined;
     uint32_t *representative = malloc((size_t)in->vertex_count * sizeof *representative + 1);
+    m.finite = malloc((size_t)in->vertex_count + 1);
     m.welded = malloc(corners * sizeof *m.welded + 1);
     m.info = malloc((size_t)m.triangle_count * sizeof *m.info + 1);
-    m.groups = malloc(corners * sizeof *m.groups + 1);
     m.group_members = malloc(corners * sizeof *m.group_members + 1);
-    m.stack = malloc(2 * corners * sizeof *m.stack + 2);
-    m.corner_tspace = calloc(corners + 1, sizeof *m.corner_tspace);
-    bool ok = representative && m.welded && m.info && m.groups && m.group_members && m.stack &&
-              m.corner_tspace && weld_vertices(in, representative);
+    bool ok = m.defined && representative && m.finite && m.welded && m.info && m.group_members &&
+              weld_vertices(in, representative, m.finite);
     if (ok) {
+        memset(m.defined, 0, corners);
         for (size_t k = 0; k < corners; k++) {
             m.welded[k] = representative[in->indices[k]];
         }
@@ -596,13 +654,13 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     free(representative);
     if (ok) {
         find_neighbors(&m);
-        build_groups(&m);
-        ok = eval_groups(&m) && copy_to_degenerate(&m);
+        ok = build_groups(&m) && eval_groups(&m) && copy_to_degenerate(&m);
     }
     if (ok) {
-        write_corners(&m, corner_tangents, corner_defined, &stats->fallback_corners);
+        fill_undefined(&m, &stats->fallback_corners);
         stats->groups = m.group_count;
     }
     free_mikk(&m);
+    free(own_defined);
     return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
 }
