@@ -4,6 +4,10 @@
 in vec3 v_light_surface;
 in vec3 v_eye_surface;
 in vec2 v_uv0;
+#ifdef DERIVATIVE_TBN
+in vec3 v_world_position;
+in vec3 v_world_normal;
+#endif
 
 uniform vec4 u_base_color;     // linear
 uniform vec3 u_light_color;    // linear
@@ -15,7 +19,8 @@ uniform sampler2D u_normal_texture;     // linear RGB
 
 out vec4 o_color;
 
-vec3 surface_normal()
+// The map's normal in surface space (z along the surface normal).
+vec3 map_normal()
 {
 #ifdef HAS_NORMAL_MAP
     // RGB stores (n + 1) / 2; glTF 3.9.3: scale x and y, then normalize.
@@ -26,21 +31,44 @@ vec3 surface_normal()
 #endif
 }
 
+#ifdef DERIVATIVE_TBN
+// The tangent frame from screen-space derivatives (the cotangent frame of Schueler, "Normal
+// Mapping Without Precomputed Tangents", 2006): T and B solve dP = T du + B dv on the pixel's
+// footprint, projected into the plane of N. glTF's v runs down the image while the map's green
+// points up it, so the bitangent is -dP/dv.
+mat3 derivative_frame(vec3 n)
+{
+    vec3 dp1 = dFdx(v_world_position), dp2 = dFdy(v_world_position);
+    vec2 duv1 = dFdx(v_uv0), duv2 = dFdy(v_uv0);
+    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
+    vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
+    vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
+    float scale = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-30));
+    return mat3(t * scale, -b * scale, n);
+}
+#endif
+
 void main()
 {
     vec3 l = normalize(v_light_surface);
     vec3 v = normalize(v_eye_surface);
+#ifdef DERIVATIVE_TBN
+    vec3 geometric = normalize(v_world_normal);
+    vec3 n = normalize(derivative_frame(geometric) * map_normal());
+#else
+    vec3 geometric = vec3(0.0, 0.0, 1.0); // surface space
+    vec3 n = map_normal();
+#endif
     vec3 h = normalize(l + v);
-    vec3 n = surface_normal();
 
     vec4 base = u_base_color;
 #ifdef HAS_BASE_COLOR_TEXTURE
     base *= texture(u_base_color_texture, v_uv0);
 #endif
 
-    // step(0, N.L) with the geometric normal (0, 0, 1) kills light from behind the surface, which
-    // a perturbed normal alone would let through; the perturbed N.L is clamped as usual.
-    float facing = step(0.0, l.z);
+    // step(0, N.L) with the geometric normal kills light from behind the surface, which a
+    // perturbed normal alone would let through; the perturbed N.L is clamped as usual.
+    float facing = step(0.0, dot(geometric, l));
     float n_dot_l = max(dot(n, l), 0.0);
     float specular = (n_dot_l > 0.0) ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
     vec3 direct = facing * u_light_color * (base.rgb * n_dot_l + vec3(0.25 * specular));

@@ -2,6 +2,8 @@
 // Builds the TBN basis per vertex and moves the light and eye vectors into surface space, where
 // the unperturbed normal is (0, 0, 1): the columns are T, B, N, so that N lands on z (the lecture
 // slide's mat3(T, N, cross(N, T)) would put it on y).
+// With DERIVATIVE_TBN the frame is built per pixel instead (bump.frag), and the vectors stay in
+// world space.
 // The #version line and the feature #defines are prepended by the renderer.
 
 layout(location = 0) in vec3 a_position;
@@ -18,13 +20,23 @@ uniform vec3 u_eye_position;    // world space
 out vec3 v_light_surface;
 out vec3 v_eye_surface;
 out vec2 v_uv0;
+#ifdef DERIVATIVE_TBN
+out vec3 v_world_position;
+out vec3 v_world_normal;
+#endif
 
 void main()
 {
     vec4 world_position = u_model * vec4(a_position, 1.0);
     gl_Position = u_view_projection * world_position;
-
     vec3 n = normalize(u_normal_matrix * a_normal);
+    v_uv0 = a_uv0;
+#ifdef DERIVATIVE_TBN
+    v_world_position = world_position.xyz;
+    v_world_normal = n;
+    v_light_surface = u_light_direction;
+    v_eye_surface = u_eye_position - world_position.xyz;
+#else
     vec3 t = mat3(u_model) * a_tangent.xyz;
     // Gram-Schmidt: interpolated or transformed tangents drift off perpendicular.
     t = normalize(t - n * dot(n, t));
@@ -35,5 +47,5 @@ void main()
     // v * M = transpose(M) * v: the inverse of the orthonormal TBN, world to surface space.
     v_light_surface = u_light_direction * tbn;
     v_eye_surface = (u_eye_position - world_position.xyz) * tbn;
-    v_uv0 = a_uv0;
+#endif
 }

@@ -41,7 +41,8 @@ bad_size)
     run shot --output a.png --size 0x10; expect_rc 2; expect_err "WIDTHxHEIGHT"
     run shot --output a.png --size 64; expect_rc 2
     run shot --output a.png --light 10; expect_rc 2; expect_err "AZIMUTH,ELEVATION"
-    run shot --output a.png --fov 0; expect_rc 2 ;;
+    run shot --output a.png --fov 0; expect_rc 2
+    run shot --output a.png --tangents sideways; expect_rc 2; expect_err "file, generate, derivative" ;;
 missing_output)
     run shot; expect_rc 2; expect_err "--output PATH is required"; expect_err "usage:" ;;
 shot_size)

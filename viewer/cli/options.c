@@ -182,6 +182,16 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         return take_value(p, arg, "--scene", &value) &&
                parse_int(p, "--scene", value, 0, 1 << 30, &out->scene.scene);
     }
+    if (is_option(arg, "--tangents")) {
+        if (!take_value(p, arg, "--tangents", &value)) {
+            return false;
+        }
+        out->scene.generate_tangents = strcmp(value, "generate") == 0;
+        out->view.derivative_tangents = strcmp(value, "derivative") == 0;
+        return strcmp(value, "file") == 0 || out->scene.generate_tangents ||
+               out->view.derivative_tangents ||
+               usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
+    }
     if (strcmp(arg, "--allow-outside-uris") == 0) {
         out->scene.allow_outside_uris = true;
         return true;

@@ -92,6 +92,7 @@ typedef struct bv_scene_desc {
     bool override_scene;       /* draw `scene` instead of the file's default scene */
     int scene;
     bool allow_outside_uris;   /* let URIs reach files outside the asset's own folder */
+    bool generate_tangents;    /* MikkTSpace tangents even where the file supplies TANGENT */
     uint64_t max_buffer_bytes; /* per buffer, data: URI or image file; 0: 1 GiB */
     uint32_t max_image_side;   /* pixels; 0: 16384 */
     bv_log_fn log;             /* warnings while loading; NULL: to stderr */
@@ -169,6 +170,9 @@ typedef struct bv_view_desc {
     float light_direction[3];
     bv_normal_format normal_format;
     float shininess; /* Blinn-Phong exponent; 0: 16 (the lecture's) */
+    /* Build the tangent frame per pixel from screen-space derivatives of position and UV instead
+     * of the vertex tangents (what viewers without MikkTSpace do), for comparison. */
+    bool derivative_tangents;
 } bv_view_desc;
 
 /* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */

@@ -14,6 +14,7 @@ static const struct {
 } feature_defines[] = {
     {BVI_FEATURE_NORMAL_MAP, "#define HAS_NORMAL_MAP 1\n"},
     {BVI_FEATURE_BASE_COLOR_TEXTURE, "#define HAS_BASE_COLOR_TEXTURE 1\n"},
+    {BVI_FEATURE_DERIVATIVE_TBN, "#define DERIVATIVE_TBN 1\n"},
 };
 
 static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t features,
@@ -107,9 +108,10 @@ static bv_result build_program(bv_context *context, uint32_t features, bvi_progr
     }
     *out = (bvi_program){.features = features, .program = program};
     find_uniforms(out);
-    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x%s%s", (unsigned)features,
+    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x%s%s%s", (unsigned)features,
             (features & BVI_FEATURE_NORMAL_MAP) ? " normal-map" : "",
-            (features & BVI_FEATURE_BASE_COLOR_TEXTURE) ? " base-color-texture" : "");
+            (features & BVI_FEATURE_BASE_COLOR_TEXTURE) ? " base-color-texture" : "",
+            (features & BVI_FEATURE_DERIVATIVE_TBN) ? " derivative-tbn" : "");
     return BV_SUCCESS;
 }
 

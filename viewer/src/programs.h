@@ -11,6 +11,7 @@
 typedef enum bvi_feature {
     BVI_FEATURE_NORMAL_MAP = 1u << 0,
     BVI_FEATURE_BASE_COLOR_TEXTURE = 1u << 1,
+    BVI_FEATURE_DERIVATIVE_TBN = 1u << 2, /* tangent frame from screen-space derivatives */
 } bvi_feature;
 
 /* Texture units, fixed so that the renderer and every variant agree. */

@@ -23,6 +23,7 @@ typedef struct view_setup {
     float light_direction[3];
     float shininess;
     bv_normal_format normal_format;
+    bool derivative_tangents;
 } view_setup;
 
 static bv_result check_view(const bv_view_desc *desc)
@@ -115,12 +116,14 @@ static void setup_camera(const bv_scene *scene, const bv_camera *camera, float a
 }
 
 static uint32_t draw_features(const bvi_material *material, const bvi_primitive *primitive,
-                              bv_normal_format normal_format)
+                              const view_setup *setup)
 {
     uint32_t features = 0;
-    if (material->normal_texture.image >= 0 && primitive->tangents && primitive->normals &&
-        primitive->uv0 && normal_format != BV_NORMAL_FORMAT_NONE) {
+    bool frame = setup->derivative_tangents || primitive->tangents;
+    if (material->normal_texture.image >= 0 && frame && primitive->normals && primitive->uv0 &&
+        setup->normal_format != BV_NORMAL_FORMAT_NONE) {
         features |= BVI_FEATURE_NORMAL_MAP;
+        features |= setup->derivative_tangents ? BVI_FEATURE_DERIVATIVE_TBN : 0;
     }
     if (material->base_color_texture.image >= 0 && primitive->uv0) {
         features |= BVI_FEATURE_BASE_COLOR_TEXTURE;
@@ -161,7 +164,7 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
     bvi_material material = primitive->material >= 0 ? scene->data.materials[primitive->material]
                                                      : bvi_material_default();
-    uint32_t features = draw_features(&material, primitive, setup->normal_format);
+    uint32_t features = draw_features(&material, primitive, setup);
     const bvi_program *program = NULL;
     GLuint vertex_array = 0;
     bv_result result = bvi_program_get(scene->context, features, &program);
@@ -227,6 +230,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     view_setup setup = {
         .shininess = desc->shininess > 0.0f ? desc->shininess : DEFAULT_SHININESS,
         .normal_format = desc->normal_format,
+        .derivative_tangents = desc->derivative_tangents,
     };
     setup_camera(scene, &desc->camera, (float)target->width / (float)target->height, &setup);
     const float *light = desc->light_direction;

@@ -48,18 +48,21 @@ static bv_result add_missing_normals(bvi_scene_data *data)
     return BV_SUCCESS;
 }
 
-/* Tangents for normal-mapped primitives that have none (only those: others never need them). */
-static bv_result add_missing_tangents(bvi_scene_data *data)
+/* Tangents for normal-mapped primitives that have none (only those: others never need them),
+ * or for all normal-mapped ones when `replace_supplied`. */
+static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplied)
 {
     for (uint32_t i = 0; i < data->primitive_count; i++) {
         bvi_primitive *primitive = &data->primitives[i];
-        if (primitive->material < 0 || primitive->tangents) {
+        if (primitive->material < 0 || data->materials[primitive->material].normal_texture.image < 0) {
             continue;
         }
         const bvi_texture_ref *ref = &data->materials[primitive->material].normal_texture;
-        if (ref->image < 0) {
+        if (primitive->tangents && !replace_supplied) {
             continue;
         }
+        free(primitive->tangents);
+        primitive->tangents = NULL;
         bool owned = false;
         float *uvs = bvi_tangent_uvs(primitive, ref, &owned);
         bvi_tangent_stats stats;
@@ -89,7 +92,7 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
         result = add_missing_normals(&scene->data);
     }
     if (result == BV_SUCCESS) {
-        result = add_missing_tangents(&scene->data);
+        result = add_missing_tangents(&scene->data, desc->generate_tangents);
     }
     if (result != BV_SUCCESS) {
         bv_scene_destroy(scene);
