@@ -13,7 +13,7 @@ int main(int argc, char **argv)
     bv_scene *scene = NULL;
     bv_result result = bv_scene_create(&(bv_scene_desc){0}, &scene);
     if (result == BV_SUCCESS) {
-        result = bv_scene_write_glb(scene, argv[1]);
+        result = bv_scene_write_glb(scene, argv[1], NULL);
     }
     bv_scene_destroy(scene);
     if (result != BV_SUCCESS) {

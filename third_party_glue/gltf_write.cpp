@@ -1,5 +1,6 @@
-// Binary glTF out through tinygltf: each primitive becomes a mesh, each draw a node.
-// Tangents we generated ourselves are left out, so that the file says what its source said.
+// Binary glTF out through tinygltf: the drawn scene as we hold it, each primitive a mesh, each
+// draw a node with its world matrix, images embedded as PNG. Tangents we generated are written
+// only when asked for (export), so that the built-in sample's file keeps saying it has none.
 #include "glue.h"
 #include "png_memory.h"
 #include "tinygltf_config.h"
@@ -14,7 +15,8 @@ namespace {
 
 class glb_builder {
 public:
-    explicit glb_builder(const bvi_scene_data &data) : data_(data)
+    glb_builder(const bvi_scene_data &data, bool generated_tangents)
+        : data_(data), generated_tangents_(generated_tangents)
     {
         model_.asset.version = "2.0";
         model_.asset.generator = "bumpview " BV_VERSION_STRING;
@@ -101,11 +103,29 @@ private:
         return TINYGLTF_TEXTURE_WRAP_REPEAT;
     }
 
-    int add_texture(const bvi_texture_ref &ref)
+    void use_extension(const char *name)
+    {
+        if (std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), name) ==
+            model_.extensionsUsed.end()) {
+            model_.extensionsUsed.push_back(name);
+        }
+    }
+
+    static tinygltf::Value number_array(const float *values, int count)
+    {
+        tinygltf::Value::Array array;
+        for (int i = 0; i < count; i++) {
+            array.emplace_back(double(values[i]));
+        }
+        return tinygltf::Value(array);
+    }
+
+    // Fills a texture reference (index, texCoord and KHR_texture_transform) of any textureInfo.
+    template <typename Info> void add_texture(const bvi_texture_ref &ref, Info &info)
     {
         tinygltf::Sampler sampler;
-        sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
-        sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+        sampler.minFilter = ref.min_filter ? ref.min_filter : -1;
+        sampler.magFilter = ref.mag_filter ? ref.mag_filter : -1;
         sampler.wrapS = gl_wrap(ref.wrap_s);
         sampler.wrapT = gl_wrap(ref.wrap_t);
         model_.samplers.push_back(sampler);
@@ -113,7 +133,16 @@ private:
         texture.source = ref.image;
         texture.sampler = int(model_.samplers.size() - 1);
         model_.textures.push_back(texture);
-        return int(model_.textures.size() - 1);
+        info.index = int(model_.textures.size() - 1);
+        info.texCoord = ref.texcoord;
+        if (ref.transform.present) {
+            tinygltf::Value::Object transform;
+            transform["offset"] = number_array(ref.transform.offset, 2);
+            transform["rotation"] = tinygltf::Value(double(ref.transform.rotation));
+            transform["scale"] = number_array(ref.transform.scale, 2);
+            info.extensions["KHR_texture_transform"] = tinygltf::Value(transform);
+            use_extension("KHR_texture_transform");
+        }
     }
 
     void add_material(const bvi_material &material)
@@ -124,14 +153,37 @@ private:
         pbr.metallicFactor = material.metallic_factor;
         pbr.roughnessFactor = material.roughness_factor;
         if (material.base_color_texture.image >= 0) {
-            pbr.baseColorTexture.index = add_texture(material.base_color_texture);
-            pbr.baseColorTexture.texCoord = material.base_color_texture.texcoord;
+            add_texture(material.base_color_texture, pbr.baseColorTexture);
+        }
+        if (material.metallic_roughness_texture.image >= 0) {
+            add_texture(material.metallic_roughness_texture, pbr.metallicRoughnessTexture);
         }
         if (material.normal_texture.image >= 0) {
-            out.normalTexture.index = add_texture(material.normal_texture);
-            out.normalTexture.texCoord = material.normal_texture.texcoord;
+            add_texture(material.normal_texture, out.normalTexture);
             out.normalTexture.scale = material.normal_scale;
         }
+        if (material.occlusion_texture.image >= 0) {
+            add_texture(material.occlusion_texture, out.occlusionTexture);
+            out.occlusionTexture.strength = material.occlusion_strength;
+        }
+        if (material.emissive_texture.image >= 0) {
+            add_texture(material.emissive_texture, out.emissiveTexture);
+        }
+        out.emissiveFactor.assign(material.emissive_factor, material.emissive_factor + 3);
+        if (material.emissive_strength != 1.0f) {
+            tinygltf::Value::Object strength;
+            strength["emissiveStrength"] = tinygltf::Value(double(material.emissive_strength));
+            out.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(strength);
+            use_extension("KHR_materials_emissive_strength");
+        }
+        if (material.unlit) {
+            out.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
+            use_extension("KHR_materials_unlit");
+        }
+        static const char *const alpha_modes[] = {"OPAQUE", "MASK", "BLEND"};
+        out.alphaMode = alpha_modes[material.alpha_mode];
+        out.alphaCutoff = material.alpha_cutoff;
+        out.doubleSided = material.double_sided;
         model_.materials.push_back(out);
     }
 
@@ -150,11 +202,17 @@ private:
         if (p.normals) {
             out.attributes["NORMAL"] = add_accessor(p.normals, p.vertex_count, TINYGLTF_TYPE_VEC3, 3, f, array);
         }
-        if (p.tangents && !p.tangents_generated) {
+        if (p.tangents && (generated_tangents_ || !p.tangents_generated)) {
             out.attributes["TANGENT"] = add_accessor(p.tangents, p.vertex_count, TINYGLTF_TYPE_VEC4, 4, f, array);
         }
         if (p.uv0) {
             out.attributes["TEXCOORD_0"] = add_accessor(p.uv0, p.vertex_count, TINYGLTF_TYPE_VEC2, 2, f, array);
+        }
+        if (p.uv1) {
+            out.attributes["TEXCOORD_1"] = add_accessor(p.uv1, p.vertex_count, TINYGLTF_TYPE_VEC2, 2, f, array);
+        }
+        if (p.colors) {
+            out.attributes["COLOR_0"] = add_accessor(p.colors, p.vertex_count, TINYGLTF_TYPE_VEC4, 4, f, array);
         }
         out.indices = add_accessor(p.indices, p.index_count, TINYGLTF_TYPE_SCALAR, 1,
                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
@@ -177,12 +235,14 @@ private:
     }
 
     const bvi_scene_data &data_;
+    bool generated_tangents_;
     tinygltf::Model model_;
 };
 
-bv_result write_glb(const bvi_scene_data *data, const char *path, const char *temp_path)
+bv_result write_glb(const bvi_scene_data *data, bool generated_tangents, const char *path,
+                    const char *temp_path)
 {
-    glb_builder builder(*data);
+    glb_builder builder(*data, generated_tangents);
     std::string error;
     if (!builder.build(error)) {
         return bvi_fail(BV_ERROR_IO, "%s: cannot encode an image: %s", path, error.c_str());
@@ -198,7 +258,10 @@ bv_result write_glb(const bvi_scene_data *data, const char *path, const char *te
 
 } // namespace
 
-extern "C" bv_result bvi_glue_write_glb(const bvi_scene_data *data, const char *path)
+extern "C" bv_result bvi_glue_write_glb(const bvi_scene_data *data, bool generated_tangents,
+                                        const char *path)
 {
-    return bvi_write_output(path, [&](const char *temp_path) { return write_glb(data, path, temp_path); });
+    return bvi_write_output(path, [&](const char *temp_path) {
+        return write_glb(data, generated_tangents, path, temp_path);
+    });
 }

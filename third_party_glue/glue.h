@@ -30,8 +30,9 @@ typedef struct bvi_load_options {
 bv_result bvi_glue_load_gltf(const bvi_load_options *options, bvi_scene_data *out,
                              bv_load_report *report);
 
-/* A scene as binary glTF through tinygltf (gltf_write.cpp); images embedded as PNG. */
-bv_result bvi_glue_write_glb(const bvi_scene_data *data, const char *path);
+/* A scene as binary glTF through tinygltf (gltf_write.cpp); images embedded as PNG. Tangents we
+ * generated are written only with `generated_tangents`. */
+bv_result bvi_glue_write_glb(const bvi_scene_data *data, bool generated_tangents, const char *path);
 
 #ifdef __cplusplus
 }

@@ -101,6 +101,7 @@ bool bvi_png_encode_append(int width, int height, int channels, const uint8_t *p
         return false;
     }
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("png:compressionLevel", 3); // as for screenshots: see write_through
     if (!output->open("memory.png", spec) || !output->write_image(OIIO::TypeDesc::UINT8, pixels) ||
         !output->close()) {
         error = last_oiio_error(output.get());

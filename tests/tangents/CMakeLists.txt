@@ -25,3 +25,8 @@ target_include_directories(test_tangent_modes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(test_tangent_modes PRIVATE bumpview_core)
 add_test(NAME tangents.modes COMMAND test_tangent_modes ${BV_ASSETS_DIR})
 set_tests_properties(tangents.modes PROPERTIES SKIP_RETURN_CODE 77)
+
+add_test(NAME tangents.export_validator
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh $<TARGET_FILE:bumpview>
+                 $<TARGET_FILE:write_sample_glb> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export)
+set_tests_properties(tangents.export_validator PROPERTIES SKIP_RETURN_CODE 77)

@@ -16,6 +16,7 @@ enum exit_code {
 
 static const char usage_text[] =
     "usage: bumpview shot [FILE] --output PATH [options]\n"
+    "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview --help | --version\n";
 
 static const char help_text[] =
@@ -24,6 +25,9 @@ static const char help_text[] =
     "commands:\n"
     "  shot [FILE] --output PATH   render headless (EGL) and write an image; without FILE,\n"
     "                              the built-in sample (a brick panel and a bumpy sphere)\n"
+    "  export FILE --output OUT.glb  write the drawn scene back as binary glTF with TANGENTs:\n"
+    "                              the file's where present, MikkTSpace's elsewhere (all of them\n"
+    "                              MikkTSpace's with --generate-tangents)\n"
     "\n"
     "shot options:\n"
     "  -o, --output PATH           image to write; the format follows the extension (.png, .jpg,\n"
@@ -222,6 +226,33 @@ static int run_shot(int argc, char **argv)
     return code;
 }
 
+static int run_export(int argc, char **argv)
+{
+    shot_options options;
+    char error[512];
+    if (!parse_shot_options(argc, argv, &options, error, sizeof error)) {
+        fprintf(stderr, "bumpview: %s\n%s", error, usage_text);
+        return EXIT_USAGE;
+    }
+    if (!options.input) {
+        fprintf(stderr, "bumpview: export needs an input FILE\n%s", usage_text);
+        return EXIT_USAGE;
+    }
+    options.scene.path = options.input;
+    options.scene.log = print_log;
+    options.scene.log_user_data = &options.verbose;
+    bv_scene *scene = NULL;
+    bv_result result = bv_scene_create(&options.scene, &scene);
+    if (result == BV_SUCCESS) {
+        if (options.verbose) {
+            print_scene(scene, options.input);
+        }
+        result = bv_scene_write_glb(scene, options.output, &(bv_export_desc){.generated_tangents = true});
+    }
+    bv_scene_destroy(scene);
+    return result == BV_SUCCESS ? EXIT_OK : fail(result);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -239,6 +270,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(command, "shot") == 0) {
         return run_shot(argc - 2, argv + 2);
+    }
+    if (strcmp(command, "export") == 0) {
+        return run_export(argc - 2, argv + 2);
     }
     fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
     return EXIT_USAGE;

@@ -192,6 +192,10 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
                out->view.derivative_tangents ||
                usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
     }
+    if (strcmp(arg, "--generate-tangents") == 0) {
+        out->scene.generate_tangents = true;
+        return true;
+    }
     if (strcmp(arg, "--allow-outside-uris") == 0) {
         out->scene.allow_outside_uris = true;
         return true;

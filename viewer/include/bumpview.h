@@ -135,8 +135,15 @@ typedef struct bv_scene_info {
 bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene);
 void bv_scene_destroy(bv_scene *scene);
 void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info);
-/* Writes the scene as a binary glTF file (images embedded as PNG). */
-bv_result bv_scene_write_glb(const bv_scene *scene, const char *path);
+typedef struct bv_export_desc {
+    /* Write the TANGENTs we generated too (else only those the source supplied). */
+    bool generated_tangents;
+} bv_export_desc;
+
+/* Writes the drawn scene as binary glTF through tinygltf: a mesh per primitive, a node per draw
+ * with its world matrix, materials with their textures (images embedded as PNG). Animations,
+ * skins, cameras and lights are not written. `desc` may be NULL for the defaults. */
+bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_export_desc *desc);
 
 /* ---- offscreen render target ---------------------------------------------------------------- */
 

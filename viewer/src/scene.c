@@ -156,10 +156,11 @@ void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
     *out_info = info;
 }
 
-bv_result bv_scene_write_glb(const bv_scene *scene, const char *path)
+bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_export_desc *desc)
 {
     if (!scene || !path) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_write_glb: NULL argument");
     }
-    return bvi_glue_write_glb(&scene->data, path);
+    bv_export_desc defaults = {0};
+    return bvi_glue_write_glb(&scene->data, (desc ? desc : &defaults)->generated_tangents, path);
 }
