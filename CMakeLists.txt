@@ -68,6 +68,7 @@ add_library(bumpview_core STATIC
     viewer/src/image.c
     viewer/src/math3d.c
     viewer/src/output_file.c
+    viewer/src/parallel.c
     viewer/src/programs.c
     viewer/src/render.c
     viewer/src/scene.c

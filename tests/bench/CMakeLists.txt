@@ -14,3 +14,9 @@ find_package(TinyGLTF CONFIG REQUIRED)
 add_executable(bench_tinygltf_default ${PROJECT_SOURCE_DIR}/third_party_glue/bench_tinygltf_default.cpp)
 target_compile_options(bench_tinygltf_default PRIVATE ${BV_WARNINGS})
 target_link_libraries(bench_tinygltf_default PRIVATE TinyGLTF::TinyGLTF)
+
+# MikkTSpace on a generated 2-million-triangle grid (tangent_bench.sh adds the npm reference).
+add_executable(tangent_bench tangent_bench.c)
+target_compile_options(tangent_bench PRIVATE ${BV_WARNINGS})
+target_compile_definitions(tangent_bench PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(tangent_bench PRIVATE bv_test_meshes)

@@ -29,7 +29,7 @@ static bool dump(const char *dir, const char *name, const bvi_primitive *p, cons
     uint32_t corners = p->index_count;
     float *ours = malloc((size_t)corners * 4 * sizeof(float) + 1);
     uint8_t *defined = malloc((size_t)corners + 1);
-    bvi_mikk_input input = {p->positions, p->normals, uvs, p->vertex_count, p->indices, corners};
+    bvi_mikk_input input = {p->positions, p->normals, uvs, p->vertex_count, p->indices, corners, 0};
     bvi_mikk_stats stats;
     if (!ours || !defined || bvi_mikktspace_corners(&input, ours, defined, &stats) != BV_SUCCESS) {
         free(ours);

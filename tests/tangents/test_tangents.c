@@ -41,7 +41,7 @@ static void check_well_formed(const char *name, const bvi_primitive *p, const fl
 static float *corners_of(const bvi_primitive *p, bvi_mikk_stats *stats)
 {
     float *corners = malloc((size_t)p->index_count * 4 * sizeof(float) + 16);
-    bvi_mikk_input in = {p->positions, p->normals, p->uv0, p->vertex_count, p->indices, p->index_count};
+    bvi_mikk_input in = {p->positions, p->normals, p->uv0, p->vertex_count, p->indices, p->index_count, 0};
     CHECK(bvi_mikktspace_corners(&in, corners, NULL, stats) == BV_SUCCESS, "generation failed");
     return corners;
 }

@@ -115,6 +115,9 @@ typedef struct bv_load_report {
     double convert_ms;         /* to the plain C scene */
     double image_decode_ms;    /* wall time of the (parallel) image decoding */
     int image_threads;
+    double tangents_ms;        /* MikkTSpace generation, over all primitives that needed it */
+    uint32_t tangent_primitives;    /* primitives whose tangents were generated */
+    uint32_t tangent_fallback_corners; /* corners without a defined tangent (see README) */
 } bv_load_report;
 
 typedef struct bv_scene_info {

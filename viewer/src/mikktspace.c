@@ -27,6 +27,7 @@
 #include "mikktspace.h"
 
 #include "error.h"
+#include "parallel.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -150,6 +151,7 @@ typedef struct mikk {
     uint8_t *finite;          /* per vertex: all its attributes finite */
     float *out;               /* the caller's 4 floats per corner */
     uint8_t *defined;         /* per corner: got a MikkTSpace tangent */
+    int threads;              /* for the stages that split over threads */
 } mikk;
 
 /* ---- 1. welding ------------------------------------------------------------------------------- */
@@ -261,6 +263,14 @@ static void init_triangle(mikk *m, uint32_t t)
     double mag_t = sqrt((double)ot.x * ot.x + (double)ot.y * ot.y + (double)ot.z * ot.z) / area;
     if (not_zero(mag_s) && not_zero(mag_t) && isfinite(mag_s) && isfinite(mag_t)) {
         info->flags &= (uint8_t)~FLAG_GROUP_WITH_ANY;
+    }
+}
+
+static void init_triangle_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    for (uint32_t t = begin; t < end; t++) {
+        init_triangle(user, t);
     }
 }
 
@@ -516,20 +526,27 @@ static void eval_subgroups(mikk *m, const group *g, vec3 n, const projected *p, 
     }
 }
 
-static bool eval_groups(mikk *m)
+typedef struct eval_work {
+    mikk *m;
+    uint32_t largest; /* members of the largest group */
+    bool failed;
+} eval_work;
+
+/* Groups [begin, end): each writes only its own members' corners, so slices run in parallel. */
+static void eval_group_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    uint32_t largest = 0;
-    for (uint32_t gi = 0; gi < m->group_count; gi++) {
-        largest = m->groups[gi].count > largest ? m->groups[gi].count : largest;
-    }
-    uint32_t *scratch = malloc((size_t)largest * sizeof *scratch + 1);
-    projected *p = malloc((size_t)largest * sizeof *p + 1);
+    (void)worker;
+    eval_work *work = user;
+    mikk *m = work->m;
+    uint32_t *scratch = malloc((size_t)work->largest * sizeof *scratch + 1);
+    projected *p = malloc((size_t)work->largest * sizeof *p + 1);
     if (!scratch || !p) {
         free(scratch);
         free(p);
-        return false;
+        work->failed = true;
+        return;
     }
-    for (uint32_t gi = 0; gi < m->group_count; gi++) {
+    for (uint32_t gi = begin; gi < end; gi++) {
         const group *g = &m->groups[gi];
         const uint32_t *members = &m->group_members[g->first];
         vec3 n;
@@ -553,7 +570,16 @@ static bool eval_groups(mikk *m)
     }
     free(scratch);
     free(p);
-    return true;
+}
+
+static bool eval_groups(mikk *m)
+{
+    eval_work work = {.m = m};
+    for (uint32_t gi = 0; gi < m->group_count; gi++) {
+        work.largest = m->groups[gi].count > work.largest ? m->groups[gi].count : work.largest;
+    }
+    bvi_parallel_for(m->group_count, m->threads, eval_group_range, &work);
+    return !work.failed;
 }
 
 /* ---- 7. degenerate triangles -------------------------------------------------------------------------- */
@@ -629,6 +655,8 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
                                  uint8_t *corner_defined, bvi_mikk_stats *stats)
 {
     mikk m = {.in = in, .triangle_count = in->index_count / 3, .out = corner_tangents};
+    /* Threads pay off only where starting them is small against the work. */
+    m.threads = m.triangle_count < 20000 ? 1 : in->threads;
     *stats = (bvi_mikk_stats){0};
     size_t corners = (size_t)m.triangle_count * 3;
     uint8_t *own_defined = corner_defined ? NULL : malloc(corners + 1);
@@ -645,8 +673,8 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
         for (size_t k = 0; k < corners; k++) {
             m.welded[k] = representative[in->indices[k]];
         }
+        bvi_parallel_for(m.triangle_count, m.threads, init_triangle_range, &m);
         for (uint32_t t = 0; t < m.triangle_count; t++) {
-            init_triangle(&m, t);
             stats->degenerate_triangles += (m.info[t].flags & FLAG_DEGENERATE) != 0;
         }
         ok = build_incidence(&m);

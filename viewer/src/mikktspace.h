@@ -11,6 +11,7 @@ typedef struct bvi_mikk_input {
     uint32_t vertex_count;
     const uint32_t *indices; /* 3 per triangle */
     uint32_t index_count;
+    int threads; /* 0: one per core; 1: the calling thread only */
 } bvi_mikk_input;
 
 typedef struct bvi_mikk_stats {

@@ -8,6 +8,7 @@
 #include "tangents.h"
 
 #include <float.h>
+#include <time.h>
 #include <stdlib.h>
 
 #define DEFAULT_MAX_BUFFER_BYTES (1ull << 30)
@@ -50,8 +51,11 @@ static bv_result add_missing_normals(bvi_scene_data *data)
 
 /* Tangents for normal-mapped primitives that have none (only those: others never need them),
  * or for all normal-mapped ones when `replace_supplied`. */
-static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplied)
+static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplied,
+                                      bv_load_report *report)
 {
+    struct timespec started;
+    clock_gettime(CLOCK_MONOTONIC, &started);
     for (uint32_t i = 0; i < data->primitive_count; i++) {
         bvi_primitive *primitive = &data->primitives[i];
         if (primitive->material < 0 || data->materials[primitive->material].normal_texture.image < 0) {
@@ -73,7 +77,13 @@ static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplie
         if (result != BV_SUCCESS) {
             return result;
         }
+        report->tangent_primitives++;
+        report->tangent_fallback_corners += stats.fallback_corners;
     }
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    report->tangents_ms = (double)(now.tv_sec - started.tv_sec) * 1e3 +
+                          (double)(now.tv_nsec - started.tv_nsec) * 1e-6;
     return BV_SUCCESS;
 }
 
@@ -92,7 +102,7 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
         result = add_missing_normals(&scene->data);
     }
     if (result == BV_SUCCESS) {
-        result = add_missing_tangents(&scene->data, desc->generate_tangents);
+        result = add_missing_tangents(&scene->data, desc->generate_tangents, &scene->load_report);
     }
     if (result != BV_SUCCESS) {
         bv_scene_destroy(scene);

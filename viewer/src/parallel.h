@@ -1,0 +1,16 @@
+/* Internal: splitting a loop over both cores (or however many there are). */
+#ifndef BV_PARALLEL_H
+#define BV_PARALLEL_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+/* Runs body(begin, end, worker, user) over [0, count) in up to `threads` contiguous slices, one
+ * per thread (0: one per core), the calling thread taking the first. Returns false when a thread
+ * could not be started (the work is then done on the calling thread, so it is never lost). */
+typedef void (*bvi_range_fn)(uint32_t begin, uint32_t end, int worker, void *user);
+bool bvi_parallel_for(uint32_t count, int threads, bvi_range_fn body, void *user);
+/* The number of threads bvi_parallel_for uses for threads = 0. */
+int bvi_core_count(void);
+
+#endif
