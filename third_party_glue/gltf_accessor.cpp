@@ -115,14 +115,19 @@ bool locate(const tinygltf::Model &model, int view_index, size_t offset, size_t 
                 std::to_string(element_size) + " bytes)";
         return false;
     }
+    std::string elements = std::to_string(count) + " elements of " + std::to_string(element_size) +
+                           " bytes every " + std::to_string(stride) + " from offset " +
+                           std::to_string(offset);
     size_t span = 0, end = 0;
     if (count > 0 && (__builtin_mul_overflow(count - 1, stride, &span) ||
                       __builtin_add_overflow(span, element_size, &span) ||
-                      __builtin_add_overflow(span, offset, &end) || end > view.byteLength)) {
-        error = std::to_string(count) + " elements of " + std::to_string(element_size) +
-                " bytes every " + std::to_string(stride) + " from offset " +
-                std::to_string(offset) + " overrun bufferViews[" + std::to_string(view_index) +
-                "] of " + std::to_string(view.byteLength) + " bytes";
+                      __builtin_add_overflow(span, offset, &end))) {
+        error = elements + " end beyond 2^64 bytes (the count overflows)";
+        return false;
+    }
+    if (count > 0 && end > view.byteLength) {
+        error = elements + " overrun bufferViews[" + std::to_string(view_index) + "] of " +
+                std::to_string(view.byteLength) + " bytes";
         return false;
     }
     base = buffer.data.data() + view.byteOffset + offset;
@@ -223,24 +228,26 @@ bool bvi_read_float_accessor(const tinygltf::Model &model, int index, int compon
                 std::to_string(accessor->componentType);
         return false;
     }
-    size_t total = 0;
-    if (accessor->count == 0 || __builtin_mul_overflow(accessor->count, size_t(have), &total) ||
-        uint64_t(total) * 4 > max_bytes) {
+    // The range in the buffer first, then the size limit, both before anything is allocated;
+    // the float array is 4 * count * components bytes, compared without overflowing.
+    const unsigned char *base = nullptr;
+    size_t stride = 0;
+    std::string where;
+    if (accessor->bufferView >= 0 &&
+        !locate(model, accessor->bufferView, accessor->byteOffset, accessor->count,
+                size_t(size) * size_t(have), true, base, stride, where)) {
+        error = "accessor " + std::to_string(index) + ": " + where;
+        return false;
+    }
+    if (accessor->count == 0 || accessor->count > max_bytes / 4 / uint64_t(have)) {
         error = "accessor " + std::to_string(index) + " count " + std::to_string(accessor->count) +
                 (accessor->count == 0 ? " is zero" : " is over the size limit");
         return false;
     }
+    size_t total = accessor->count * size_t(have);
     element_components = have;
     out.assign(total, 0.0f); // glTF 3.6.2.3: no bufferView means zeros (before sparse values)
-    if (accessor->bufferView >= 0) {
-        const unsigned char *base = nullptr;
-        size_t stride = 0;
-        std::string where;
-        if (!locate(model, accessor->bufferView, accessor->byteOffset, accessor->count,
-                    size_t(size) * size_t(have), true, base, stride, where)) {
-            error = "accessor " + std::to_string(index) + ": " + where;
-            return false;
-        }
+    if (base) {
         float *dst = out.data();
         for (size_t i = 0; i < accessor->count; i++) {
             const unsigned char *element = base + i * stride;
@@ -251,7 +258,6 @@ bool bvi_read_float_accessor(const tinygltf::Model &model, int index, int compon
         }
     }
     if (accessor->sparse.isSparse) {
-        std::string where;
         if (!apply_sparse(model, *accessor, have, out, where)) {
             error = "accessor " + std::to_string(index) + " " + where;
             return false;
@@ -276,28 +282,29 @@ bool bvi_read_index_accessor(const tinygltf::Model &model, int index, uint64_t m
                 " is not a scalar of unsigned byte, short or int";
         return false;
     }
-    if (uint64_t(accessor->count) * 4 > max_bytes) {
+    // As for attributes: the range, then the limit (compared without overflowing), then memory.
+    const unsigned char *base = nullptr;
+    size_t stride = 0;
+    std::string where;
+    if (accessor->bufferView >= 0 &&
+        !locate(model, accessor->bufferView, accessor->byteOffset, accessor->count,
+                size_t(component_size(type)), true, base, stride, where)) {
+        error = "index accessor " + std::to_string(index) + ": " + where;
+        return false;
+    }
+    if (accessor->count > max_bytes / 4) {
         error = "index accessor " + std::to_string(index) + " count " +
                 std::to_string(accessor->count) + " is over the size limit";
         return false;
     }
     out.assign(accessor->count, 0);
-    if (accessor->bufferView >= 0) {
-        const unsigned char *base = nullptr;
-        size_t stride = 0;
-        std::string where;
-        if (!locate(model, accessor->bufferView, accessor->byteOffset, accessor->count,
-                    size_t(component_size(type)), true, base, stride, where)) {
-            error = "index accessor " + std::to_string(index) + ": " + where;
-            return false;
-        }
+    if (base) {
         for (size_t i = 0; i < accessor->count; i++) {
             out[i] = read_index(base + i * stride, type);
         }
     }
     if (accessor->sparse.isSparse) {
         std::vector<float> values(out.begin(), out.end());
-        std::string where;
         // Index values up to 2^24 survive the float round trip exactly; sparse index accessors
         // beyond that are not met in practice and are refused rather than rounded.
         if (accessor->count > (1u << 24) || !apply_sparse(model, *accessor, 1, values, where)) {

@@ -21,26 +21,82 @@ bool resolve(const std::string &path, std::string &real)
 
 bool is_inside(const std::string &root, const std::string &real)
 {
+    if (root == "/") { // the one realpath that ends in '/'
+        return real.size() > 1;
+    }
     return real.size() > root.size() && real.compare(0, root.size(), root) == 0 &&
            real[root.size()] == '/';
 }
 
-bool file_exists(const std::string &path, void *)
+// Reads a whole file under the sandbox's rules; on failure `problem` says why, without the path.
+bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
+                  std::vector<unsigned char> &out, std::string &problem)
 {
+    std::string real;
+    if (!resolve(path, real)) {
+        problem = errno == ENOENT ? "does not exist" : std::strerror(errno);
+        return false;
+    }
+    if (!sandbox.allow_outside && !is_inside(sandbox.root, real)) {
+        problem = "resolves to " + real + ", outside the asset's folder " + sandbox.root +
+                  " (--allow-outside-uris permits it)";
+        return false;
+    }
     struct stat info;
-    return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+    if (stat(real.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+        problem = "not a regular file";
+        return false;
+    }
+    if (uint64_t(info.st_size) > sandbox.max_bytes) {
+        problem = std::to_string(info.st_size) + " bytes, over the limit of " +
+                  std::to_string(sandbox.max_bytes) + " (--max-buffer-size raises it)";
+        return false;
+    }
+    FILE *file = std::fopen(real.c_str(), "rb");
+    if (!file) {
+        problem = std::strerror(errno);
+        return false;
+    }
+    out.resize(size_t(info.st_size));
+    size_t got = out.empty() ? 0 : std::fread(out.data(), 1, out.size(), file);
+    std::fclose(file);
+    if (got != out.size()) {
+        problem = "short read";
+        return false;
+    }
+    return true;
 }
 
+// Every candidate that expand_uri_path kept "exists": the read then says precisely why a file
+// cannot be had (missing, a directory, outside the folder, too large) instead of tinygltf's bare
+// "File not found".
+bool file_exists(const std::string &path, void *) { return !path.empty(); }
+
 // No "~" or variable expansion: a URI names a file relative to the asset, nothing else.
-std::string expand_nothing(const std::string &path, void *) { return path; }
+// tinygltf joins the URI to the asset's folder (always absolute, a realpath), then to "." (the
+// working directory, which a URI has no business reaching: dropped here). A URI that is itself
+// an absolute path arrives as "<folder>//etc/passwd" and is taken as the path it names, for the
+// sandbox to judge.
+std::string expand_uri_path(const std::string &path, void *user_data)
+{
+    const std::string &root = static_cast<const bvi_sandbox *>(user_data)->root;
+    std::string prefix = root.back() == '/' ? root : root + "/";
+    if (path.compare(0, prefix.size(), prefix) != 0) {
+        return std::string();
+    }
+    if (path.size() > prefix.size() && path[prefix.size()] == '/') {
+        return path.substr(prefix.size());
+    }
+    return path;
+}
 
 bool read_whole_file(std::vector<unsigned char> *out, std::string *error, const std::string &path,
                      void *user_data)
 {
-    std::string message;
-    if (!bvi_sandbox_read(*static_cast<bvi_sandbox *>(user_data), path, *out, message)) {
+    std::string problem;
+    if (!read_checked(*static_cast<bvi_sandbox *>(user_data), path, *out, problem)) {
         if (error) {
-            *error += message;
+            *error += problem; // tinygltf names the path itself
         }
         return false;
     }
@@ -61,36 +117,9 @@ bool refuse_write(std::string *error, const std::string &path, const std::vector
 bool bvi_sandbox_read(const bvi_sandbox &sandbox, const std::string &path,
                       std::vector<unsigned char> &out, std::string &error)
 {
-    std::string real;
-    if (!resolve(path, real)) {
-        error = path + ": " + std::strerror(errno);
-        return false;
-    }
-    if (!sandbox.allow_outside && !is_inside(sandbox.root, real)) {
-        error = path + ": resolves to " + real + ", outside the asset's folder " + sandbox.root +
-                " (--allow-outside-uris permits it)";
-        return false;
-    }
-    struct stat info;
-    if (stat(real.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
-        error = path + ": not a regular file";
-        return false;
-    }
-    if (uint64_t(info.st_size) > sandbox.max_bytes) {
-        error = path + ": " + std::to_string(info.st_size) + " bytes, over the limit of " +
-                std::to_string(sandbox.max_bytes) + " (--max-buffer-size raises it)";
-        return false;
-    }
-    FILE *file = std::fopen(real.c_str(), "rb");
-    if (!file) {
-        error = path + ": " + std::strerror(errno);
-        return false;
-    }
-    out.resize(size_t(info.st_size));
-    size_t got = out.empty() ? 0 : std::fread(out.data(), 1, out.size(), file);
-    std::fclose(file);
-    if (got != out.size()) {
-        error = path + ": short read";
+    std::string problem;
+    if (!read_checked(sandbox, path, out, problem)) {
+        error = path + ": " + problem;
         return false;
     }
     return true;
@@ -98,5 +127,5 @@ bool bvi_sandbox_read(const bvi_sandbox &sandbox, const std::string &path,
 
 tinygltf::FsCallbacks bvi_sandbox_callbacks(bvi_sandbox *sandbox)
 {
-    return tinygltf::FsCallbacks{file_exists, expand_nothing, read_whole_file, refuse_write, sandbox};
+    return tinygltf::FsCallbacks{file_exists, expand_uri_path, read_whole_file, refuse_write, sandbox};
 }

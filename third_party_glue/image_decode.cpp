@@ -4,6 +4,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
@@ -12,6 +15,7 @@
 namespace {
 
 // OpenImageIO picks a reader from the name; the bytes decide, not a URI's or mimeType's claim.
+// glTF's images are PNG or JPEG; anything else gets no name (and no reader).
 const char *name_for_format(const unsigned char *bytes, size_t size)
 {
     static const unsigned char png[] = {0x89, 'P', 'N', 'G'};
@@ -21,7 +25,61 @@ const char *name_for_format(const unsigned char *bytes, size_t size)
     if (size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff) {
         return "image.jpg";
     }
-    return "image";
+    return nullptr;
+}
+
+std::string hex_start(const unsigned char *bytes, size_t size)
+{
+    std::string out;
+    for (size_t i = 0; i < std::min<size_t>(size, 4); i++) {
+        char text[4];
+        std::snprintf(text, sizeof text, i ? " %02x" : "%02x", bytes[i]);
+        out += text;
+    }
+    return out;
+}
+
+uint32_t read_u32be(const unsigned char *p)
+{
+    return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
+}
+
+// The chunk layout of a PNG: the signature, then chunks (length, type, data, CRC) up to IEND,
+// each inside the file. OpenImageIO 2.4's libpng error handler returns to libpng, which then
+// prints "libpng error: ..." on stderr itself: a truncated file, the commonest damage, is caught
+// here instead. (Damage inside the compressed data still reaches libpng and its stray line.)
+bool check_png_chunks(const unsigned char *bytes, size_t size, std::string &problem)
+{
+    size_t at = 8;
+    while (size >= at && size - at >= 12) {
+        uint32_t length = read_u32be(bytes + at);
+        bool end = std::memcmp(bytes + at + 4, "IEND", 4) == 0;
+        if (length > size - at - 12) {
+            std::string type(reinterpret_cast<const char *>(bytes + at + 4), 4);
+            std::replace_if(type.begin(), type.end(), [](char c) { return !std::isalnum(uint8_t(c)); }, '?');
+            problem = "truncated PNG: its " + type + " chunk at byte " + std::to_string(at) +
+                      " runs past the end (" + std::to_string(size) + " bytes)";
+            return false;
+        }
+        at += 12 + size_t(length);
+        if (end) {
+            return true;
+        }
+    }
+    problem = "truncated PNG: it ends after " + std::to_string(size) + " bytes without an IEND chunk";
+    return false;
+}
+
+// OpenImageIO's messages run over several lines; ours are one.
+std::string one_line(std::string text)
+{
+    while (!text.empty() && text.back() == '\n') {
+        text.pop_back();
+    }
+    for (size_t at; (at = text.find('\n')) != std::string::npos;) {
+        text.replace(at, 1, "; ");
+    }
+    return text;
 }
 
 bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint32_t max_side,
@@ -32,6 +90,7 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
     size_t size = source.size;
     if (!source.file_path.empty()) {
         if (!bvi_sandbox_read(sandbox, source.file_path, file_bytes, error)) {
+            error = source.name + ": " + error;
             return false;
         }
         bytes = file_bytes.data();
@@ -41,12 +100,22 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
         error = source.name + ": empty image";
         return false;
     }
+    const char *format = name_for_format(bytes, size);
+    if (!format) {
+        error = source.name + ": not a PNG or JPEG image (it starts with bytes " +
+                hex_start(bytes, size) + ")";
+        return false;
+    }
+    std::string problem;
+    if (std::strcmp(format, "image.png") == 0 && !check_png_chunks(bytes, size, problem)) {
+        error = source.name + ": " + problem;
+        return false;
+    }
     OIIO::Filesystem::IOMemReader memory(bytes, size);
     // No configuration spec: OpenImageIO 2.4 ignores the proxy when one is given.
-    std::unique_ptr<OIIO::ImageInput> input =
-        OIIO::ImageInput::open(name_for_format(bytes, size), nullptr, &memory);
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(format, nullptr, &memory);
     if (!input) {
-        error = source.name + ": cannot decode image: " + OIIO::geterror();
+        error = source.name + ": cannot decode image: " + one_line(OIIO::geterror());
         return false;
     }
     const OIIO::ImageSpec &spec = input->spec();
@@ -69,7 +138,7 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
     }
     if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels)) {
         std::free(pixels);
-        error = source.name + ": cannot decode image: " + input->geterror();
+        error = source.name + ": cannot decode image: " + one_line(input->geterror());
         return false;
     }
     out.width = spec.width;
