@@ -5,11 +5,8 @@
 set -u
 bumpview=$1 write_sample=$2 assets=$3 work=$4
 here=$(cd "$(dirname "$0")" && pwd)
-if ! command -v node >/dev/null || [ ! -d "$here/node_modules/gltf-validator" ]; then
-    echo "the validator (node and the npm package gltf-validator in $here/node_modules) is not installed; run scripts/setup"
-    [ "${CI:-}" = "true" ] && exit 1
-    exit 77
-fi
+source "$here/require_node.sh"
+require_node gltf-validator
 if [ ! -d "$assets" ]; then
     echo "shared assets not found at $assets; skipping"
     [ "${CI:-}" = "true" ] && exit 1

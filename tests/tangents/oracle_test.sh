@@ -5,11 +5,8 @@
 set -u
 dump=$1 assets=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
-if ! command -v node >/dev/null || [ ! -d "$here/node_modules/mikktspace" ]; then
-    echo "the oracle (node and the npm package mikktspace in $here/node_modules) is not installed; run scripts/setup"
-    [ "${CI:-}" = "true" ] && exit 1
-    exit 77
-fi
+source "$here/require_node.sh"
+require_node mikktspace
 if [ ! -d "$assets" ]; then
     echo "shared assets not found at $assets; comparing generated meshes only"
     [ "${CI:-}" = "true" ] && exit 1

@@ -181,12 +181,34 @@ static bv_result render_and_write(const shot_options *options, bv_context *conte
     return result;
 }
 
+/* Parses the options after a command; false (after printing the usage) on a usage error. */
+static bool parse_options(int argc, char **argv, shot_options *options)
+{
+    char error[512];
+    if (!parse_shot_options(argc, argv, options, error, sizeof error)) {
+        fprintf(stderr, "bumpview: %s\n%s", error, usage_text);
+        return false;
+    }
+    return true;
+}
+
+/* Loads the input (or the sample), printing what was loaded with --verbose. */
+static bv_result load_scene(shot_options *options, bv_scene **scene)
+{
+    options->scene.path = options->input;
+    options->scene.log = print_log;
+    options->scene.log_user_data = &options->verbose;
+    bv_result result = bv_scene_create(&options->scene, scene);
+    if (result == BV_SUCCESS && options->verbose) {
+        print_scene(*scene, options->input);
+    }
+    return result;
+}
+
 static int run_shot(int argc, char **argv)
 {
     shot_options options;
-    char error[512];
-    if (!parse_shot_options(argc, argv, &options, error, sizeof error)) {
-        fprintf(stderr, "bumpview: %s\n%s", error, usage_text);
+    if (!parse_options(argc, argv, &options)) {
         return EXIT_USAGE;
     }
     phase_clock clock = {.enabled = options.timings, .started = now_ms()};
@@ -205,15 +227,9 @@ static int run_shot(int argc, char **argv)
     }
 
     bv_scene *scene = NULL;
-    options.scene.path = options.input;
-    options.scene.log = print_log;
-    options.scene.log_user_data = &options.verbose;
-    result = bv_scene_create(&options.scene, &scene);
+    result = load_scene(&options, &scene);
     if (result == BV_SUCCESS) {
         phase_done(&clock, "scene");
-        if (options.verbose) {
-            print_scene(scene, options.input);
-        }
         result = render_and_write(&options, context, scene, &clock);
     }
     int code = (result == BV_SUCCESS) ? EXIT_OK : fail(result);
@@ -231,24 +247,16 @@ static int run_shot(int argc, char **argv)
 static int run_export(int argc, char **argv)
 {
     shot_options options;
-    char error[512];
-    if (!parse_shot_options(argc, argv, &options, error, sizeof error)) {
-        fprintf(stderr, "bumpview: %s\n%s", error, usage_text);
+    if (!parse_options(argc, argv, &options)) {
         return EXIT_USAGE;
     }
     if (!options.input) {
         fprintf(stderr, "bumpview: export needs an input FILE\n%s", usage_text);
         return EXIT_USAGE;
     }
-    options.scene.path = options.input;
-    options.scene.log = print_log;
-    options.scene.log_user_data = &options.verbose;
     bv_scene *scene = NULL;
-    bv_result result = bv_scene_create(&options.scene, &scene);
+    bv_result result = load_scene(&options, &scene);
     if (result == BV_SUCCESS) {
-        if (options.verbose) {
-            print_scene(scene, options.input);
-        }
         result = bv_scene_write_glb(scene, options.output, &(bv_export_desc){.generated_tangents = true});
     }
     bv_scene_destroy(scene);
