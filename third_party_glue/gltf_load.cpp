@@ -14,6 +14,7 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -255,12 +256,8 @@ bool check_glb_layout(const std::vector<unsigned char> &bytes, size_t &json_at, 
     return true;
 }
 
-// Deeper than any glTF needs; shallow enough for tinygltf's recursion on any thread's stack.
-const int max_json_depth = 100;
-
 // glTF 2.0 section 3.2: the JSON is UTF-8 (a UTF-8 byte order mark may be ignored: nlohmann
-// skips it). Checked on the raw bytes: a UTF-16 text fails to parse with a message about its
-// first byte, and nesting must be refused before any recursive parser sees it.
+// skips it). A UTF-16 text would fail to parse with a message about its first byte.
 bool check_json_text(const unsigned char *p, size_t n, problem &out)
 {
     if (n == 0) {
@@ -270,24 +267,13 @@ bool check_json_text(const unsigned char *p, size_t n, problem &out)
         return out.set("", "the JSON is UTF-16 text (it starts with " + hex_bytes(p, 2) +
                                "); glTF requires UTF-8");
     }
-    int depth = 0;
-    bool in_string = false;
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = p[i];
-        if (in_string) {
-            i += c == '\\';
-            in_string = c != '"';
-        } else if (c == '"') {
-            in_string = true;
-        } else if ((c == '[' || c == '{') && ++depth > max_json_depth) {
-            return out.set("", "the JSON nests deeper than " + std::to_string(max_json_depth) +
-                                   " levels (at byte " + std::to_string(i) + ")");
-        } else if (c == ']' || c == '}') {
-            depth--;
-        }
-    }
     return true;
 }
+
+// Deeper than any glTF needs; shallow enough for tinygltf's recursion on any thread's stack.
+const int max_json_depth = 100;
+
+struct too_deep {};
 
 std::string describe(const json &value)
 {
@@ -301,10 +287,21 @@ std::string describe(const json &value)
     }
 }
 
+// nlohmann parses without recursing; tinygltf then converts extras and extensions recursively,
+// one stack frame per level, so nesting is refused here, as it is parsed.
 bool parse_json(const unsigned char *p, size_t n, json &doc, problem &out)
 {
+    auto refuse_deep = [](int depth, json::parse_event_t event, json &) {
+        if (depth >= max_json_depth &&
+            (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
+            throw too_deep{};
+        }
+        return true;
+    };
     try {
-        doc = json::parse(p, p + n);
+        doc = json::parse(p, p + n, refuse_deep);
+    } catch (const too_deep &) {
+        return out.set("", "the JSON nests deeper than " + std::to_string(max_json_depth) + " levels");
     } catch (const json::exception &error) { // a syntax error, or a number out of range
         std::string what = error.what(); // "[json.exception.parse_error.101] parse error at ..."
         what.erase(0, what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2);
@@ -336,10 +333,17 @@ bool check_data_uri(const std::string &uri, const std::string &where, bool buffe
                      [&](const char *known) { return media == known; })) {
         return out.set(where, "the data: URI's media type \"" + printable(media) + "\" is not supported");
     }
+    static const auto alphabet = [] {
+        std::array<bool, 256> in{};
+        for (const char *c = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/"; *c; c++) {
+            in[uint8_t(*c)] = true;
+        }
+        return in;
+    }();
     size_t digits = 0, padding = 0;
     for (size_t i = comma + 1; i < uri.size(); i++) {
         unsigned char c = uint8_t(uri[i]);
-        bool digit = std::isalnum(c) || c == '+' || c == '/';
+        bool digit = alphabet[c];
         if ((digit && padding == 0) || (c == '=' && padding < 2)) {
             digits += digit;
             padding += c == '=';
@@ -938,10 +942,9 @@ struct logged_fs {
 
 // What the loader keeps of a buffer's JSON, to name it when tinygltf cannot load it.
 struct json_buffer {
-    std::string uri;
+    std::string uri; // a file's (not a data: URI's: it may be large and is checked already)
+    bool file;
     uint64_t byte_length;
-
-    bool external() const { return !uri.empty() && uri.compare(0, 5, "data:") != 0; }
 };
 
 class loader {
@@ -1026,26 +1029,40 @@ private:
         sandbox_.max_bytes = options_.max_buffer_bytes;
 
         std::vector<unsigned char> bytes;
-        std::string error, warning;
+        std::string error;
         if (!bvi_sandbox_read(sandbox_, real_path, bytes, error)) {
             return invalid("", error);
         }
-        if (bytes.size() > UINT_MAX) {
+        if (bytes.size() > UINT_MAX) { // tinygltf takes the size as an unsigned int
             return invalid("", "file too large");
         }
+        // The phase is all that turns the file's bytes into model_: checks, tinygltf, Draco.
+        auto started = std::chrono::steady_clock::now();
         bool binary = is_binary(bytes);
         bv_result result = check_before_parsing(bytes, binary);
-        if (result != BV_SUCCESS) {
-            return result;
+        if (result == BV_SUCCESS) {
+            result = parse_with_tinygltf(bytes, binary);
         }
-        if (bytes.size() > UINT_MAX) {
+        if (result == BV_SUCCESS) {
+            result = check_extensions();
+        }
+        if (result == BV_SUCCESS) {
+            result = decode_draco();
+        }
+        report_.parse_ms = elapsed_ms(started);
+        return result;
+    }
+
+    bv_result parse_with_tinygltf(const std::vector<unsigned char> &bytes, bool binary)
+    {
+        if (bytes.size() > UINT_MAX) { // grown by a rewritten JSON (see hide_draco)
             return invalid("", "file too large");
         }
-        auto started = std::chrono::steady_clock::now();
         tinygltf::TinyGLTF gltf;
         fs_log_.inner = bvi_sandbox_callbacks(&sandbox_);
         gltf.SetFsCallbacks(fs_log_.callbacks());
         gltf.SetImageLoader(keep_encoded_image, &sandbox_.max_bytes);
+        std::string error, warning;
         bool ok = false;
         if (binary) {
             ok = gltf.LoadBinaryFromMemory(&model_, &error, &warning, bytes.data(),
@@ -1055,16 +1072,14 @@ private:
                                           reinterpret_cast<const char *>(bytes.data()),
                                           unsigned(bytes.size()), sandbox_.root);
         }
-        report_.parse_ms = elapsed_ms(started);
-        if (!warning.empty() && ok) {
-            trim(warning);
-            warn(warning);
-        }
         if (!ok) {
             return explain_failure(error);
         }
-        result = check_extensions();
-        return result == BV_SUCCESS ? decode_draco() : result;
+        if (!warning.empty()) {
+            trim(warning);
+            warn(warning);
+        }
+        return BV_SUCCESS;
     }
 
     // A GLB by its magic, or by its name when the magic is wrong (to say so, not "invalid JSON").
@@ -1096,7 +1111,9 @@ private:
         }
         if (doc.contains("buffers")) {
             for (const json &buffer : doc["buffers"]) {
-                json_buffers_.push_back({buffer.value("uri", std::string()), buffer["byteLength"].get<uint64_t>()});
+                const std::string &uri = buffer.contains("uri") ? buffer["uri"].get_ref<const std::string &>() : "";
+                bool external = !uri.empty() && uri.compare(0, 5, "data:") != 0;
+                json_buffers_.push_back({external ? uri : "", external, buffer["byteLength"].get<uint64_t>()});
             }
         }
         draco_ = hide_draco(doc);
@@ -1116,9 +1133,9 @@ private:
         size_t k = model_.buffers.size();
         size_t files_before = 0;
         for (size_t i = 0; i < k && i < json_buffers_.size(); i++) {
-            files_before += json_buffers_[i].external();
+            files_before += json_buffers_[i].file;
         }
-        if (k < json_buffers_.size() && json_buffers_[k].external() && fs_log_.reads == files_before + 1) {
+        if (k < json_buffers_.size() && json_buffers_[k].file && fs_log_.reads == files_before + 1) {
             const json_buffer &buffer = json_buffers_[k];
             std::string where = "buffers[" + std::to_string(k) + "]";
             if (fs_log_.failed) {
@@ -1454,7 +1471,17 @@ private:
             std::string where = "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(p) + "]";
             bvi_primitive primitive{};
             bool skipped = false;
-            bv_result result = convert_primitive(mesh.primitives[p], where, primitive, skipped);
+            bv_result result = BV_SUCCESS;
+            try {
+                result = convert_primitive(mesh.primitives[p], where, primitive, skipped);
+                if (result == BV_SUCCESS && !skipped) {
+                    mesh_primitives_[size_t(mesh_index)].push_back(uint32_t(primitives_.size()));
+                    primitives_.push_back(primitive); // the loader owns its arrays from here
+                }
+            } catch (...) { // bad_alloc before that: they would leak
+                free_primitive(primitive);
+                throw;
+            }
             if (result != BV_SUCCESS) {
                 free_primitive(primitive);
                 return result;
@@ -1469,8 +1496,6 @@ private:
                     (3 + (primitive.normals ? 3 : 0) + (primitive.tangents ? 4 : 0) +
                      (primitive.uv0 ? 2 : 0) + (primitive.uv1 ? 2 : 0) + (primitive.colors ? 4 : 0)) +
                 uint64_t(primitive.index_count) * sizeof(uint32_t);
-            mesh_primitives_[size_t(mesh_index)].push_back(uint32_t(primitives_.size()));
-            primitives_.push_back(primitive);
         }
         return BV_SUCCESS;
     }

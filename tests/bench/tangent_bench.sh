@@ -10,5 +10,5 @@ trap 'rm -rf "$work"' EXIT
 "$build/tests/bench/tangent_bench" "$runs" 1000 --dump "$work/grid.bin" | tee "$work/ours.txt"
 NODE_PATH="$here/../tangents/node_modules" node "$here/tangent_oracle_time.cjs" "$work/grid.bin" 3 | tee "$work/reference.txt"
 ours=$(awk '/1 thread/ && !/slivers/ { print $3 }' "$work/ours.txt")
-reference=$(awk '{ print $6 }' "$work/reference.txt")
+reference=$(awk '{ print $5 }' "$work/reference.txt")
 awk -v o="$ours" -v r="$reference" 'BEGIN { printf "  ours on 1 thread is %.1fx the reference\n", r / o }'
