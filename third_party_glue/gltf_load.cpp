@@ -144,11 +144,11 @@ double number(const tinygltf::Value &object, const char *key, double fallback)
 
 // ---- checks before tinygltf -------------------------------------------------------------------
 // tinygltf 2.7 trusts parts of its input that a file can make lie: it reads past the end of a
-// GLB whose BIN chunk length counts its own header, indexes its arrays with the unchecked
-// bufferView and accessor numbers of a KHR_draco_mesh_compression extension, recurses once per
-// level of nested JSON (100000 levels overflow the stack), and silently drops a property of the
-// wrong type ("mesh": "0" draws nothing). These checks run first, so that what reaches it is
-// safe, and say where in the file the problem is.
+// GLB whose BIN chunk length counts its own header, recurses once per level of nested JSON
+// (100000 levels overflow the stack), indexes its arrays with the unchecked numbers of a Draco
+// extension (see "KHR_draco_mesh_compression" below) and silently drops a property of the wrong
+// type ("mesh": "0" draws nothing). These checks run first, so that what reaches it is safe,
+// and say where in the file the problem is.
 
 using json = nlohmann::json;
 
@@ -360,6 +360,20 @@ bool check_data_uri(const std::string &uri, const std::string &where, bool buffe
                                   " bytes, but byteLength is " + std::to_string(byte_length));
     }
     return true;
+}
+
+// glTF 2.0 section 3.6.2.2: the component types (tinygltf also takes INT and DOUBLE).
+int component_size(uint64_t type)
+{
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+    }
 }
 
 // Types of the properties tinygltf would drop or misread when wrong, and the references it
@@ -692,21 +706,24 @@ private:
         if (extensions && !object(*extensions, "KHR_draco_mesh_compression", where + ".extensions", draco)) {
             return false;
         }
-        // tinygltf follows the indices (and their bufferView, unless Draco fills it in).
+        // tinygltf follows the indices into their bufferView (a Draco primitive's indices are
+        // hidden from it: see hide_draco).
         size_t indices = 0;
         if (!index(p, "indices", where, false, "accessors", &indices)) {
             return false;
         }
-        if (p.contains("indices") && !draco && !element("accessors")[indices].contains("bufferView")) {
-            return out_.set(where + ".indices", "accessor " + std::to_string(indices) + " has no bufferView");
+        if (p.contains("indices") && !draco) {
+            const json &accessor = element("accessors")[indices];
+            std::string name = "accessor " + std::to_string(indices);
+            if (!accessor.contains("bufferView")) {
+                return out_.set(where + ".indices", name + " has no bufferView");
+            }
+            size_t view = accessor["bufferView"].get<size_t>();
+            if (view >= count("bufferViews")) {
+                return out_.set(where + ".indices", name + ": bufferView " + std::to_string(view) + " does not exist");
+            }
         }
         return !draco || draco_extension(p, *draco, where + ".extensions.KHR_draco_mesh_compression");
-    }
-
-    static int component_size(uint64_t type)
-    {
-        return type == 5120 || type == 5121 ? 1 : type == 5122 || type == 5123 ? 2
-               : type == 5125 || type == 5126 ? 4 : 0;
     }
 
     // Buffers and bufferViews are checked (in that order) before anything refers to them.
@@ -728,7 +745,7 @@ private:
         return true;
     }
 
-    // tinygltf decodes Draco as it parses, through these numbers, none of them checked there.
+    // The numbers that decode_draco_primitive follows (see "KHR_draco_mesh_compression").
     bool draco_extension(const json &p, const json &draco, const std::string &where)
     {
         size_t view_index = 0;
@@ -754,13 +771,11 @@ private:
             if (accessor >= accessors.size()) {
                 return out_.set(name, "accessor " + std::to_string(accessor) + " does not exist");
             }
-            if (component_size(accessors[accessor]["componentType"].get<uint64_t>()) == 0) {
-                return out_.set(name, "accessor " + std::to_string(accessor) + " has no valid componentType for Draco");
-            }
         }
         if (p.contains("indices")) {
             uint64_t type = accessors[p["indices"].get<size_t>()]["componentType"].get<uint64_t>();
-            if (type != 5121 && type != 5123 && type != 5125) {
+            if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
                 return out_.set(where, "the indices accessor's componentType " + std::to_string(type) +
                                            " is not an unsigned byte, short or int");
             }
@@ -834,19 +849,6 @@ std::vector<unsigned char> replace_glb_json(const std::vector<unsigned char> &gl
     out.insert(out.end(), glb.begin() + 20 + long(json_size), glb.end());
     put_u32(8, out.size());
     return out;
-}
-
-int gltf_component_size(int type)
-{
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-    }
 }
 
 template <typename T>
@@ -1082,7 +1084,8 @@ private:
         return BV_SUCCESS;
     }
 
-    // A GLB by its magic, or by its name when the magic is wrong (to say so, not "invalid JSON").
+    // A GLB by its magic; also by its name when the magic is wrong, to say so rather than
+    // "invalid JSON", unless the file is JSON text after all (as other loaders take it).
     bool is_binary(const std::vector<unsigned char> &bytes) const
     {
         if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
@@ -1091,7 +1094,8 @@ private:
         std::string extension = file_.size() >= 4 ? file_.substr(file_.size() - 4) : "";
         std::transform(extension.begin(), extension.end(), extension.begin(),
                        [](unsigned char c) { return char(std::tolower(c)); });
-        return extension == ".glb";
+        auto text = std::find_if_not(bytes.begin(), bytes.end(), [](unsigned char c) { return std::isspace(c); });
+        return extension == ".glb" && (text == bytes.end() || *text != '{');
     }
 
     // See "checks before tinygltf". Kept from the JSON for later: the buffers (to name one that
@@ -1110,8 +1114,9 @@ private:
             return invalid(found.where, found.what);
         }
         if (doc.contains("buffers")) {
+            static const std::string no_uri;
             for (const json &buffer : doc["buffers"]) {
-                const std::string &uri = buffer.contains("uri") ? buffer["uri"].get_ref<const std::string &>() : "";
+                const std::string &uri = buffer.contains("uri") ? buffer["uri"].get_ref<const std::string &>() : no_uri;
                 bool external = !uri.empty() && uri.compare(0, 5, "data:") != 0;
                 json_buffers_.push_back({external ? uri : "", external, buffer["byteLength"].get<uint64_t>()});
             }
@@ -1187,7 +1192,7 @@ private:
         std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
         if (record.indices >= 0) {
             tinygltf::Accessor &accessor = model_.accessors[size_t(record.indices)];
-            int size = gltf_component_size(accessor.componentType);
+            int size = component_size(uint64_t(accessor.componentType));
             if (size < 4 && mesh->num_points() > (1u << (8 * size))) {
                 return invalid(where, std::to_string(mesh->num_points()) + " points are more than accessor " +
                                           std::to_string(record.indices) + "'s " + std::to_string(8 * size) +
