@@ -214,22 +214,24 @@ static int run_shot(int argc, char **argv)
     phase_clock clock = {.enabled = options.timings, .started = now_ms()};
     double start = clock.started;
 
+    /* The scene first: a bad input file is reported without paying for an OpenGL context. */
+    bv_scene *scene = NULL;
+    bv_result result = load_scene(&options, &scene);
+    if (result != BV_SUCCESS) {
+        bv_scene_destroy(scene);
+        return fail(result);
+    }
+    phase_done(&clock, "scene");
+
     bv_context *context = NULL;
     bv_context_desc context_desc = {
         .platform = options.platform, .log = print_log, .log_user_data = &options.verbose};
-    bv_result result = bv_context_create(&context_desc, &context);
-    if (result != BV_SUCCESS) {
-        return fail(result);
-    }
-    phase_done(&clock, "context");
-    if (options.verbose) {
-        print_context(context);
-    }
-
-    bv_scene *scene = NULL;
-    result = load_scene(&options, &scene);
+    result = bv_context_create(&context_desc, &context);
     if (result == BV_SUCCESS) {
-        phase_done(&clock, "scene");
+        phase_done(&clock, "context");
+        if (options.verbose) {
+            print_context(context);
+        }
         result = render_and_write(&options, context, scene, &clock);
     }
     int code = (result == BV_SUCCESS) ? EXIT_OK : fail(result);

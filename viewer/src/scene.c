@@ -8,6 +8,7 @@
 #include "tangents.h"
 
 #include <float.h>
+#include <math.h>
 #include <time.h>
 #include <stdlib.h>
 
@@ -33,6 +34,25 @@ static bv_result build_data(const bv_scene_desc *desc, bvi_scene_data *data, bv_
                         desc->scene);
     }
     return bvi_glue_load_gltf(&options, data, report);
+}
+
+/* Supplied tangents as they are, except that quantized ones (KHR_mesh_quantization's normalized
+ * bytes and shorts) are renormalized: their xyz is unit only to within the quantization step.
+ * Float tangents from authoring tools are unit to within 1e-6 and left alone; w becomes exactly
+ * +1 or -1 either way. */
+static void renormalize_tangents(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        bvi_primitive *p = &data->primitives[i];
+        for (uint32_t v = 0; p->tangents && v < p->vertex_count; v++) {
+            float *t = &p->tangents[4 * v];
+            float length = sqrtf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+            if (length > 0.0f && fabsf(length - 1.0f) > 1e-4f) {
+                t[0] /= length, t[1] /= length, t[2] /= length;
+            }
+            t[3] = t[3] < 0.0f ? -1.0f : 1.0f;
+        }
+    }
 }
 
 /* Flat normals where a primitive has none (the spec's MUST). */
@@ -99,6 +119,7 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
     }
     bv_result result = build_data(desc, &scene->data, &scene->load_report);
     if (result == BV_SUCCESS) {
+        renormalize_tangents(&scene->data);
         result = add_missing_normals(&scene->data);
     }
     if (result == BV_SUCCESS) {
