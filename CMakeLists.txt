@@ -49,8 +49,10 @@ add_custom_command(
 add_library(bumpview_glue OBJECT
     third_party_glue/tinygltf_impl.cpp
     third_party_glue/gltf_accessor.cpp
+    third_party_glue/gltf_draco.cpp
     third_party_glue/gltf_fs.cpp
     third_party_glue/gltf_load.cpp
+    third_party_glue/gltf_precheck.cpp
     third_party_glue/gltf_write.cpp
     third_party_glue/image_decode.cpp
     third_party_glue/image_io.cpp)

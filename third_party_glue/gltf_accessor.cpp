@@ -1,22 +1,10 @@
 #include "gltf_accessor.h"
+#include "gltf_shared.h"
 
 #include <algorithm>
 #include <cstring>
 
 namespace {
-
-int component_size(int type)
-{
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-    }
-}
 
 int type_components(int type)
 {
@@ -153,10 +141,10 @@ bool apply_sparse(const tinygltf::Model &model, const tinygltf::Accessor &access
     size_t count = size_t(sparse.count);
     const unsigned char *indices = nullptr, *values = nullptr;
     size_t index_stride = 0, value_stride = 0;
-    size_t value_size = size_t(component_size(accessor.componentType)) * size_t(components);
+    size_t value_size = size_t(bvi_component_size(accessor.componentType)) * size_t(components);
     std::string where;
     if (!locate(model, sparse.indices.bufferView, size_t(std::max(0, sparse.indices.byteOffset)),
-                count, size_t(component_size(index_type)), false, indices, index_stride, where)) {
+                count, size_t(bvi_component_size(index_type)), false, indices, index_stride, where)) {
         error = "sparse.indices: " + where;
         return false;
     }
@@ -165,7 +153,7 @@ bool apply_sparse(const tinygltf::Model &model, const tinygltf::Accessor &access
         error = "sparse.values: " + where;
         return false;
     }
-    int component_bytes = component_size(accessor.componentType);
+    int component_bytes = bvi_component_size(accessor.componentType);
     for (size_t i = 0; i < count; i++) {
         uint32_t target = read_index(indices + i * index_stride, index_type);
         if (target >= accessor.count) {
@@ -204,7 +192,7 @@ uint64_t bvi_accessor_stored_bytes(const tinygltf::Model &model, int index)
         return 0;
     }
     const tinygltf::Accessor &a = model.accessors[size_t(index)];
-    return uint64_t(a.count) * uint64_t(component_size(a.componentType)) *
+    return uint64_t(a.count) * uint64_t(bvi_component_size(a.componentType)) *
            uint64_t(type_components(a.type));
 }
 
@@ -222,7 +210,7 @@ bool bvi_read_float_accessor(const tinygltf::Model &model, int index, int compon
                 " components per element, expected " + std::to_string(components);
         return false;
     }
-    int size = component_size(accessor->componentType);
+    int size = bvi_component_size(accessor->componentType);
     if (size == 0) {
         error = "accessor " + std::to_string(index) + " has an invalid componentType " +
                 std::to_string(accessor->componentType);
@@ -288,7 +276,7 @@ bool bvi_read_index_accessor(const tinygltf::Model &model, int index, uint64_t m
     std::string where;
     if (accessor->bufferView >= 0 &&
         !locate(model, accessor->bufferView, accessor->byteOffset, accessor->count,
-                size_t(component_size(type)), true, base, stride, where)) {
+                size_t(bvi_component_size(type)), true, base, stride, where)) {
         error = "index accessor " + std::to_string(index) + ": " + where;
         return false;
     }

@@ -28,11 +28,11 @@ bool is_inside(const std::string &root, const std::string &real)
            real[root.size()] == '/';
 }
 
-// Reads a whole file under the sandbox's rules; on failure `problem` says why, without the path.
-bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
-                  std::vector<unsigned char> &out, std::string &problem)
+// Resolves a path under the sandbox's rules to a regular file it may read; on failure `problem`
+// says why, without the path.
+bool admit(const bvi_sandbox &sandbox, const std::string &path, std::string &real,
+           struct stat &info, std::string &problem)
 {
-    std::string real;
     if (!resolve(path, real)) {
         problem = errno == ENOENT ? "does not exist" : std::strerror(errno);
         return false;
@@ -42,9 +42,20 @@ bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
                   " (--allow-outside-uris permits it)";
         return false;
     }
-    struct stat info;
     if (stat(real.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
         problem = "not a regular file";
+        return false;
+    }
+    return true;
+}
+
+// Reads a whole file under the sandbox's rules; on failure `problem` says why, without the path.
+bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
+                  std::vector<unsigned char> &out, std::string &problem)
+{
+    std::string real;
+    struct stat info;
+    if (!admit(sandbox, path, real, info, problem)) {
         return false;
     }
     if (uint64_t(info.st_size) > sandbox.max_bytes) {
@@ -123,6 +134,13 @@ bool bvi_sandbox_read(const bvi_sandbox &sandbox, const std::string &path,
         return false;
     }
     return true;
+}
+
+uint64_t bvi_sandbox_file_size(const bvi_sandbox &sandbox, const std::string &path)
+{
+    std::string real, problem;
+    struct stat info;
+    return admit(sandbox, path, real, info, problem) ? uint64_t(info.st_size) : 0;
 }
 
 tinygltf::FsCallbacks bvi_sandbox_callbacks(bvi_sandbox *sandbox)

@@ -18,6 +18,8 @@ struct bvi_sandbox {
 // Reads a whole file under the sandbox's rules; on failure `error` says why (naming the file).
 bool bvi_sandbox_read(const bvi_sandbox &sandbox, const std::string &path,
                       std::vector<unsigned char> &out, std::string &error);
+// The size of a file the sandbox would let us read, or 0 (missing, refused, not a regular file).
+uint64_t bvi_sandbox_file_size(const bvi_sandbox &sandbox, const std::string &path);
 // Callbacks for tinygltf::TinyGLTF::SetFsCallbacks; user_data is the bvi_sandbox.
 tinygltf::FsCallbacks bvi_sandbox_callbacks(bvi_sandbox *sandbox);
 

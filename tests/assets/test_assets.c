@@ -594,9 +594,6 @@ static void test_uri_spaces(void)
 
 /* ---- f. the unused mesh and images of a generated file are skipped ------------------------------ */
 
-/* With BV_CHECK_KNOWN_BUGS set, checks that fail on today's loader run too (see the report). */
-static bool known_bugs(void) { return getenv("BV_CHECK_KNOWN_BUGS") != NULL; }
-
 static bool image_is_pattern(const bvi_image *image, int side)
 {
     if (!image->pixels || image->width != side || image->height != side || image->channels != 3) {
@@ -659,23 +656,12 @@ static void check_default_scene(const bv_scene *scene, const bvt_unused_scene *f
     CHECK(info.image_count == 1 && image_is_pattern(&scene->data.images[0], BVT_SMALL_IMAGE_SIDE),
           "the decoded texture is not the 4x4 one written");
     CHECK(r->images.skipped == 2 * unused, "images skipped %u", r->images.skipped);
-    /* The bufferView image's encoded bytes are counted; the external one's too, as the header
-     * says ("encoded file bytes (skipped)"), but today's loader counts 0 for a URI image. */
+    /* The bufferView image's encoded bytes are counted, and the external one's too, as the header
+     * says ("encoded file bytes (skipped)"). */
     uint64_t with_uri = file->big_image_png_bytes + file->uri_image_png_bytes;
-    if (known_bugs()) {
-        CHECK(r->images.skipped_bytes == with_uri, "images skipped %llu B, expected %llu B (bufferView "
-              "%llu + file %llu)", (unsigned long long)r->images.skipped_bytes, (unsigned long long)with_uri,
-              (unsigned long long)file->big_image_png_bytes, (unsigned long long)file->uri_image_png_bytes);
-    } else {
-        CHECK(r->images.skipped_bytes >= file->big_image_png_bytes &&
-                  r->images.skipped_bytes <= with_uri,
-              "images skipped %llu B, expected at least the bufferView's %llu B",
-              (unsigned long long)r->images.skipped_bytes, (unsigned long long)file->big_image_png_bytes);
-        if (with_unused && r->images.skipped_bytes != with_uri) {
-            printf("  KNOWN LOADER BUG: the skipped external image's %llu bytes are not counted\n",
-                   (unsigned long long)file->uri_image_png_bytes);
-        }
-    }
+    CHECK(r->images.skipped_bytes == with_uri, "images skipped %llu B, expected %llu B (bufferView "
+          "%llu + file %llu)", (unsigned long long)r->images.skipped_bytes, (unsigned long long)with_uri,
+          (unsigned long long)file->big_image_png_bytes, (unsigned long long)file->uri_image_png_bytes);
 }
 
 /* Scene 1 draws the large mesh too: the same counts must then say "loaded", which shows that the
