@@ -76,7 +76,7 @@ add_library(bumpview_core STATIC
     viewer/src/scene.c
     viewer/src/scene_data.c
     viewer/src/scene_gpu.c
-    viewer/src/mikktspace.c
+    viewer/src/mikk_tangents.c
     viewer/src/tangents.c
     viewer/src/target.c
     samples/sample_scene.c

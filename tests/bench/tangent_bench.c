@@ -6,7 +6,7 @@
  * on the same triangles.
  * usage: tangent_bench [RUNS] [CELLS] [--dump FILE] */
 #include "meshes.h"
-#include "mikktspace.h"
+#include "mikk_tangents.h"
 
 #include <stdio.h>
 #include <stdlib.h>

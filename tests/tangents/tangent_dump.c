@@ -6,7 +6,7 @@
  * corner positions[3], normals[3], uvs[2], ours[4] and, if present, file tangents[4] (f32). */
 #include "bumpview.h"
 #include "meshes.h"
-#include "mikktspace.h"
+#include "mikk_tangents.h"
 #include "scene.h"
 #include "tangents.h"
 

@@ -2,7 +2,7 @@
  * that splits only the vertices that must split, and KHR_texture_transform turning the frame. */
 #include "check.h"
 #include "meshes.h"
-#include "mikktspace.h"
+#include "mikk_tangents.h"
 #include "tangents.h"
 
 #include <math.h>

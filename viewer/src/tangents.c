@@ -1,10 +1,10 @@
 /* Tangents for a normal-mapped primitive without usable ones: MikkTSpace per corner
- * (mikktspace.c), then an indexed mesh again in which only the vertices whose corners got
+ * (mikk_tangents.c), then an indexed mesh again in which only the vertices whose corners got
  * different tangents are split. */
 #include "tangents.h"
 
 #include "error.h"
-#include "mikktspace.h"
+#include "mikk_tangents.h"
 
 #include <math.h>
 #include <stdlib.h>

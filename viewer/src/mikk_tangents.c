@@ -24,7 +24,7 @@
  * 1e-30 to 1e30). Non-finite input only ever makes a triangle degenerate.
  * Corners left without a tangent get a fallback perpendicular to the normal and are counted.
  * glTF's handedness is the reference's negated: glTF's v runs down the image, the reference's up. */
-#include "mikktspace.h"
+#include "mikk_tangents.h"
 
 #include "error.h"
 #include "parallel.h"

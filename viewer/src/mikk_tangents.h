@@ -1,4 +1,4 @@
-/* Internal: MikkTSpace-compatible tangents per triangle corner (mikktspace.c). */
+/* Internal: MikkTSpace-compatible tangents per triangle corner (mikk_tangents.c, our own code). */
 #ifndef BV_MIKKTSPACE_H
 #define BV_MIKKTSPACE_H
 
