@@ -287,7 +287,8 @@ private:
         if (bytes.size() > UINT_MAX) { // tinygltf takes the size as an unsigned int
             return invalid("", "file too large");
         }
-        // The phase is all that turns the file's bytes into model_: checks, tinygltf, Draco.
+        // The phase is all that turns the file's bytes into model_: checks and tinygltf. Draco
+        // data is decoded later, mesh by mesh, only for the meshes the drawn scene reaches.
         auto started = std::chrono::steady_clock::now();
         bool binary = is_binary(bytes);
         bv_result result = check_before_parsing(bytes, binary);
@@ -296,9 +297,6 @@ private:
         }
         if (result == BV_SUCCESS) {
             result = check_extensions();
-        }
-        if (result == BV_SUCCESS) {
-            result = decode_draco();
         }
         report_.parse_ms = elapsed_ms(started);
         return result;
@@ -396,10 +394,24 @@ private:
     }
 
     // See gltf_draco.h.
-    bv_result decode_draco()
+    // Decodes the Draco primitives of one mesh, when it is first converted.
+    bv_result decode_draco(int mesh_index)
     {
+        std::vector<bvi_draco_primitive> mine;
+        for (const bvi_draco_primitive &primitive : draco_) {
+            if (primitive.mesh == size_t(mesh_index)) {
+                mine.push_back(primitive);
+            }
+        }
+        if (mine.empty()) {
+            return BV_SUCCESS;
+        }
+        auto started = std::chrono::steady_clock::now();
         bvi_problem found;
-        return bvi_decode_draco(model_, draco_, found) ? BV_SUCCESS : invalid(found.where, found.what);
+        bool ok = bvi_decode_draco(model_, mine, found);
+        report_.draco_ms += elapsed_ms(started);
+        report_.draco_primitives += uint32_t(mine.size());
+        return ok ? BV_SUCCESS : invalid(found.where, found.what);
     }
 
     static void trim(std::string &text)
@@ -632,6 +644,10 @@ private:
             return BV_SUCCESS;
         }
         mesh_converted_[size_t(mesh_index)] = true;
+        bv_result decoded = decode_draco(mesh_index);
+        if (decoded != BV_SUCCESS) {
+            return decoded;
+        }
         const tinygltf::Mesh &mesh = model_.meshes[size_t(mesh_index)];
         for (size_t p = 0; p < mesh.primitives.size(); p++) {
             std::string where = "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(p) + "]";

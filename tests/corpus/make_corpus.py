@@ -418,6 +418,18 @@ def extension_cases(c):
     garbage = base_bin()[:8] + random.Random(5).randbytes(60)
     c.gltf("draco_garbage_payload", edited(draco(2), textured=False), bin_bytes=garbage)
 
+    # The same garbage in a mesh that only a node outside the scene uses: never decoded, so the
+    # file renders (the drawn mesh is a plain, unindexed copy whose positions, left without a
+    # bufferView by the Draco edit, are zeros).
+    def draco_unreached(g):
+        plain = json.loads(json.dumps(prim(g)))
+        plain.pop("indices")
+        draco(2)(g)
+        g["meshes"].append({"primitives": [plain]})
+        g["nodes"][0]["mesh"] = 1
+        g["nodes"].append({"mesh": 0})
+    c.gltf("valid_draco_garbage_unreached", edited(draco_unreached, textured=False), bin_bytes=garbage)
+
     def draco_no_indices(g):
         draco(2)(g)
         prim(g).pop("indices")

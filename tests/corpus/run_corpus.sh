@@ -23,6 +23,7 @@ valid_data_uris||
 valid_binary_textured||
 valid_draco||
 valid_draco_binary||
+valid_draco_garbage_unreached||
 glb_empty|GLB header: the file is empty|
 glb_cut_in_header|shorter than the 12-byte header|
 glb_cut_in_json|it is truncated|

@@ -146,10 +146,12 @@ static void print_scene(const bv_scene *scene, const char *input)
         print_counts("accessors", &load->accessors);
         print_counts("images", &load->images);
         fprintf(stderr,
-                "bumpview:   parse %.1f ms, convert %.1f ms, image decode %.1f ms (%d threads), "
+                "bumpview:   parse %.1f ms, convert %.1f ms (Draco %.1f ms, %u primitives), "
+                "image decode %.1f ms (%d threads), "
                 "tangents %.1f ms (%u primitives, %u corners without a defined tangent), "
                 "%u warnings\n",
-                load->parse_ms, load->convert_ms, load->image_decode_ms, load->image_threads,
+                load->parse_ms, load->convert_ms, load->draco_ms, load->draco_primitives,
+                load->image_decode_ms, load->image_threads,
                 load->tangents_ms, load->tangent_primitives, load->tangent_fallback_corners,
                 load->warnings);
     }

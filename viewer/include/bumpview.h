@@ -111,8 +111,10 @@ typedef struct bv_load_report {
     bv_load_counts accessors;  /* bytes: as stored in the file */
     bv_load_counts images;     /* bytes: decoded pixels (loaded) or encoded file bytes (skipped) */
     uint32_t warnings;
-    double parse_ms;           /* JSON, buffers and Draco decoding (tinygltf) */
-    double convert_ms;         /* to the plain C scene */
+    double parse_ms;           /* checks, JSON and buffers (tinygltf) */
+    double convert_ms;         /* to the plain C scene, Draco decoding included */
+    double draco_ms;           /* Draco decoding alone (reached meshes only) */
+    uint32_t draco_primitives; /* Draco primitives decoded */
     double image_decode_ms;    /* wall time of the (parallel) image decoding */
     int image_threads;
     double tangents_ms;        /* MikkTSpace generation, over all primitives that needed it */
