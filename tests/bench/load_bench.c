@@ -4,7 +4,8 @@
  * OpenImageIO's one-time plugin set-up, which no later load pays.
  *
  * usage: load_bench FILE [RUNS]      prints one line of medians, in milliseconds:
- *          total=.. parse=.. decode=.. convert=.. threads=.. triangles=.. images=..
+ *          total=.. parse=.. decode=.. convert=.. draco=.. threads=.. triangles=.. images=..
+ *          (convert includes draco)
  *        load_bench --generate DIR   writes DIR/skip_with.gltf (a triangle beside a large unused
  *          mesh and large unused images) and DIR/skip_without.gltf (the triangle alone) */
 #include "bumpview.h"
@@ -37,7 +38,7 @@ static double median(double *values, int count)
 }
 
 typedef struct samples {
-    double *total, *parse, *decode, *convert;
+    double *total, *parse, *decode, *convert, *draco;
 } samples;
 
 /* One load: the wall time around bv_scene_create and its report; false on a load error. */
@@ -59,23 +60,27 @@ static bool load_once(const char *path, double *total, bv_scene_info *info)
 static int bench(const char *path, int runs)
 {
     samples s = {calloc((size_t)runs, sizeof(double)), calloc((size_t)runs, sizeof(double)),
-                 calloc((size_t)runs, sizeof(double)), calloc((size_t)runs, sizeof(double))};
+                 calloc((size_t)runs, sizeof(double)), calloc((size_t)runs, sizeof(double)),
+                 calloc((size_t)runs, sizeof(double))};
     bv_scene_info info = {0};
     double warm_up;
-    bool ok = s.total && s.parse && s.decode && s.convert && load_once(path, &warm_up, &info);
+    bool ok = s.total && s.parse && s.decode && s.convert && s.draco &&
+              load_once(path, &warm_up, &info);
     for (int run = 0; ok && run < runs; run++) {
         ok = load_once(path, &s.total[run], &info);
         s.parse[run] = info.load.parse_ms;
         s.decode[run] = info.load.image_decode_ms;
         s.convert[run] = info.load.convert_ms;
+        s.draco[run] = info.load.draco_ms;
     }
     if (ok) {
-        printf("total=%.3f parse=%.3f decode=%.3f convert=%.3f threads=%d triangles=%u images=%u\n",
+        printf("total=%.3f parse=%.3f decode=%.3f convert=%.3f draco=%.3f threads=%d triangles=%u "
+               "images=%u\n",
                median(s.total, runs), median(s.parse, runs), median(s.decode, runs),
-               median(s.convert, runs), info.load.image_threads, info.triangle_count,
-               info.load.images.loaded);
+               median(s.convert, runs), median(s.draco, runs), info.load.image_threads,
+               info.triangle_count, info.load.images.loaded);
     }
-    free(s.total), free(s.parse), free(s.decode), free(s.convert);
+    free(s.total), free(s.parse), free(s.decode), free(s.convert), free(s.draco);
     return ok ? 0 : 1;
 }
 

@@ -53,13 +53,13 @@ measure() {
 bv_median() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p" "$work/bv" | median; }
 
 dashes() { printf -- '-%.0s' $(seq "$1"); }
-load_row() { printf '| %-22s | %14s | %12s | %7s | %7s | %8s | %16s | %9s |\n' "$@"; }
+load_row() { printf '| %-22s | %9s | %7s | %12s | %7s | %7s | %8s | %16s | %9s |\n' "$@"; }
 
 echo "bumpview load benchmark: medians of $runs alternating runs, each after a warm-up load, milliseconds ($(nproc) cores)"
 echo
-load_row file "parse (+Draco)" "image decode" convert rest total "tinygltf default" "bv / tiny"
-printf '|%s|%s|%s|%s|%s|%s|%s|%s|\n' "$(dashes 24)" "$(dashes 16)" "$(dashes 14)" "$(dashes 9)" "$(dashes 9)" \
-    "$(dashes 10)" "$(dashes 18)" "$(dashes 11)"
+load_row file parse Draco "image decode" convert rest total "tinygltf default" "bv / tiny"
+printf '|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n' "$(dashes 24)" "$(dashes 11)" "$(dashes 9)" "$(dashes 14)" "$(dashes 9)" \
+    "$(dashes 9)" "$(dashes 10)" "$(dashes 18)" "$(dashes 11)"
 notes=()
 for relative in DamagedHelmet/glTF-Binary/DamagedHelmet.glb NormalTangentTest/glTF-Binary/NormalTangentTest.glb \
                 Avocado/glTF-Draco/Avocado.gltf; do
@@ -68,12 +68,15 @@ for relative in DamagedHelmet/glTF-Binary/DamagedHelmet.glb NormalTangentTest/gl
     parse=$(bv_median parse)
     decode=$(bv_median decode)
     convert=$(bv_median convert)
+    draco=$(bv_median draco)
     tiny=$(median < "$work/tiny")
+    # convert includes the Draco decoding; the columns shown are disjoint: convert less Draco.
     rest=$(awk -v t="$total" -v p="$parse" -v d="$decode" -v c="$convert" 'BEGIN { printf "%.1f", t - p - d - c }')
+    convert=$(awk -v c="$convert" -v k="$draco" 'BEGIN { print c - k }')
     ratio=$(awk -v a="$total" -v b="$tiny" 'BEGIN { printf "%.2f", a / b }')
     star=""
     [ -s "$work/refused" ] && star="*" && cp "$work/refused" "$work/refused.note"
-    load_row "$(basename "$relative")" "$(printf %.1f "$parse")" "$(printf %.1f "$decode")" \
+    load_row "$(basename "$relative")" "$(printf %.1f "$parse")" "$(printf %.1f "$draco")" "$(printf %.1f "$decode")" \
         "$(printf %.2f "$convert")" "$rest" "$(printf %.1f "$total")" "$(printf %.1f "$tiny")$star" "$ratio"
     last=$(tail -1 "$work/bv")
     notes+=("$(basename "$relative"): $(field images "$last") images on $(field threads "$last") threads, $(field triangles "$last") triangles; baseline: $(grep -h '^tinygltf' "$work/baseline.err" | head -1)")
