@@ -226,7 +226,7 @@ public:
     ~loader()
     {
         for (bvi_primitive &p : primitives_) {
-            free_primitive(p);
+            bvi_primitive_free(&p);
         }
         for (bvi_image &image : images_) {
             std::free(image.pixels);
@@ -234,18 +234,6 @@ public:
     }
 
 private:
-    static void free_primitive(bvi_primitive &p)
-    {
-        std::free(p.positions);
-        std::free(p.normals);
-        std::free(p.tangents);
-        std::free(p.uv0);
-        std::free(p.uv1);
-        std::free(p.colors);
-        std::free(p.indices);
-        p = bvi_primitive{};
-    }
-
     bv_result invalid(const std::string &where, const std::string &what)
     {
         return bvi_fail(BV_ERROR_INVALID_FILE, "%s: %s%s%s", file_.c_str(), where.c_str(),
@@ -661,11 +649,11 @@ private:
                     primitives_.push_back(primitive); // the loader owns its arrays from here
                 }
             } catch (...) { // bad_alloc before that: they would leak
-                free_primitive(primitive);
+                bvi_primitive_free(&primitive);
                 throw;
             }
             if (result != BV_SUCCESS) {
-                free_primitive(primitive);
+                bvi_primitive_free(&primitive);
                 return result;
             }
             if (skipped) {

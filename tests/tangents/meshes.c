@@ -18,9 +18,7 @@ static bool allocate(bvi_primitive *p, uint32_t vertices, uint32_t indices)
 
 void mesh_free(bvi_primitive *p)
 {
-    free(p->positions), free(p->normals), free(p->uv0), free(p->uv1), free(p->tangents), free(p->indices);
-    free(p->colors);
-    *p = (bvi_primitive){0};
+    bvi_primitive_free(p);
 }
 
 static void grid_indices(uint32_t *out, int columns, int rows)

@@ -3,7 +3,7 @@
 #include <float.h>
 #include <stdlib.h>
 
-static void free_primitive(bvi_primitive *primitive)
+void bvi_primitive_free(bvi_primitive *primitive)
 {
     free(primitive->positions);
     free(primitive->normals);
@@ -12,6 +12,7 @@ static void free_primitive(bvi_primitive *primitive)
     free(primitive->uv1);
     free(primitive->colors);
     free(primitive->indices);
+    *primitive = (bvi_primitive){0};
 }
 
 void bvi_scene_data_free(bvi_scene_data *data)
@@ -20,7 +21,7 @@ void bvi_scene_data_free(bvi_scene_data *data)
         return;
     }
     for (uint32_t i = 0; i < data->primitive_count; i++) {
-        free_primitive(&data->primitives[i]);
+        bvi_primitive_free(&data->primitives[i]);
     }
     for (uint32_t i = 0; i < data->image_count; i++) {
         free(data->images[i].pixels);

@@ -136,6 +136,8 @@ typedef struct bvi_scene_data {
 } bvi_scene_data;
 
 void bvi_scene_data_free(bvi_scene_data *data);
+/* Frees a primitive's arrays and zeroes it. */
+void bvi_primitive_free(bvi_primitive *primitive);
 /* Recomputes a primitive's object-space bounds from its positions. */
 void bvi_primitive_compute_bounds(bvi_primitive *primitive);
 /* The default material of glTF (section 3.9.6): white, no textures. */

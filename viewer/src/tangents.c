@@ -43,7 +43,8 @@ static bool grow_arrays(attribute_array *arrays, int count, size_t vertices)
 }
 
 /* Corner k keeps its vertex when it is the first to claim it or agrees with it bit for bit;
- * otherwise it goes to an earlier split of the same vertex that agrees, or to a new one. */
+ * otherwise it goes to an earlier split of the same vertex that agrees, or to a new one. The
+ * attribute arrays grow once, by the splits actually made, after the corners are assigned. */
 static bv_result reindex(bvi_primitive *p, const float *corner_tangents, uint32_t *split_count)
 {
     uint32_t n = p->vertex_count, corners = p->index_count;
@@ -51,12 +52,10 @@ static bv_result reindex(bvi_primitive *p, const float *corner_tangents, uint32_
     size_t capacity = (size_t)n + corners;
     float *tangents = malloc(capacity * 4 * sizeof(float));
     uint32_t *next_split = malloc(capacity * sizeof(uint32_t)); /* chain of a vertex's splits */
+    uint32_t *origin = malloc(((size_t)corners + 1) * sizeof(uint32_t)); /* split -> its vertex */
     uint8_t *claimed = calloc(n + 1, 1);
-    attribute_array arrays[] = {{&p->positions, 3}, {&p->normals, 3}, {&p->uv0, 2}, {&p->uv1, 2},
-                                {&p->colors, 4}};
-    int array_count = (int)(sizeof arrays / sizeof arrays[0]);
-    if (!tangents || !next_split || !claimed || !grow_arrays(arrays, array_count, capacity)) {
-        free(tangents), free(next_split), free(claimed);
+    if (!tangents || !next_split || !origin || !claimed) {
+        free(tangents), free(next_split), free(origin), free(claimed);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
     }
     uint32_t vertex_count = n;
@@ -76,7 +75,7 @@ static bv_result reindex(bvi_primitive *p, const float *corner_tangents, uint32_
         }
         if (candidate == UINT32_MAX) {
             candidate = vertex_count++;
-            copy_vertex(arrays, array_count, v, candidate);
+            origin[candidate - n] = v;
             memcpy(&tangents[4 * (size_t)candidate], t, 4 * sizeof(float));
             next_split[candidate] = UINT32_MAX;
             next_split[last] = candidate;
@@ -90,7 +89,17 @@ static bv_result reindex(bvi_primitive *p, const float *corner_tangents, uint32_
         }
     }
     free(next_split), free(claimed);
-    grow_arrays(arrays, array_count, vertex_count); /* shrinking cannot fail in practice */
+    attribute_array arrays[] = {{&p->positions, 3}, {&p->normals, 3}, {&p->uv0, 2}, {&p->uv1, 2},
+                                {&p->colors, 4}};
+    int array_count = (int)(sizeof arrays / sizeof arrays[0]);
+    if (vertex_count > n && !grow_arrays(arrays, array_count, vertex_count)) {
+        free(tangents), free(origin);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
+    }
+    for (uint32_t split = n; split < vertex_count; split++) {
+        copy_vertex(arrays, array_count, origin[split - n], split);
+    }
+    free(origin);
     float *fitted = realloc(tangents, (size_t)vertex_count * 4 * sizeof(float));
     free(p->tangents);
     p->tangents = fitted ? fitted : tangents;
