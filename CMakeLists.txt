@@ -68,6 +68,7 @@ add_library(bumpview_core STATIC
     viewer/src/error.c
     viewer/src/flat_normals.c
     viewer/src/image.c
+    viewer/src/large_alloc.c
     viewer/src/math3d.c
     viewer/src/output_file.c
     viewer/src/parallel.c

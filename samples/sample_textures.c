@@ -1,6 +1,7 @@
 #include "sample_textures.h"
 
 #include "error.h"
+#include "large_alloc.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -61,7 +62,7 @@ static uint8_t linear_to_srgb8(float linear)
 static bv_result allocate_image(int width, int height, bvi_image *out)
 {
     *out = (bvi_image){.width = width, .height = height, .channels = 3};
-    out->pixels = malloc((size_t)width * (size_t)height * 3);
+    out->pixels = bvi_large_alloc((size_t)width * (size_t)height * 3);
     return out->pixels ? BV_SUCCESS
                        : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "sample textures: out of memory");
 }

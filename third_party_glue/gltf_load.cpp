@@ -13,6 +13,7 @@
 
 extern "C" {
 #include "error.h"
+#include "large_alloc.h"
 }
 
 #include <algorithm>
@@ -229,7 +230,7 @@ public:
             bvi_primitive_free(&p);
         }
         for (bvi_image &image : images_) {
-            std::free(image.pixels);
+            bvi_large_free(image.pixels);
         }
     }
 

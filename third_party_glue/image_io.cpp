@@ -3,6 +3,8 @@
 #include "png_memory.h"
 
 #include "write_output.h"
+#include "image_decode.h"
+#include "large_alloc.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -67,13 +69,13 @@ static bv_result read_image(const char *path, bvi_image *out)
                         spec.width, spec.height, spec.depth, spec.nchannels);
     }
     size_t bytes = size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels);
-    uint8_t *pixels = static_cast<uint8_t *>(std::malloc(bytes));
+    uint8_t *pixels = static_cast<uint8_t *>(bvi_large_alloc(bytes));
     if (!pixels) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: image of %dx%d: out of memory", path,
                         spec.width, spec.height);
     }
-    if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels)) {
-        std::free(pixels);
+    if (!bvi_read_pixels8(*input, spec.nchannels, pixels)) {
+        bvi_large_free(pixels);
         return bvi_fail(BV_ERROR_INVALID_FILE, "%s: cannot read image: %s", path,
                         input->geterror().c_str());
     }

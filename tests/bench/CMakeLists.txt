@@ -20,3 +20,9 @@ add_executable(tangent_bench tangent_bench.c)
 target_compile_options(tangent_bench PRIVATE ${BV_WARNINGS})
 target_compile_definitions(tangent_bench PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(tangent_bench PRIVATE bv_test_meshes)
+
+# The cost of fresh memory in small and huge pages (viewer/src/large_alloc.h).
+add_executable(page_bench page_bench.c)
+target_compile_options(page_bench PRIVATE ${BV_WARNINGS})
+target_include_directories(page_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+target_link_libraries(page_bench PRIVATE bumpview_core)

@@ -1,6 +1,7 @@
 /* bv_image: screenshots and reference images, read and written through the OpenImageIO glue. */
 #include "error.h"
 #include "glue.h"
+#include "large_alloc.h"
 
 #include <stdlib.h>
 
@@ -38,7 +39,7 @@ bv_result bv_image_read(const char *path, bv_image *out_image)
 void bv_image_free(bv_image *image)
 {
     if (image) {
-        free(image->pixels);
+        bvi_large_free(image->pixels);
         *image = (bv_image){0};
     }
 }

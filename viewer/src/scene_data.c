@@ -1,5 +1,7 @@
 #include "scene_data.h"
 
+#include "large_alloc.h"
+
 #include <float.h>
 #include <stdlib.h>
 
@@ -24,7 +26,7 @@ void bvi_scene_data_free(bvi_scene_data *data)
         bvi_primitive_free(&data->primitives[i]);
     }
     for (uint32_t i = 0; i < data->image_count; i++) {
-        free(data->images[i].pixels);
+        bvi_large_free(data->images[i].pixels);
     }
     free(data->primitives);
     free(data->materials);

@@ -1,6 +1,7 @@
 #include "target.h"
 
 #include "error.h"
+#include "large_alloc.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -125,7 +126,7 @@ bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
     }
     int w = target->width, h = target->height;
     size_t row_bytes = (size_t)w * 3;
-    uint8_t *pixels = malloc(row_bytes * (size_t)h);
+    uint8_t *pixels = bvi_large_alloc(row_bytes * (size_t)h);
     if (!pixels) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "read-back of %dx%d pixels: out of memory", w, h);
     }
@@ -138,14 +139,14 @@ bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
-        free(pixels);
+        bvi_large_free(pixels);
         return bvi_fail(BV_ERROR_GL, "read-back of %dx%d pixels failed (GL error 0x%x)", w, h,
                         error);
     }
     /* OpenGL's first row is the bottom one; image files start at the top. */
     uint8_t *swap = malloc(row_bytes);
     if (!swap) {
-        free(pixels);
+        bvi_large_free(pixels);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "read-back: out of memory");
     }
     for (int top = 0, bottom = h - 1; top < bottom; top++, bottom--) {
