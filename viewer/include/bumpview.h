@@ -164,9 +164,18 @@ void bv_target_destroy(bv_target *target);
 
 /* ---- rendering -------------------------------------------------------------------------------- */
 
+/* How normal maps are stored on the GPU. Every format decodes 2c - 1, applies the glTF scale to
+ * x and y and normalizes; the two-channel ones rebuild z = sqrt(max(0, 1 - x^2 - y^2)) first,
+ * from the unscaled x and y. Mip chains are built on the CPU from renormalized averages. */
 typedef enum bv_normal_format {
-    BV_NORMAL_FORMAT_RGB8 = 0, /* the normal map as stored, RGB decoded as 2c - 1 */
-    BV_NORMAL_FORMAT_NONE,     /* normal mapping off: the interpolated normal */
+    BV_NORMAL_FORMAT_RGB8 = 0,   /* RGB8 as stored */
+    BV_NORMAL_FORMAT_NONE,       /* normal mapping off: the interpolated normal */
+    BV_NORMAL_FORMAT_RG8,        /* red and green only, z rebuilt */
+    BV_NORMAL_FORMAT_BC5,        /* RGTC2 / BC5 blocks from bumpview's own encoder, z rebuilt */
+    BV_NORMAL_FORMAT_BC5_DRIVER, /* RG8 data uploaded into RGTC2: the driver encodes, z rebuilt */
+    BV_NORMAL_FORMAT_OCT8,       /* hemi-octahedral encoding in RG8 */
+    BV_NORMAL_FORMAT_RGB16F,     /* half floats decoded from the source: the error baseline */
+    BV_NORMAL_FORMAT_COUNT
 } bv_normal_format;
 
 typedef struct bv_camera {

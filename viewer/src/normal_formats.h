@@ -1,0 +1,88 @@
+/* Internal: normal-map storage formats. A normal map is decoded once into float vectors, its mip
+ * chain built from those (averaged, then renormalized per level: never a box filter on the
+ * encoded bytes), and each level encoded in the format asked for. The CPU decoders here do what
+ * the shader does, so that the error of each format can be measured against the float chain. */
+#ifndef BV_NORMAL_FORMATS_H
+#define BV_NORMAL_FORMATS_H
+
+#include "bumpview.h"
+#include "scene_data.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* 16 levels cover every side up to 32768 texels. */
+#define BVI_MAX_MIP_LEVELS 16
+
+/* One level of the float reference. */
+typedef struct bvi_normal_level {
+    int width, height;
+    float *normals; /* unit vectors, 3 floats per texel, top row first (+z where undefined) */
+    float *lengths; /* length of the mean of the covered level-0 normals before renormalizing,
+                     * 1 per texel (Toksvig's factor comes from it; 1 at level 0) */
+} bvi_normal_level;
+
+/* The float reference mip chain of a normal map, down to 1x1 (GL's sizes: each level halves and
+ * rounds down, at least 1). */
+typedef struct bvi_normal_chain {
+    int level_count;
+    bvi_normal_level levels[BVI_MAX_MIP_LEVELS];
+} bvi_normal_chain;
+
+/* What the source image looked like while it was decoded. */
+typedef struct bvi_normal_source_stats {
+    uint64_t texels;
+    uint64_t below_horizon; /* z < 0 after 2c - 1 */
+    uint64_t far_from_unit; /* | |n| - 1 | > 0.1 before normalizing */
+    bool grey;              /* every texel has r == g == b (or one channel): a height map */
+} bvi_normal_source_stats;
+
+/* Decodes `source` (1 to 4 channels of 8 bits: 2c - 1 per channel; z rebuilt for 1 and 2
+ * channels) and builds the chain. `threads`: 0 for one per core. Stats may be NULL. */
+bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_normal_chain *out,
+                                 bvi_normal_source_stats *stats);
+void bvi_normal_chain_free(bvi_normal_chain *chain);
+
+/* One encoded level: the bytes as uploaded (tightly packed rows; BC5: 16-byte blocks of 4x4
+ * texels, row-major, ceil(w/4) x ceil(h/4)). */
+typedef struct bvi_encoded_level {
+    int width, height;
+    uint8_t *data;
+    size_t bytes;
+} bvi_encoded_level;
+
+typedef struct bvi_encoded_map {
+    bv_normal_format format;
+    int level_count;
+    bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
+} bvi_encoded_map;
+
+/* Encodes every level of `chain` in `format` (not BV_NORMAL_FORMAT_NONE). Level 0 keeps the
+ * source's own bytes where the format stores them unchanged (RGB8's RGB, RG8's and BC5's red
+ * and green); the other levels, and oct8 and rgb16f everywhere, come from the chain.
+ * BV_NORMAL_FORMAT_BC5_DRIVER encodes to RG8: the driver compresses at upload. */
+bv_result bvi_normal_map_encode(const bvi_image *source, const bvi_normal_chain *chain,
+                                bv_normal_format format, int threads, bvi_encoded_map *out);
+void bvi_encoded_map_free(bvi_encoded_map *map);
+
+/* Decodes one encoded level as the shader does with scale 1: unit vectors, 3 floats per texel,
+ * width * height * 3. `format` is the format of the bytes (a BC5_DRIVER map read back from the
+ * driver is BC5; before upload it is RG8). */
+void bvi_normal_level_decode(bv_normal_format format, const bvi_encoded_level *level,
+                             float *out_normals);
+
+/* Bytes the texture of one level takes on the GPU, as its format stores it. */
+size_t bvi_normal_level_gpu_bytes(bv_normal_format format, int width, int height);
+
+/* The format's name as the command line spells it ("rgb8", "bc5-driver", ...), NULL if none. */
+const char *bvi_normal_format_name(bv_normal_format format);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
