@@ -34,7 +34,8 @@ if(BV_SANITIZE)
 endif()
 
 # Shaders are embedded into the binary so that it runs from any directory.
-set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag)
+set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
+               ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
 string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
 add_custom_command(
@@ -67,6 +68,8 @@ add_library(bumpview_core STATIC
     viewer/src/egl_context.c
     viewer/src/error.c
     viewer/src/flat_normals.c
+    viewer/src/bc5.c
+    viewer/src/half_float.c
     viewer/src/image.c
     viewer/src/large_alloc.c
     viewer/src/math3d.c
@@ -78,6 +81,9 @@ add_library(bumpview_core STATIC
     viewer/src/scene_data.c
     viewer/src/scene_gpu.c
     viewer/src/mikk_tangents.c
+    viewer/src/normal_chain.c
+    viewer/src/normal_encode.c
+    viewer/src/normal_upload.c
     viewer/src/tangents.c
     viewer/src/target.c
     samples/sample_scene.c

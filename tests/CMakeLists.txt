@@ -30,4 +30,5 @@ set(BV_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH "the shared 
 add_subdirectory(assets)
 add_subdirectory(corpus)
 add_subdirectory(tangents)
+add_subdirectory(normals)
 add_subdirectory(bench)

@@ -41,8 +41,8 @@ typedef struct bvi_normal_source_stats {
     bool grey;              /* every texel has r == g == b (or one channel): a height map */
 } bvi_normal_source_stats;
 
-/* Decodes `source` (1 to 4 channels of 8 bits: 2c - 1 per channel; z rebuilt for 1 and 2
- * channels) and builds the chain. `threads`: 0 for one per core. Stats may be NULL. */
+/* Decodes `source` (1 to 4 channels of 8 bits, 2c - 1 per channel; glTF samples .rgb, so one
+ * or two channels, grey or grey + alpha, read as (L, L, L)) and builds the chain. `threads`: 0 for one per core. Stats may be NULL. */
 bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_normal_chain *out,
                                  bvi_normal_source_stats *stats);
 void bvi_normal_chain_free(bvi_normal_chain *chain);
@@ -64,6 +64,7 @@ typedef struct bvi_encoded_map {
 /* Encodes every level of `chain` in `format` (not BV_NORMAL_FORMAT_NONE). Level 0 keeps the
  * source's own bytes where the format stores them unchanged (RGB8's RGB, RG8's and BC5's red
  * and green); the other levels, and oct8 and rgb16f everywhere, come from the chain.
+ * With `source` NULL every level comes from the chain (tests feed exact vectors so).
  * BV_NORMAL_FORMAT_BC5_DRIVER encodes to RG8: the driver compresses at upload. */
 bv_result bvi_normal_map_encode(const bvi_image *source, const bvi_normal_chain *chain,
                                 bv_normal_format format, int threads, bvi_encoded_map *out);

@@ -1,0 +1,250 @@
+/* The float reference of a normal map: level 0 decoded from the image, each further level the
+ * area-weighted mean of the level-0 unit vectors it covers, renormalized. The length of that mean
+ * is kept: short means mark bumpy, minified regions (Toksvig's factor). */
+#include "normal_formats.h"
+
+#include "error.h"
+#include "large_alloc.h"
+#include "parallel.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Work below this many texels is not worth a second thread. */
+#define PARALLEL_TEXELS (64u * 1024u)
+
+typedef struct row_stats {
+    uint32_t below_horizon, far_from_unit;
+    bool grey;
+} row_stats;
+
+/* glTF samples .rgb: an image of one or two channels (grey, grey + alpha) reads as (L, L, L). */
+static void texel_vector(const uint8_t *texel, int channels, float out[3])
+{
+    const float to_signed = 2.0f / 255.0f;
+    for (int c = 0; c < 3; c++) {
+        out[c] = (float)texel[channels >= 3 ? c : 0] * to_signed - 1.0f;
+    }
+}
+
+static void store_unit(const float v[3], float *normal, float *length)
+{
+    float len = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (len > 1e-12f) {
+        normal[0] = v[0] / len;
+        normal[1] = v[1] / len;
+        normal[2] = v[2] / len;
+    } else {
+        normal[0] = normal[1] = 0.0f; /* no direction: the unperturbed surface normal */
+        normal[2] = 1.0f;
+    }
+    *length = len;
+}
+
+typedef struct decode_job {
+    const bvi_image *source;
+    bvi_normal_level *level;
+    row_stats *rows;
+} decode_job;
+
+static void decode_rows(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const decode_job *job = user;
+    const bvi_image *image = job->source;
+    int channels = image->channels;
+    for (uint32_t y = begin; y < end; y++) {
+        row_stats stats = {.grey = true};
+        size_t first = (size_t)y * (size_t)image->width;
+        for (size_t i = first; i < first + (size_t)image->width; i++) {
+            const uint8_t *texel = &image->pixels[i * (size_t)channels];
+            float v[3], length;
+            texel_vector(texel, channels, v);
+            store_unit(v, &job->level->normals[3 * i], &length);
+            job->level->lengths[i] = 1.0f;
+            stats.below_horizon += v[2] < 0.0f;
+            stats.far_from_unit += fabsf(length - 1.0f) > 0.1f;
+            stats.grey = stats.grey && (channels < 3 || (texel[0] == texel[1] && texel[1] == texel[2]));
+        }
+        job->rows[y] = stats;
+    }
+}
+
+/* The source texels one destination texel covers along an axis, with their share of it. A level
+ * halves and rounds down, so a texel covers 2 to 3 source texels: at most 4 partly. */
+typedef struct axis_taps {
+    uint32_t first;
+    int count;
+    float weight[4];
+} axis_taps;
+
+static void compute_taps(int source_size, int size, axis_taps *taps)
+{
+    double scale = (double)source_size / (double)size;
+    for (int i = 0; i < size; i++) {
+        double start = i * scale, end = (i + 1) * scale;
+        int first = (int)floor(start);
+        int last = (int)ceil(end) - 1;
+        last = last >= source_size ? source_size - 1 : last;
+        taps[i].first = (uint32_t)first;
+        taps[i].count = last - first + 1;
+        for (int j = first; j <= last; j++) {
+            double covered = fmin(end, j + 1.0) - fmax(start, (double)j);
+            taps[i].weight[j - first] = (float)(covered / scale);
+        }
+    }
+}
+
+typedef struct filter_job {
+    const float *source_means; /* 3 floats per texel of the level above */
+    int source_width;
+    const axis_taps *taps_x, *taps_y;
+    bvi_normal_level *level;
+    float *means;
+} filter_job;
+
+static void filter_rows(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const filter_job *job = user;
+    int width = job->level->width;
+    for (uint32_t y = begin; y < end; y++) {
+        const axis_taps *ty = &job->taps_y[y];
+        for (int x = 0; x < width; x++) {
+            const axis_taps *tx = &job->taps_x[x];
+            float sum[3] = {0.0f, 0.0f, 0.0f};
+            for (int j = 0; j < ty->count; j++) {
+                const float *row = &job->source_means[3 * ((size_t)(ty->first + (uint32_t)j) * (size_t)job->source_width)];
+                for (int i = 0; i < tx->count; i++) {
+                    const float *m = &row[3 * (tx->first + (uint32_t)i)];
+                    float w = ty->weight[j] * tx->weight[i];
+                    sum[0] += w * m[0];
+                    sum[1] += w * m[1];
+                    sum[2] += w * m[2];
+                }
+            }
+            size_t at = (size_t)y * (size_t)width + (size_t)x;
+            memcpy(&job->means[3 * at], sum, sizeof sum);
+            store_unit(sum, &job->level->normals[3 * at], &job->level->lengths[at]);
+        }
+    }
+}
+
+static int threads_for(int threads, size_t texels)
+{
+    return texels < PARALLEL_TEXELS ? 1 : threads;
+}
+
+static bool allocate_level(bvi_normal_level *level, int width, int height)
+{
+    size_t texels = (size_t)width * (size_t)height;
+    level->width = width;
+    level->height = height;
+    level->normals = bvi_large_alloc(texels * 3 * sizeof(float));
+    level->lengths = bvi_large_alloc(texels * sizeof(float));
+    return level->normals && level->lengths;
+}
+
+static bv_result decode_level0(const bvi_image *source, int threads, bvi_normal_chain *chain,
+                               bvi_normal_source_stats *stats)
+{
+    bvi_normal_level *level = &chain->levels[0];
+    row_stats *rows = bvi_large_alloc((size_t)source->height * sizeof *rows);
+    if (!allocate_level(level, source->width, source->height) || !rows) {
+        bvi_large_free(rows);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map of %dx%d: out of memory",
+                        source->width, source->height);
+    }
+    decode_job job = {source, level, rows};
+    bvi_parallel_for((uint32_t)source->height,
+                     threads_for(threads, (size_t)source->width * (size_t)source->height),
+                     decode_rows, &job);
+    bvi_normal_source_stats total = {.texels = (uint64_t)source->width * (uint64_t)source->height,
+                                     .grey = true};
+    for (int y = 0; y < source->height; y++) {
+        total.below_horizon += rows[y].below_horizon;
+        total.far_from_unit += rows[y].far_from_unit;
+        total.grey = total.grey && rows[y].grey;
+    }
+    bvi_large_free(rows);
+    if (stats) {
+        *stats = total;
+    }
+    return BV_SUCCESS;
+}
+
+/* Level `index` from the means of the level above (level 0's means are its unit vectors). */
+static bv_result filter_level(bvi_normal_chain *chain, int index, const float *source_means,
+                              float *means, int threads)
+{
+    const bvi_normal_level *above = &chain->levels[index - 1];
+    int width = above->width > 1 ? above->width / 2 : 1;
+    int height = above->height > 1 ? above->height / 2 : 1;
+    bvi_normal_level *level = &chain->levels[index];
+    axis_taps *taps_x = bvi_large_alloc((size_t)(width + height) * sizeof *taps_x);
+    if (!allocate_level(level, width, height) || !taps_x) {
+        bvi_large_free(taps_x);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map mip level %d: out of memory", index);
+    }
+    axis_taps *taps_y = taps_x + width;
+    compute_taps(above->width, width, taps_x);
+    compute_taps(above->height, height, taps_y);
+    filter_job job = {source_means, above->width, taps_x, taps_y, level, means};
+    bvi_parallel_for((uint32_t)height, threads_for(threads, (size_t)width * (size_t)height),
+                     filter_rows, &job);
+    bvi_large_free(taps_x);
+    return BV_SUCCESS;
+}
+
+bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_normal_chain *out,
+                                 bvi_normal_source_stats *stats)
+{
+    *out = (bvi_normal_chain){0};
+    if (!source->pixels || source->width < 1 || source->height < 1 || source->channels < 1 ||
+        source->channels > 4) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal map: no pixels, or %d channels",
+                        source->channels);
+    }
+    int levels = 1;
+    for (int side = source->width > source->height ? source->width : source->height; side > 1; side /= 2) {
+        levels++;
+    }
+    if (levels > BVI_MAX_MIP_LEVELS) {
+        return bvi_fail(BV_ERROR_UNSUPPORTED, "normal map of %dx%d: over %d mip levels",
+                        source->width, source->height, BVI_MAX_MIP_LEVELS);
+    }
+    out->level_count = 1;
+    bv_result result = decode_level0(source, threads, out, stats);
+    /* Means of the level being made and of the one above; level 1 is the biggest needed. */
+    size_t scratch_texels = (size_t)(source->width / 2 + 1) * (size_t)(source->height / 2 + 1);
+    float *means[2] = {NULL, NULL};
+    if (result == BV_SUCCESS && levels > 1) {
+        means[0] = bvi_large_alloc(scratch_texels * 3 * sizeof(float));
+        means[1] = bvi_large_alloc(scratch_texels * 3 * sizeof(float));
+        if (!means[0] || !means[1]) {
+            result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map mip chain: out of memory");
+        }
+    }
+    const float *above = out->levels[0].normals;
+    for (int i = 1; i < levels && result == BV_SUCCESS; i++) {
+        float *here = means[i & 1];
+        result = filter_level(out, i, above, here, threads);
+        out->level_count = i + 1;
+        above = here;
+    }
+    bvi_large_free(means[0]);
+    bvi_large_free(means[1]);
+    if (result != BV_SUCCESS) {
+        bvi_normal_chain_free(out);
+    }
+    return result;
+}
+
+void bvi_normal_chain_free(bvi_normal_chain *chain)
+{
+    for (int i = 0; i < chain->level_count; i++) {
+        bvi_large_free(chain->levels[i].normals);
+        bvi_large_free(chain->levels[i].lengths);
+    }
+    *chain = (bvi_normal_chain){0};
+}
