@@ -80,6 +80,7 @@ add_library(bumpview_core STATIC
     viewer/src/scene.c
     viewer/src/scene_data.c
     viewer/src/scene_gpu.c
+    viewer/src/scene_normal_maps.c
     viewer/src/mikk_tangents.c
     viewer/src/normal_chain.c
     viewer/src/normal_encode.c

@@ -15,7 +15,10 @@ uniform float u_normal_scale;  // glTF normalTexture.scale, applied to x and y
 uniform float u_shininess;     // Blinn-Phong exponent
 uniform float u_ambient;
 uniform sampler2D u_base_color_texture; // sRGB, decoded by the sampler
-uniform sampler2D u_normal_texture;     // linear RGB
+uniform sampler2D u_normal_texture;     // linear, in the storage format of the variant
+#ifdef TOKSVIG
+uniform sampler2D u_toksvig_texture;    // |mean of the covered normals|, per texel and level
+#endif
 
 out vec4 o_color;
 
@@ -23,9 +26,7 @@ out vec4 o_color;
 vec3 map_normal()
 {
 #ifdef HAS_NORMAL_MAP
-    // RGB stores (n + 1) / 2; glTF 3.9.3: scale x and y, then normalize.
-    vec3 n = texture(u_normal_texture, v_uv0).rgb * 2.0 - 1.0;
-    return normalize(vec3(n.xy * u_normal_scale, n.z));
+    return bv_decode_normal(texture(u_normal_texture, v_uv0), u_normal_scale);
 #else
     return vec3(0.0, 0.0, 1.0);
 #endif
@@ -70,7 +71,14 @@ void main()
     // perturbed normal alone would let through; the perturbed N.L is clamped as usual.
     float facing = step(0.0, dot(geometric, l));
     float n_dot_l = max(dot(n, l), 0.0);
-    float specular = (n_dot_l > 0.0) ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
+    float shininess = u_shininess;
+#ifdef TOKSVIG
+    // Toksvig, "Mipmapping Normal Maps" (2005): where the filtered normals spread, their mean is
+    // shorter; the exponent that matches that spread is ft * s, ft = |Na| / (|Na| + s (1 - |Na|)).
+    float na = clamp(texture(u_toksvig_texture, v_uv0).r, 1e-3, 1.0);
+    shininess *= na / (na + u_shininess * (1.0 - na));
+#endif
+    float specular = (n_dot_l > 0.0) ? pow(max(dot(n, h), 0.0), shininess) : 0.0;
     vec3 direct = facing * u_light_color * (base.rgb * n_dot_l + vec3(0.25 * specular));
     o_color = vec4(base.rgb * u_ambient + direct, base.a);
 }

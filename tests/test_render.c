@@ -163,6 +163,35 @@ static void test_errors(void)
           bv_last_error());
 }
 
+/* Every storage format shades the bumpy sample like the float reference, and far from the render
+ * without the map: a wrong decode path in the shader (say, oct8 read as RG) would not. */
+static void test_formats_agree(void)
+{
+    bv_image reference = render(light_b, BV_NORMAL_FORMAT_RGB16F);
+    bv_image flat = render(light_b, BV_NORMAL_FORMAT_NONE);
+    bool *mask = calloc(PIXELS, sizeof *mask);
+    for (int i = 0; i < PIXELS; i++) {
+        mask[i] = pixel_difference(&reference, &flat, i) > 6;
+    }
+    double off = masked_mean_difference(&reference, &flat, mask);
+    const bv_normal_format formats[] = {BV_NORMAL_FORMAT_RGB8, BV_NORMAL_FORMAT_RG8,
+                                        BV_NORMAL_FORMAT_BC5, BV_NORMAL_FORMAT_BC5_DRIVER,
+                                        BV_NORMAL_FORMAT_OCT8};
+    for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+        bv_image image = render(light_b, formats[f]);
+        double d = masked_mean_difference(&image, &reference, mask);
+        printf("%-10s mean difference to rgb16f %.3f levels (normal map off: %.2f)\n",
+               bv_normal_format_name(formats[f]), d, off);
+        /* 8-bit and BC5 quantization move a shade by a level or so; a wrong decode by tens. */
+        CHECK(d < 2.5 && d < off / 8.0, "%s differs from rgb16f by %.3f levels (map off: %.2f)",
+              bv_normal_format_name(formats[f]), d, off);
+        bv_image_free(&image);
+    }
+    free(mask);
+    bv_image_free(&reference);
+    bv_image_free(&flat);
+}
+
 int main(int argc, char **argv)
 {
     const char *directory = argc > 1 ? argv[1] : ".";
@@ -177,6 +206,7 @@ int main(int argc, char **argv)
     CHECK(result == BV_SUCCESS, "bv_target_create: %s", bv_last_error());
     if (scene && target) {
         test_normal_map_effect();
+        test_formats_agree();
         test_image_round_trip(directory);
         test_errors();
     }

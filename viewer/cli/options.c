@@ -96,14 +96,14 @@ static bool parse_light(parser *p, const char *text, float direction[3])
 
 static bool parse_normal_format(parser *p, const char *text, bv_normal_format *out)
 {
-    if (strcmp(text, "rgb8") == 0) {
-        *out = BV_NORMAL_FORMAT_RGB8;
-    } else if (strcmp(text, "none") == 0) {
-        *out = BV_NORMAL_FORMAT_NONE;
-    } else {
-        return usage_error(p, "--normal-format: '%s' is not one of rgb8, none", text);
+    for (int f = 0; f < BV_NORMAL_FORMAT_COUNT; f++) {
+        if (strcmp(text, bv_normal_format_name((bv_normal_format)f)) == 0) {
+            *out = (bv_normal_format)f;
+            return true;
+        }
     }
-    return true;
+    return usage_error(p, "--normal-format: '%s' is not one of rgb8, rg8, bc5, bc5-driver, oct8, "
+                          "rgb16f, none", text);
 }
 
 static bool parse_platform(parser *p, const char *text, bv_platform *out)
@@ -191,6 +191,10 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         return strcmp(value, "file") == 0 || out->scene.generate_tangents ||
                out->view.derivative_tangents ||
                usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
+    }
+    if (strcmp(arg, "--toksvig") == 0) {
+        out->view.toksvig = true;
+        return true;
     }
     if (strcmp(arg, "--generate-tangents") == 0) {
         out->scene.generate_tangents = true;

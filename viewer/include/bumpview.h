@@ -178,6 +178,9 @@ typedef enum bv_normal_format {
     BV_NORMAL_FORMAT_COUNT
 } bv_normal_format;
 
+/* The format's name as the command line spells it ("rgb8", "bc5-driver", ...); NULL if none. */
+const char *bv_normal_format_name(bv_normal_format format);
+
 typedef struct bv_camera {
     float yaw_deg;    /* orbit about +Y, 0: looking from +Z toward -Z (glTF's front) */
     float pitch_deg;  /* orbit elevation, positive looks down from above */
@@ -194,6 +197,9 @@ typedef struct bv_view_desc {
     /* Build the tangent frame per pixel from screen-space derivatives of position and UV instead
      * of the vertex tangents (what viewers without MikkTSpace do), for comparison. */
     bool derivative_tangents;
+    /* Toksvig's factor: where a minified normal map's normals spread (their mean is short), the
+     * specular exponent drops to match, instead of aliasing into sparkles. */
+    bool toksvig;
 } bv_view_desc;
 
 /* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */

@@ -23,6 +23,11 @@ const char *bvi_normal_format_name(bv_normal_format format)
     return (unsigned)format < BV_NORMAL_FORMAT_COUNT ? format_names[format] : NULL;
 }
 
+const char *bv_normal_format_name(bv_normal_format format)
+{
+    return bvi_normal_format_name(format);
+}
+
 static size_t blocks_of(int side)
 {
     return (size_t)(side + 3) / 4;

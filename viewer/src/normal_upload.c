@@ -108,3 +108,37 @@ bv_result bvi_normal_map_read_back_bc5(GLuint texture, const bvi_encoded_map *up
     }
     return result;
 }
+
+bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
+{
+    const bvi_normal_level *top = &chain->levels[0];
+    uint8_t *bytes = bvi_large_alloc((size_t)top->width * (size_t)top->height);
+    if (!bytes) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "Toksvig map: out of memory");
+    }
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int i = 0; i < chain->level_count; i++) {
+        const bvi_normal_level *level = &chain->levels[i];
+        size_t texels = (size_t)level->width * (size_t)level->height;
+        for (size_t t = 0; t < texels; t++) {
+            float length = level->lengths[t] < 1.0f ? level->lengths[t] : 1.0f;
+            bytes[t] = (uint8_t)(length * 255.0f + 0.5f);
+        }
+        glTexImage2D(GL_TEXTURE_2D, i, GL_R8, level->width, level->height, 0, GL_RED,
+                     GL_UNSIGNED_BYTE, bytes);
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain->level_count - 1);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    bvi_large_free(bytes);
+    GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        glDeleteTextures(1, &texture);
+        return bvi_fail(BV_ERROR_GL, "upload of the Toksvig map failed (GL error 0x%x)", error);
+    }
+    *out_texture = texture;
+    return BV_SUCCESS;
+}

@@ -15,12 +15,29 @@ static const struct {
     {BVI_FEATURE_NORMAL_MAP, "#define HAS_NORMAL_MAP 1\n"},
     {BVI_FEATURE_BASE_COLOR_TEXTURE, "#define HAS_BASE_COLOR_TEXTURE 1\n"},
     {BVI_FEATURE_DERIVATIVE_TBN, "#define DERIVATIVE_TBN 1\n"},
+    {BVI_FEATURE_NORMAL_RG, "#define NORMAL_FORMAT_RG 1\n"},
+    {BVI_FEATURE_NORMAL_OCT, "#define NORMAL_FORMAT_OCT 1\n"},
+    {BVI_FEATURE_NORMAL_FLOAT, "#define NORMAL_FORMAT_FLOAT 1\n"},
+    {BVI_FEATURE_TOKSVIG, "#define TOKSVIG 1\n"},
 };
 
-static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t features,
-                             const char *source, const char *name)
+uint32_t bvi_normal_format_feature(bv_normal_format format)
 {
-    const char *parts[8];
+    switch (format) {
+    case BV_NORMAL_FORMAT_RG8:
+    case BV_NORMAL_FORMAT_BC5:
+    case BV_NORMAL_FORMAT_BC5_DRIVER: return BVI_FEATURE_NORMAL_RG;
+    case BV_NORMAL_FORMAT_OCT8: return BVI_FEATURE_NORMAL_OCT;
+    case BV_NORMAL_FORMAT_RGB16F: return BVI_FEATURE_NORMAL_FLOAT;
+    default: return 0;
+    }
+}
+
+/* `sources`: the stage's pieces after the #version line and the #defines, NULL-terminated. */
+static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t features,
+                             const char *const *sources, const char *name)
+{
+    const char *parts[16];
     GLsizei count = 0;
     parts[count++] = version_line;
     for (size_t i = 0; i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
@@ -28,7 +45,9 @@ static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t fe
             parts[count++] = feature_defines[i].define;
         }
     }
-    parts[count++] = source;
+    for (; *sources; sources++) {
+        parts[count++] = *sources;
+    }
 
     GLuint shader = glCreateShader(stage);
     glShaderSource(shader, count, parts, NULL);
@@ -83,18 +102,21 @@ static void find_uniforms(bvi_program *program)
     glUseProgram(id);
     glUniform1i(glGetUniformLocation(id, "u_base_color_texture"), BVI_UNIT_BASE_COLOR);
     glUniform1i(glGetUniformLocation(id, "u_normal_texture"), BVI_UNIT_NORMAL);
+    glUniform1i(glGetUniformLocation(id, "u_toksvig_texture"), BVI_UNIT_TOKSVIG);
     glUseProgram(0);
 }
 
 static bv_result build_program(bv_context *context, uint32_t features, bvi_program *out)
 {
     const char *version = context->glsl_version_line;
-    GLuint vertex = compile_shader(GL_VERTEX_SHADER, version, features, bvi_shader_bump_vert,
+    const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
+    const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_bump_frag, NULL};
+    GLuint vertex = compile_shader(GL_VERTEX_SHADER, version, features, vertex_sources,
                                    "bump.vert");
     if (!vertex) {
         return BV_ERROR_GL;
     }
-    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, version, features, bvi_shader_bump_frag,
+    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, version, features, fragment_sources,
                                      "bump.frag");
     if (!fragment) {
         glDeleteShader(vertex);
@@ -108,8 +130,12 @@ static bv_result build_program(bv_context *context, uint32_t features, bvi_progr
     }
     *out = (bvi_program){.features = features, .program = program};
     find_uniforms(out);
-    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x%s%s%s", (unsigned)features,
+    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x%s%s%s%s%s%s%s", (unsigned)features,
             (features & BVI_FEATURE_NORMAL_MAP) ? " normal-map" : "",
+            (features & BVI_FEATURE_NORMAL_RG) ? " rg" : "",
+            (features & BVI_FEATURE_NORMAL_OCT) ? " oct" : "",
+            (features & BVI_FEATURE_NORMAL_FLOAT) ? " float" : "",
+            (features & BVI_FEATURE_TOKSVIG) ? " toksvig" : "",
             (features & BVI_FEATURE_BASE_COLOR_TEXTURE) ? " base-color-texture" : "",
             (features & BVI_FEATURE_DERIVATIVE_TBN) ? " derivative-tbn" : "");
     return BV_SUCCESS;

@@ -24,6 +24,7 @@ typedef struct view_setup {
     float shininess;
     bv_normal_format normal_format;
     bool derivative_tangents;
+    bool toksvig;
 } view_setup;
 
 static bv_result check_view(const bv_view_desc *desc)
@@ -42,7 +43,7 @@ static bv_result check_view(const bv_view_desc *desc)
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "shininess %g: must be finite and >= 0",
                         (double)desc->shininess);
     }
-    if (desc->normal_format != BV_NORMAL_FORMAT_RGB8 && desc->normal_format != BV_NORMAL_FORMAT_NONE) {
+    if ((unsigned)desc->normal_format >= BV_NORMAL_FORMAT_COUNT) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "unknown normal format %d",
                         (int)desc->normal_format);
     }
@@ -122,8 +123,9 @@ static uint32_t draw_features(const bvi_material *material, const bvi_primitive 
     bool frame = setup->derivative_tangents || primitive->tangents;
     if (material->normal_texture.image >= 0 && frame && primitive->normals && primitive->uv0 &&
         setup->normal_format != BV_NORMAL_FORMAT_NONE) {
-        features |= BVI_FEATURE_NORMAL_MAP;
+        features |= BVI_FEATURE_NORMAL_MAP | bvi_normal_format_feature(setup->normal_format);
         features |= setup->derivative_tangents ? BVI_FEATURE_DERIVATIVE_TBN : 0;
+        features |= setup->toksvig ? BVI_FEATURE_TOKSVIG : 0;
     }
     if (material->base_color_texture.image >= 0 && primitive->uv0) {
         features |= BVI_FEATURE_BASE_COLOR_TEXTURE;
@@ -141,22 +143,42 @@ static GLint gl_wrap(bvi_wrap wrap)
     return GL_REPEAT;
 }
 
-static bv_result bind_texture(bv_scene *scene, const bvi_texture_ref *ref, bvi_color_space space,
-                              GLenum unit)
+static void bind_sampled(GLuint texture, const bvi_texture_ref *ref, GLenum unit)
 {
-    /* The unit first: a first use uploads the image through the active unit's binding. */
     glActiveTexture(GL_TEXTURE0 + unit);
-    GLuint texture = 0;
-    bv_result result = bvi_scene_texture(scene, ref->image, space, &texture);
-    if (result != BV_SUCCESS) {
-        return result;
-    }
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(ref->wrap_s));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(ref->wrap_t));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    return BV_SUCCESS;
+}
+
+static bv_result bind_color_texture(bv_scene *scene, const bvi_texture_ref *ref,
+                                    bvi_color_space space, GLenum unit)
+{
+    GLuint texture = 0;
+    glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
+    bv_result result = bvi_scene_texture(scene, ref->image, space, &texture);
+    if (result == BV_SUCCESS) {
+        bind_sampled(texture, ref, unit);
+    }
+    return result;
+}
+
+static bv_result bind_normal_texture(bv_scene *scene, const bvi_texture_ref *ref,
+                                     const view_setup *setup)
+{
+    GLuint normal = 0, toksvig = 0;
+    glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
+    bv_result result = bvi_scene_normal_texture(scene, ref->image, setup->normal_format,
+                                                setup->toksvig, &normal, &toksvig);
+    if (result == BV_SUCCESS) {
+        bind_sampled(normal, ref, BVI_UNIT_NORMAL);
+        if (toksvig) {
+            bind_sampled(toksvig, ref, BVI_UNIT_TOKSVIG);
+        }
+    }
+    return result;
 }
 
 static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setup *setup)
@@ -172,10 +194,10 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
         result = bvi_scene_primitive_vertex_array(scene, draw->primitive, &vertex_array);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_NORMAL_MAP)) {
-        result = bind_texture(scene, &material.normal_texture, BVI_LINEAR, BVI_UNIT_NORMAL);
+        result = bind_normal_texture(scene, &material.normal_texture, setup);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_BASE_COLOR_TEXTURE)) {
-        result = bind_texture(scene, &material.base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
+        result = bind_color_texture(scene, &material.base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
     }
     if (result != BV_SUCCESS) {
         return result;
@@ -231,6 +253,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
         .shininess = desc->shininess > 0.0f ? desc->shininess : DEFAULT_SHININESS,
         .normal_format = desc->normal_format,
         .derivative_tangents = desc->derivative_tangents,
+        .toksvig = desc->toksvig,
     };
     setup_camera(scene, &desc->camera, (float)target->width / (float)target->height, &setup);
     const float *light = desc->light_direction;

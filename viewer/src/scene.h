@@ -13,18 +13,30 @@ typedef struct bvi_gpu_primitive {
 /* Images are uploaded on first use, in the colour space of that use. */
 typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
 
+/* One image's textures, each made when first needed. */
+typedef struct bvi_gpu_image {
+    GLuint color[2];                         /* by bvi_color_space */
+    GLuint normal[BV_NORMAL_FORMAT_COUNT];   /* as a normal map, by storage format */
+    GLuint toksvig;                          /* R8: |mean normal| per texel and level */
+    bool checked_as_normal_map;              /* its warnings were logged */
+} bvi_gpu_image;
+
 struct bv_scene {
     bvi_scene_data data;
     bv_load_report load_report;
     bv_context *context; /* the context its GPU objects live in; NULL before the first render */
     bvi_gpu_primitive *gpu_primitives;        /* data.primitive_count */
-    GLuint (*gpu_textures)[2];                /* data.image_count, by bvi_color_space */
+    bvi_gpu_image *gpu_images;                /* data.image_count */
 };
 
 /* GPU upload on demand (scene_gpu.c); the context must be current. */
 bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context);
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out);
 bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, GLuint *out);
+/* The image as a normal map in `format` (scene_normal_maps.c), and with `toksvig` its map of
+ * mean lengths too (else *out_toksvig is 0). */
+bv_result bvi_scene_normal_texture(bv_scene *scene, int image, bv_normal_format format,
+                                   bool toksvig, GLuint *out_normal, GLuint *out_toksvig);
 void bvi_scene_release_gpu(bv_scene *scene);
 
 #endif

@@ -19,13 +19,13 @@ bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context)
     const bvi_scene_data *data = &scene->data;
     scene->gpu_primitives = calloc(data->primitive_count ? data->primitive_count : 1,
                                    sizeof *scene->gpu_primitives);
-    scene->gpu_textures = calloc(data->image_count ? data->image_count : 1,
-                                 sizeof *scene->gpu_textures);
-    if (!scene->gpu_primitives || !scene->gpu_textures) {
+    scene->gpu_images = calloc(data->image_count ? data->image_count : 1,
+                               sizeof *scene->gpu_images);
+    if (!scene->gpu_primitives || !scene->gpu_images) {
         free(scene->gpu_primitives);
-        free(scene->gpu_textures);
+        free(scene->gpu_images);
         scene->gpu_primitives = NULL;
-        scene->gpu_textures = NULL;
+        scene->gpu_images = NULL;
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "scene upload: out of memory");
     }
     scene->context = context;
@@ -107,11 +107,11 @@ static bool internal_format(int channels, bvi_color_space space, GLenum *interna
     return true;
 }
 
-/* Mipmaps come from glGenerateMipmap for now; normal maps get CPU-built chains of renormalized
- * vectors with the storage formats (issue 5). */
+/* Colour data (base colour, emissive, occlusion, metallic-roughness) filters well in boxes:
+ * glGenerateMipmap does it. Normal maps go through bvi_scene_normal_texture instead. */
 bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space space, GLuint *out)
 {
-    GLuint *texture = &scene->gpu_textures[image_index][space];
+    GLuint *texture = &scene->gpu_images[image_index].color[space];
     if (*texture) {
         *out = *texture;
         return BV_SUCCESS;
@@ -150,12 +150,15 @@ void bvi_scene_release_gpu(bv_scene *scene)
             }
         }
         for (uint32_t i = 0; i < scene->data.image_count; i++) {
-            glDeleteTextures(2, scene->gpu_textures[i]);
+            bvi_gpu_image *gpu = &scene->gpu_images[i];
+            glDeleteTextures(2, gpu->color);
+            glDeleteTextures(BV_NORMAL_FORMAT_COUNT, gpu->normal);
+            glDeleteTextures(1, &gpu->toksvig);
         }
     }
     free(scene->gpu_primitives);
-    free(scene->gpu_textures);
+    free(scene->gpu_images);
     scene->gpu_primitives = NULL;
-    scene->gpu_textures = NULL;
+    scene->gpu_images = NULL;
     scene->context = NULL;
 }

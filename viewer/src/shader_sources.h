@@ -6,5 +6,6 @@
 
 extern const char bvi_shader_bump_vert[];
 extern const char bvi_shader_bump_frag[];
+extern const char bvi_shader_normal_decode_glsl[];
 
 #endif

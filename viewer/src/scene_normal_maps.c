@@ -1,0 +1,85 @@
+/* A scene image as a normal map: decoded to float vectors once per upload, its mip chain built
+ * from renormalized means, encoded in the storage format the view asks for, uploaded. Each
+ * (image, format) pair is made once per scene and kept. */
+#include "scene.h"
+
+#include "error.h"
+#include "normal_formats.h"
+#include "normal_upload.h"
+
+#include <time.h>
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
+}
+
+/* What the source looked like, said once per image: a grey image is a height map given as a
+ * normal map by mistake; texels below the horizon cannot be surface normals. */
+static void log_source_problems(const bv_scene *scene, int image, const bvi_normal_source_stats *stats)
+{
+    if (stats->grey) {
+        bvi_log(scene->context, BV_LOG_WARNING,
+                "image %d is grey (red = green = blue everywhere): a height map used as a normal "
+                "map? It shades as normals (2c - 1) all along (1, 1, 1)", image);
+    }
+    if (stats->below_horizon) {
+        bvi_log(scene->context, BV_LOG_WARNING,
+                "image %d as a normal map: %llu of %llu texels point below the surface (z < 0)",
+                image, (unsigned long long)stats->below_horizon, (unsigned long long)stats->texels);
+    }
+}
+
+static bv_result make_textures(bv_scene *scene, int image, bv_normal_format format, bool toksvig)
+{
+    bvi_gpu_image *gpu = &scene->gpu_images[image];
+    const bvi_image *source = &scene->data.images[image];
+    double started = now_ms();
+    bvi_normal_chain chain;
+    bvi_normal_source_stats stats;
+    bv_result result = bvi_normal_chain_build(source, 0, &chain, &stats);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    if (!gpu->checked_as_normal_map) {
+        log_source_problems(scene, image, &stats);
+        gpu->checked_as_normal_map = true;
+    }
+    double chained = now_ms();
+    if (!gpu->normal[format]) {
+        bvi_encoded_map map;
+        result = bvi_normal_map_encode(source, &chain, format, 0, &map);
+        double encoded = now_ms();
+        if (result == BV_SUCCESS) {
+            result = bvi_normal_map_upload(&map, &gpu->normal[format], NULL);
+            bvi_encoded_map_free(&map);
+        }
+        bvi_log(scene->context, BV_LOG_INFO,
+                "normal map image %d (%dx%d, %d levels) as %s: chain %.1f ms, encode %.1f ms, "
+                "upload %.1f ms", image, source->width, source->height, chain.level_count,
+                bvi_normal_format_name(format), chained - started, encoded - chained,
+                now_ms() - encoded);
+    }
+    if (result == BV_SUCCESS && toksvig && !gpu->toksvig) {
+        result = bvi_toksvig_upload(&chain, &gpu->toksvig);
+    }
+    bvi_normal_chain_free(&chain);
+    return result;
+}
+
+bv_result bvi_scene_normal_texture(bv_scene *scene, int image, bv_normal_format format,
+                                   bool toksvig, GLuint *out_normal, GLuint *out_toksvig)
+{
+    bvi_gpu_image *gpu = &scene->gpu_images[image];
+    if (!gpu->normal[format] || (toksvig && !gpu->toksvig)) {
+        bv_result result = make_textures(scene, image, format, toksvig);
+        if (result != BV_SUCCESS) {
+            return result;
+        }
+    }
+    *out_normal = gpu->normal[format];
+    *out_toksvig = toksvig ? gpu->toksvig : 0;
+    return BV_SUCCESS;
+}
