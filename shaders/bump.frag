@@ -71,14 +71,17 @@ void main()
     // perturbed normal alone would let through; the perturbed N.L is clamped as usual.
     float facing = step(0.0, dot(geometric, l));
     float n_dot_l = max(dot(n, l), 0.0);
-    float shininess = u_shininess;
+    float shininess = u_shininess, energy = 1.0;
 #ifdef TOKSVIG
     // Toksvig, "Mipmapping Normal Maps" (2005): where the filtered normals spread, their mean is
-    // shorter; the exponent that matches that spread is ft * s, ft = |Na| / (|Na| + s (1 - |Na|)).
+    // shorter; the exponent that matches that spread is ft * s, ft = |Na| / (|Na| + s (1 - |Na|)),
+    // and the lobe widened so keeps its energy: scaled by (1 + ft s) / (1 + s).
     float na = clamp(texture(u_toksvig_texture, v_uv0).r, 1e-3, 1.0);
-    shininess *= na / (na + u_shininess * (1.0 - na));
+    float ft = na / (na + u_shininess * (1.0 - na));
+    shininess *= ft;
+    energy = (1.0 + shininess) / (1.0 + u_shininess);
 #endif
-    float specular = (n_dot_l > 0.0) ? pow(max(dot(n, h), 0.0), shininess) : 0.0;
+    float specular = (n_dot_l > 0.0) ? energy * pow(max(dot(n, h), 0.0), shininess) : 0.0;
     vec3 direct = facing * u_light_color * (base.rgb * n_dot_l + vec3(0.25 * specular));
     o_color = vec4(base.rgb * u_ambient + direct, base.a);
 }
