@@ -27,7 +27,7 @@ static bvi_normal_chain hemisphere_chain(int side)
     bvi_normal_chain chain = {.level_count = 1};
     size_t n = (size_t)side * (size_t)side;
     bvi_normal_level *level = &chain.levels[0];
-    *level = (bvi_normal_level){side, side, malloc(n * 3 * sizeof(float)), malloc(n * sizeof(float))};
+    *level = (bvi_normal_level){side, side, malloc(n * 3 * sizeof(float)), NULL};
     const double golden = PI * (3.0 - sqrt(5.0));
     for (size_t i = 0; i < n; i++) {
         double z = 1.0 - ((double)i + 0.5) / (double)n; /* uniform in z: uniform in area */
@@ -35,7 +35,6 @@ static bvi_normal_chain hemisphere_chain(int side)
         level->normals[3 * i] = (float)(r * cos(phi));
         level->normals[3 * i + 1] = (float)(r * sin(phi));
         level->normals[3 * i + 2] = (float)z;
-        level->lengths[i] = 1.0f;
     }
     return chain;
 }
@@ -43,7 +42,6 @@ static bvi_normal_chain hemisphere_chain(int side)
 static void free_test_chain(bvi_normal_chain *chain)
 {
     free(chain->levels[0].normals);
-    free(chain->levels[0].lengths);
 }
 
 typedef struct error_stats {

@@ -31,9 +31,10 @@ static void store_unit(const float v[3], float *normal, float *length)
 {
     float len = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (len > 1e-12f) {
-        normal[0] = v[0] / len;
-        normal[1] = v[1] / len;
-        normal[2] = v[2] / len;
+        float inverse = 1.0f / len;
+        normal[0] = v[0] * inverse;
+        normal[1] = v[1] * inverse;
+        normal[2] = v[2] * inverse;
     } else {
         normal[0] = normal[1] = 0.0f; /* no direction: the unperturbed surface normal */
         normal[2] = 1.0f;
@@ -61,7 +62,6 @@ static void decode_rows(uint32_t begin, uint32_t end, int worker, void *user)
             float v[3], length;
             texel_vector(texel, channels, v);
             store_unit(v, &job->level->normals[3 * i], &length);
-            job->level->lengths[i] = 1.0f;
             stats.below_horizon += v[2] < 0.0f;
             stats.far_from_unit += fabsf(length - 1.0f) > 0.1f;
             stats.grey = stats.grey && (channels < 3 || (texel[0] == texel[1] && texel[1] == texel[2]));
@@ -135,14 +135,14 @@ static int threads_for(int threads, size_t texels)
     return texels < PARALLEL_TEXELS ? 1 : threads;
 }
 
-static bool allocate_level(bvi_normal_level *level, int width, int height)
+static bool allocate_level(bvi_normal_level *level, int width, int height, bool with_lengths)
 {
     size_t texels = (size_t)width * (size_t)height;
     level->width = width;
     level->height = height;
     level->normals = bvi_large_alloc(texels * 3 * sizeof(float));
-    level->lengths = bvi_large_alloc(texels * sizeof(float));
-    return level->normals && level->lengths;
+    level->lengths = with_lengths ? bvi_large_alloc(texels * sizeof(float)) : NULL;
+    return level->normals && (level->lengths || !with_lengths);
 }
 
 static bv_result decode_level0(const bvi_image *source, int threads, bvi_normal_chain *chain,
@@ -150,7 +150,7 @@ static bv_result decode_level0(const bvi_image *source, int threads, bvi_normal_
 {
     bvi_normal_level *level = &chain->levels[0];
     row_stats *rows = bvi_large_alloc((size_t)source->height * sizeof *rows);
-    if (!allocate_level(level, source->width, source->height) || !rows) {
+    if (!allocate_level(level, source->width, source->height, false) || !rows) {
         bvi_large_free(rows);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map of %dx%d: out of memory",
                         source->width, source->height);
@@ -182,7 +182,7 @@ static bv_result filter_level(bvi_normal_chain *chain, int index, const float *s
     int height = above->height > 1 ? above->height / 2 : 1;
     bvi_normal_level *level = &chain->levels[index];
     axis_taps *taps_x = bvi_large_alloc((size_t)(width + height) * sizeof *taps_x);
-    if (!allocate_level(level, width, height) || !taps_x) {
+    if (!allocate_level(level, width, height, true) || !taps_x) {
         bvi_large_free(taps_x);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map mip level %d: out of memory", index);
     }

@@ -49,10 +49,12 @@ size_t bvi_normal_level_gpu_bytes(bv_normal_format format, int width, int height
 
 /* ---- encoding one texel ------------------------------------------------------------------------ */
 
-static uint8_t unorm8(float signed_value)
+/* Nearest 8-bit code of a value in [-1, 1]; written without libm calls, which -O2 keeps as
+ * calls in this, the hottest loop of an upload. */
+static inline uint8_t unorm8(float signed_value)
 {
-    float c = (signed_value * 0.5f + 0.5f) * 255.0f;
-    return (uint8_t)lrintf(fminf(fmaxf(c, 0.0f), 255.0f));
+    float c = signed_value * 127.5f + 128.0f; /* (v + 1) / 2 * 255, + 0.5 to round */
+    return c <= 0.0f ? 0 : c >= 255.0f ? 255 : (uint8_t)c;
 }
 
 static void oct_decode(const uint8_t code[2], float out[3])
@@ -105,40 +107,49 @@ typedef struct encode_job {
     uint8_t *out;
 } encode_job;
 
-/* Texels per row of work, so that threads get rows, not texels. */
-static void encode_rows(uint32_t begin, uint32_t end, int worker, void *user)
+/* The first `kept` channels of the stored texels (grey ones repeat their one channel). */
+static void copy_stored(const bvi_image *source, size_t first, size_t count, int kept, uint8_t *out)
 {
-    (void)worker;
-    const encode_job *job = user;
-    const bvi_image *source = job->source;
-    int width = job->level->width;
-    for (uint32_t y = begin; y < end; y++) {
-        for (size_t i = (size_t)y * (size_t)width; i < ((size_t)y + 1) * (size_t)width; i++) {
-            const float *n = &job->level->normals[3 * i];
-            const uint8_t *stored = source ? &source->pixels[i * (size_t)source->channels] : NULL;
-            int grey = source && source->channels < 3;
-            switch (job->format) {
-            case BV_NORMAL_FORMAT_RGB8:
-                for (int c = 0; c < 3; c++) {
-                    job->out[3 * i + (size_t)c] = stored ? stored[grey ? 0 : c] : unorm8(n[c]);
-                }
-                break;
-            case BV_NORMAL_FORMAT_RG8:
-            case BV_NORMAL_FORMAT_BC5:
-            case BV_NORMAL_FORMAT_BC5_DRIVER:
-                for (int c = 0; c < 2; c++) {
-                    job->out[2 * i + (size_t)c] = stored ? stored[grey ? 0 : c] : unorm8(n[c]);
-                }
-                break;
-            case BV_NORMAL_FORMAT_OCT8: oct_encode(n, &job->out[2 * i]); break;
-            case BV_NORMAL_FORMAT_RGB16F:
-                for (int c = 0; c < 3; c++) {
-                    bvi_half_store(n[c], &job->out[6 * i + 2 * (size_t)c]);
-                }
-                break;
-            default: break;
-            }
+    int channels = source->channels;
+    const uint8_t *in = &source->pixels[first * (size_t)channels];
+    if (channels == kept) {
+        memcpy(out, in, count * (size_t)kept);
+        return;
+    }
+    for (size_t i = 0; i < count; i++) {
+        for (int c = 0; c < kept; c++) {
+            out[i * (size_t)kept + (size_t)c] = in[i * (size_t)channels + (size_t)(channels >= 3 ? c : 0)];
         }
+    }
+}
+
+static void encode_texels(bv_normal_format format, const float *normals, size_t count, uint8_t *out)
+{
+    switch (format) {
+    case BV_NORMAL_FORMAT_RGB8:
+        for (size_t i = 0; i < 3 * count; i++) {
+            out[i] = unorm8(normals[i]);
+        }
+        break;
+    case BV_NORMAL_FORMAT_RG8:
+    case BV_NORMAL_FORMAT_BC5:
+    case BV_NORMAL_FORMAT_BC5_DRIVER:
+        for (size_t i = 0; i < count; i++) {
+            out[2 * i] = unorm8(normals[3 * i]);
+            out[2 * i + 1] = unorm8(normals[3 * i + 1]);
+        }
+        break;
+    case BV_NORMAL_FORMAT_OCT8:
+        for (size_t i = 0; i < count; i++) {
+            oct_encode(&normals[3 * i], &out[2 * i]);
+        }
+        break;
+    case BV_NORMAL_FORMAT_RGB16F:
+        for (size_t i = 0; i < 3 * count; i++) {
+            bvi_half_store(normals[i], &out[2 * i]);
+        }
+        break;
+    default: break;
     }
 }
 
@@ -148,6 +159,24 @@ static size_t texel_bytes(bv_normal_format format)
            : format == BV_NORMAL_FORMAT_RGB16F ? 6
                                                : 2;
 }
+
+/* Rows, so that threads get rows, not texels. */
+static void encode_rows(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const encode_job *job = user;
+    size_t width = (size_t)job->level->width, bytes = texel_bytes(job->format);
+    for (uint32_t y = begin; y < end; y++) {
+        size_t first = (size_t)y * width;
+        uint8_t *out = &job->out[first * bytes];
+        if (job->source) {
+            copy_stored(job->source, first, width, (int)bytes, out);
+        } else {
+            encode_texels(job->format, &job->level->normals[3 * first], width, out);
+        }
+    }
+}
+
 
 static bv_result encode_level(const bvi_image *source, const bvi_normal_level *level,
                               bv_normal_format format, int threads, bvi_encoded_level *out)

@@ -23,7 +23,8 @@ typedef struct bvi_normal_level {
     int width, height;
     float *normals; /* unit vectors, 3 floats per texel, top row first (+z where undefined) */
     float *lengths; /* length of the mean of the covered level-0 normals before renormalizing,
-                     * 1 per texel (Toksvig's factor comes from it; 1 at level 0) */
+                     * 1 per texel (Toksvig's factor comes from it); NULL at level 0, where
+                     * every length is 1 */
 } bvi_normal_level;
 
 /* The float reference mip chain of a normal map, down to 1x1 (GL's sizes: each level halves and

@@ -124,7 +124,7 @@ bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
         const bvi_normal_level *level = &chain->levels[i];
         size_t texels = (size_t)level->width * (size_t)level->height;
         for (size_t t = 0; t < texels; t++) {
-            float length = level->lengths[t] < 1.0f ? level->lengths[t] : 1.0f;
+            float length = !level->lengths ? 1.0f : level->lengths[t] < 1.0f ? level->lengths[t] : 1.0f;
             bytes[t] = (uint8_t)(length * 255.0f + 0.5f);
         }
         glTexImage2D(GL_TEXTURE_2D, i, GL_R8, level->width, level->height, 0, GL_RED,
