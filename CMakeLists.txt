@@ -35,7 +35,8 @@ endif()
 
 # Shaders are embedded into the binary so that it runs from any directory.
 set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
-               ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl)
+               ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl ${CMAKE_SOURCE_DIR}/shaders/pbr.glsl
+               ${CMAKE_SOURCE_DIR}/shaders/surface_frame.glsl)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
 string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
 add_custom_command(

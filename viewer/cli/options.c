@@ -106,6 +106,34 @@ static bool parse_normal_format(parser *p, const char *text, bv_normal_format *o
                           "rgb16f, none", text);
 }
 
+/* --background R,G,B: sRGB channels from 0 to 1. */
+static bool parse_background(parser *p, const char *text, bv_view_desc *view)
+{
+    double c[3];
+    int used = 0;
+    if (sscanf(text, "%lf,%lf,%lf%n", &c[0], &c[1], &c[2], &used) != 3 || text[used] != '\0' ||
+        !(c[0] >= 0.0 && c[0] <= 1.0 && c[1] >= 0.0 && c[1] <= 1.0 && c[2] >= 0.0 && c[2] <= 1.0)) {
+        return usage_error(p, "--background: '%s' is not R,G,B with each from 0 to 1", text);
+    }
+    view->custom_background = true;
+    for (int i = 0; i < 3; i++) {
+        view->background[i] = (float)c[i];
+    }
+    return true;
+}
+
+static bool parse_view(parser *p, const char *text, bv_debug_view *out)
+{
+    for (int v = 0; v < BV_VIEW_COUNT; v++) {
+        if (strcmp(text, bv_debug_view_name((bv_debug_view)v)) == 0) {
+            *out = (bv_debug_view)v;
+            return true;
+        }
+    }
+    return usage_error(p, "--view: '%s' is not one of lit, normal, tangent, bitangent, uv0, "
+                          "normal-texel, tangent-normal, error", text);
+}
+
 static bool parse_platform(parser *p, const char *text, bv_platform *out)
 {
     if (strcmp(text, "auto") == 0) {
@@ -191,6 +219,37 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         return strcmp(value, "file") == 0 || out->scene.generate_tangents ||
                out->view.derivative_tangents ||
                usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
+    }
+    if (is_option(arg, "--shading")) {
+        if (!take_value(p, arg, "--shading", &value)) {
+            return false;
+        }
+        out->view.shading = strcmp(value, "phong") == 0 ? BV_SHADING_PHONG : BV_SHADING_PBR;
+        return strcmp(value, "pbr") == 0 || strcmp(value, "phong") == 0 ||
+               usage_error(p, "--shading: '%s' is not one of pbr, phong", value);
+    }
+    if (is_option(arg, "--view")) {
+        return take_value(p, arg, "--view", &value) && parse_view(p, value, &out->view.view);
+    }
+    if (is_option(arg, "--error-scale")) {
+        return take_value(p, arg, "--error-scale", &value) &&
+               parse_float(p, "--error-scale", value, &out->view.error_scale_deg) &&
+               (out->view.error_scale_deg > 0.0f || usage_error(p, "--error-scale: must be positive"));
+    }
+    if (is_option(arg, "--background")) {
+        return take_value(p, arg, "--background", &value) && parse_background(p, value, &out->view);
+    }
+    if (is_option(arg, "--camera")) {
+        if (!take_value(p, arg, "--camera", &value) ||
+            !parse_int(p, "--camera", value, 0, 1 << 20, &out->view.camera.file_camera)) {
+            return false;
+        }
+        out->view.camera.file_camera++; /* the API counts from 1; 0 is the orbit */
+        return true;
+    }
+    if (strcmp(arg, "--ortho") == 0) {
+        out->view.camera.orthographic = true;
+        return true;
     }
     if (strcmp(arg, "--toksvig") == 0) {
         out->view.toksvig = true;

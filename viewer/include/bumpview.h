@@ -186,20 +186,51 @@ typedef struct bv_camera {
     float pitch_deg;  /* orbit elevation, positive looks down from above */
     float distance;   /* from the target; 0: framed on the drawn scene's bounds */
     float fov_deg;    /* vertical field of view; 0: 45 */
+    bool orthographic; /* orbit with an orthographic projection, framed on the bounds */
+    /* The file's camera number `file_camera - 1` (as placed in the drawn scene) instead of the
+     * orbit: 0 orbits. */
+    int file_camera;
 } bv_camera;
+
+typedef enum bv_shading {
+    BV_SHADING_PBR = 0, /* glTF metallic-roughness (spec Appendix B), punctual lights, tone mapped */
+    BV_SHADING_PHONG,   /* the lecture's surface-space Blinn-Phong with the key light */
+} bv_shading;
+
+/* What the pixels show. Views other than lit write their values unencoded: (v + 1) / 2 for
+ * unit vectors, the texel as the GPU samples it for normal-texel. */
+typedef enum bv_debug_view {
+    BV_VIEW_LIT = 0,
+    BV_VIEW_NORMAL,         /* world-space shading normal */
+    BV_VIEW_TANGENT,        /* world-space tangent of the frame */
+    BV_VIEW_BITANGENT,
+    BV_VIEW_UV0,            /* fract(TEXCOORD_0) in red and green */
+    BV_VIEW_NORMAL_TEXEL,   /* the normal map's texel, as stored in the format in use */
+    BV_VIEW_TANGENT_NORMAL, /* the map's decoded surface-space normal */
+    BV_VIEW_ERROR,          /* angle between the format's normal and the float reference, heat map */
+    BV_VIEW_COUNT
+} bv_debug_view;
+
+/* The view's name as the command line spells it ("tangent-normal", ...); NULL if none. */
+const char *bv_debug_view_name(bv_debug_view view);
 
 typedef struct bv_view_desc {
     bv_camera camera;
     /* Direction toward the key light, in world space; all zero: from the upper left front. */
     float light_direction[3];
     bv_normal_format normal_format;
+    bv_shading shading;
+    bv_debug_view view;
+    float error_scale_deg; /* the error view's scale: black 0, white this many degrees; 0: 2 */
     float shininess; /* Blinn-Phong exponent; 0: 16 (the lecture's) */
     /* Build the tangent frame per pixel from screen-space derivatives of position and UV instead
      * of the vertex tangents (what viewers without MikkTSpace do), for comparison. */
     bool derivative_tangents;
     /* Toksvig's factor: where a minified normal map's normals spread (their mean is short), the
-     * specular exponent drops to match, instead of aliasing into sparkles. */
+     * specular exponent drops (the roughness rises) to match, instead of aliasing into sparkles. */
     bool toksvig;
+    bool custom_background;
+    float background[3]; /* sRGB, 0 to 1, with custom_background; else a dark grey */
 } bv_view_desc;
 
 /* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */

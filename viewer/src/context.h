@@ -8,7 +8,7 @@
 
 #include <EGL/egl.h>
 
-#define BVI_MAX_PROGRAMS 32
+#define BVI_MAX_PROGRAMS 64
 
 struct bv_context {
     EGLDisplay display;

@@ -107,3 +107,36 @@ void bvi_mat4_normal_matrix(const float m[16], float out[9])
         out[6 + i] = cof2[i] * scale;
     }
 }
+
+float bvi_mat4_determinant3(const float m[16])
+{
+    float cof0[3];
+    bvi_vec3_cross(&m[4], &m[8], cof0);
+    return bvi_vec3_dot(&m[0], cof0);
+}
+
+void bvi_mat4_affine_inverse(const float m[16], float out[16])
+{
+    /* The inverse of the 3x3 part is the transpose of its inverse transpose. */
+    float inverse_transpose[9];
+    bvi_mat4_normal_matrix(m, inverse_transpose);
+    bvi_mat4_identity(out);
+    for (int column = 0; column < 3; column++) {
+        for (int row = 0; row < 3; row++) {
+            out[column * 4 + row] = inverse_transpose[row * 3 + column];
+        }
+    }
+    for (int row = 0; row < 3; row++) {
+        out[12 + row] = -(out[row] * m[12] + out[4 + row] * m[13] + out[8 + row] * m[14]);
+    }
+}
+
+void bvi_mat4_orthographic(float half_width, float half_height, float near_z, float far_z, float out[16])
+{
+    memset(out, 0, 16 * sizeof(float));
+    out[0] = 1.0f / half_width;
+    out[5] = 1.0f / half_height;
+    out[10] = 2.0f / (near_z - far_z);
+    out[14] = (far_z + near_z) / (near_z - far_z);
+    out[15] = 1.0f;
+}

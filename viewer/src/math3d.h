@@ -15,5 +15,11 @@ void bvi_mat4_look_at(const float eye[3], const float target[3], const float up[
 /* The inverse transpose of m's upper 3x3, column-major float[9]: transforms normals correctly
  * under non-uniform scale. A singular matrix gives its transpose of cofactors unscaled. */
 void bvi_mat4_normal_matrix(const float m[16], float out[9]);
+/* The determinant of m's upper 3x3: negative for a mirroring transform. */
+float bvi_mat4_determinant3(const float m[16]);
+/* The inverse of an affine matrix (a camera's world matrix to its view matrix). */
+void bvi_mat4_affine_inverse(const float m[16], float out[16]);
+/* OpenGL's orthographic projection of the box |x| <= half_width, |y| <= half_height. */
+void bvi_mat4_orthographic(float half_width, float half_height, float near_z, float far_z, float out[16]);
 
 #endif

@@ -19,6 +19,28 @@ static const struct {
     {BVI_FEATURE_NORMAL_OCT, "#define NORMAL_FORMAT_OCT 1\n"},
     {BVI_FEATURE_NORMAL_FLOAT, "#define NORMAL_FORMAT_FLOAT 1\n"},
     {BVI_FEATURE_TOKSVIG, "#define TOKSVIG 1\n"},
+    {BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE, "#define HAS_METALLIC_ROUGHNESS_TEXTURE 1\n"},
+    {BVI_FEATURE_OCCLUSION_TEXTURE, "#define HAS_OCCLUSION_TEXTURE 1\n"},
+    {BVI_FEATURE_EMISSIVE_TEXTURE, "#define HAS_EMISSIVE_TEXTURE 1\n"},
+    {BVI_FEATURE_VERTEX_COLOR, "#define HAS_VERTEX_COLOR 1\n"},
+    {BVI_FEATURE_UV1, "#define HAS_UV1 1\n"},
+    {BVI_FEATURE_TEXTURE_TRANSFORM, "#define HAS_TEXTURE_TRANSFORM 1\n"},
+    {BVI_FEATURE_ALPHA_MASK, "#define ALPHA_MASK 1\n"},
+    {BVI_FEATURE_ALPHA_BLEND, "#define ALPHA_BLEND 1\n"},
+    {BVI_FEATURE_UNLIT, "#define UNLIT 1\n"},
+    {BVI_FEATURE_DOUBLE_SIDED, "#define DOUBLE_SIDED 1\n"},
+    {BVI_FEATURE_SHADING_PBR, "#define SHADING_PBR 1\n"},
+};
+
+/* By bv_debug_view; lit needs none. */
+static const char *const view_defines[BV_VIEW_COUNT] = {
+    [BV_VIEW_NORMAL] = "#define VIEW_NORMAL 1\n",
+    [BV_VIEW_TANGENT] = "#define VIEW_TANGENT 1\n",
+    [BV_VIEW_BITANGENT] = "#define VIEW_BITANGENT 1\n",
+    [BV_VIEW_UV0] = "#define VIEW_UV0 1\n",
+    [BV_VIEW_NORMAL_TEXEL] = "#define VIEW_NORMAL_TEXEL 1\n",
+    [BV_VIEW_TANGENT_NORMAL] = "#define VIEW_TANGENT_NORMAL 1\n",
+    [BV_VIEW_ERROR] = "#define VIEW_ERROR 1\n",
 };
 
 uint32_t bvi_normal_format_feature(bv_normal_format format)
@@ -33,17 +55,20 @@ uint32_t bvi_normal_format_feature(bv_normal_format format)
     }
 }
 
-/* `sources`: the stage's pieces after the #version line and the #defines, NULL-terminated. */
 static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t features,
                              const char *const *sources, const char *name)
 {
-    const char *parts[16];
+    const char *parts[32];
     GLsizei count = 0;
     parts[count++] = version_line;
     for (size_t i = 0; i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
         if (features & feature_defines[i].feature) {
             parts[count++] = feature_defines[i].define;
         }
+    }
+    const char *view = view_defines[(features & BVI_FEATURE_VIEW_MASK) >> BVI_FEATURE_VIEW_SHIFT];
+    if (view) {
+        parts[count++] = view;
     }
     for (; *sources; sources++) {
         parts[count++] = *sources;
@@ -88,29 +113,76 @@ static GLuint link_program(GLuint vertex, GLuint fragment)
 static void find_uniforms(bvi_program *program)
 {
     GLuint id = program->program;
-    program->u_model = glGetUniformLocation(id, "u_model");
-    program->u_normal_matrix = glGetUniformLocation(id, "u_normal_matrix");
-    program->u_view_projection = glGetUniformLocation(id, "u_view_projection");
-    program->u_light_direction = glGetUniformLocation(id, "u_light_direction");
-    program->u_eye_position = glGetUniformLocation(id, "u_eye_position");
-    program->u_light_color = glGetUniformLocation(id, "u_light_color");
-    program->u_base_color = glGetUniformLocation(id, "u_base_color");
-    program->u_normal_scale = glGetUniformLocation(id, "u_normal_scale");
-    program->u_shininess = glGetUniformLocation(id, "u_shininess");
-    program->u_ambient = glGetUniformLocation(id, "u_ambient");
+#define FIND(name) program->name = glGetUniformLocation(id, #name)
+    FIND(u_model);
+    FIND(u_normal_matrix);
+    FIND(u_view_projection);
+    FIND(u_eye_position);
+    FIND(u_base_color);
+    FIND(u_metallic);
+    FIND(u_roughness);
+    FIND(u_normal_scale);
+    FIND(u_occlusion_strength);
+    FIND(u_emissive);
+    FIND(u_alpha_cutoff);
+    FIND(u_shininess);
+    FIND(u_ambient);
+    FIND(u_error_scale);
+    FIND(u_uv_set);
+    FIND(u_uv_transform);
+    FIND(u_light_count);
+    FIND(u_light_type);
+    FIND(u_light_position);
+    FIND(u_light_direction);
+    FIND(u_light_radiance);
+    FIND(u_light_range);
+    FIND(u_light_cone);
+#undef FIND
     /* Samplers never change unit, so they are set once here rather than per draw. */
+    static const struct {
+        const char *name;
+        int unit;
+    } samplers[] = {
+        {"u_base_color_texture", BVI_UNIT_BASE_COLOR},
+        {"u_normal_texture", BVI_UNIT_NORMAL},
+        {"u_toksvig_texture", BVI_UNIT_TOKSVIG},
+        {"u_metallic_roughness_texture", BVI_UNIT_METALLIC_ROUGHNESS},
+        {"u_occlusion_texture", BVI_UNIT_OCCLUSION},
+        {"u_emissive_texture", BVI_UNIT_EMISSIVE},
+        {"u_reference_normal_texture", BVI_UNIT_REFERENCE_NORMAL},
+    };
     glUseProgram(id);
-    glUniform1i(glGetUniformLocation(id, "u_base_color_texture"), BVI_UNIT_BASE_COLOR);
-    glUniform1i(glGetUniformLocation(id, "u_normal_texture"), BVI_UNIT_NORMAL);
-    glUniform1i(glGetUniformLocation(id, "u_toksvig_texture"), BVI_UNIT_TOKSVIG);
+    for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {
+        glUniform1i(glGetUniformLocation(id, samplers[i].name), samplers[i].unit);
+    }
     glUseProgram(0);
+}
+
+/* --verbose lists each variant with its features by name. */
+static void log_variant(const bv_context *context, uint32_t features)
+{
+    char names[512] = "";
+    size_t used = 0;
+    for (size_t i = 0; i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
+        if (features & feature_defines[i].feature) {
+            /* "#define NAME 1\n" -> " NAME" */
+            const char *name = feature_defines[i].define + strlen("#define ");
+            int length = (int)(strchr(name, ' ') - name);
+            used += (size_t)snprintf(names + used, sizeof names - used, " %.*s", length, name);
+            used = used < sizeof names ? used : sizeof names - 1;
+        }
+    }
+    int view = (int)((features & BVI_FEATURE_VIEW_MASK) >> BVI_FEATURE_VIEW_SHIFT);
+    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x:%s%s%s", (unsigned)features, names,
+            view ? " view " : "", view ? bv_debug_view_name((bv_debug_view)view) : "");
 }
 
 static bv_result build_program(bv_context *context, uint32_t features, bvi_program *out)
 {
     const char *version = context->glsl_version_line;
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
-    const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_bump_frag, NULL};
+    const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
+                                            bvi_shader_pbr_glsl, bvi_shader_bump_frag, NULL};
     GLuint vertex = compile_shader(GL_VERTEX_SHADER, version, features, vertex_sources,
                                    "bump.vert");
     if (!vertex) {
@@ -130,14 +202,7 @@ static bv_result build_program(bv_context *context, uint32_t features, bvi_progr
     }
     *out = (bvi_program){.features = features, .program = program};
     find_uniforms(out);
-    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x%s%s%s%s%s%s%s", (unsigned)features,
-            (features & BVI_FEATURE_NORMAL_MAP) ? " normal-map" : "",
-            (features & BVI_FEATURE_NORMAL_RG) ? " rg" : "",
-            (features & BVI_FEATURE_NORMAL_OCT) ? " oct" : "",
-            (features & BVI_FEATURE_NORMAL_FLOAT) ? " float" : "",
-            (features & BVI_FEATURE_TOKSVIG) ? " toksvig" : "",
-            (features & BVI_FEATURE_BASE_COLOR_TEXTURE) ? " base-color-texture" : "",
-            (features & BVI_FEATURE_DERIVATIVE_TBN) ? " derivative-tbn" : "");
+    log_variant(context, features);
     return BV_SUCCESS;
 }
 

@@ -16,27 +16,62 @@ typedef enum bvi_feature {
     BVI_FEATURE_NORMAL_RG = 1u << 3,    /* rg8, bc5, bc5-driver: z rebuilt */
     BVI_FEATURE_NORMAL_OCT = 1u << 4,   /* oct8 */
     BVI_FEATURE_NORMAL_FLOAT = 1u << 5, /* rgb16f */
-    BVI_FEATURE_TOKSVIG = 1u << 6,      /* specular exponent scaled by Toksvig's factor */
+    BVI_FEATURE_TOKSVIG = 1u << 6,      /* specular exponent (roughness) from Toksvig's factor */
+    BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE = 1u << 7,
+    BVI_FEATURE_OCCLUSION_TEXTURE = 1u << 8,
+    BVI_FEATURE_EMISSIVE_TEXTURE = 1u << 9,
+    BVI_FEATURE_VERTEX_COLOR = 1u << 10,
+    BVI_FEATURE_UV1 = 1u << 11,               /* some texture reads TEXCOORD_1 */
+    BVI_FEATURE_TEXTURE_TRANSFORM = 1u << 12, /* some texture has KHR_texture_transform */
+    BVI_FEATURE_ALPHA_MASK = 1u << 13,
+    BVI_FEATURE_ALPHA_BLEND = 1u << 14,
+    BVI_FEATURE_UNLIT = 1u << 15,             /* KHR_materials_unlit */
+    BVI_FEATURE_DOUBLE_SIDED = 1u << 16,
+    BVI_FEATURE_SHADING_PBR = 1u << 17,       /* else the lecture's Blinn-Phong */
 } bvi_feature;
+
+/* The debug view (bv_debug_view) sits in the bits above the features. */
+#define BVI_FEATURE_VIEW_SHIFT 18
+#define BVI_FEATURE_VIEW_MASK (7u << BVI_FEATURE_VIEW_SHIFT)
 
 /* The storage feature bit of a normal format (0 for RGB8). */
 uint32_t bvi_normal_format_feature(bv_normal_format format);
 
 /* Texture units, fixed so that the renderer and every variant agree. */
-enum { BVI_UNIT_BASE_COLOR = 0, BVI_UNIT_NORMAL = 1, BVI_UNIT_TOKSVIG = 2 };
-/* Uploads bind (and unbind) through this unit, which no shader samples, so that making a texture
- * never disturbs the bindings of the draw being set up. */
-enum { BVI_UNIT_UPLOAD = 3 };
+enum {
+    BVI_UNIT_BASE_COLOR = 0,
+    BVI_UNIT_NORMAL,
+    BVI_UNIT_TOKSVIG,
+    BVI_UNIT_METALLIC_ROUGHNESS,
+    BVI_UNIT_OCCLUSION,
+    BVI_UNIT_EMISSIVE,
+    BVI_UNIT_REFERENCE_NORMAL, /* the error view's rgb16f reference */
+    /* Uploads bind (and unbind) through this unit, which no shader samples, so that making a
+     * texture never disturbs the bindings of the draw being set up. */
+    BVI_UNIT_UPLOAD,
+};
 
 /* Vertex attribute locations, as in shaders/bump.vert. */
-enum { BVI_ATTRIBUTE_POSITION = 0, BVI_ATTRIBUTE_NORMAL, BVI_ATTRIBUTE_TANGENT, BVI_ATTRIBUTE_UV0 };
+enum {
+    BVI_ATTRIBUTE_POSITION = 0,
+    BVI_ATTRIBUTE_NORMAL,
+    BVI_ATTRIBUTE_TANGENT,
+    BVI_ATTRIBUTE_UV0,
+    BVI_ATTRIBUTE_UV1,
+    BVI_ATTRIBUTE_COLOR,
+};
+
+#define BVI_MAX_LIGHTS 8
 
 typedef struct bvi_program {
-    uint32_t features; /* bvi_feature bits */
+    uint32_t features; /* bvi_feature bits and the view */
     GLuint program;
-    GLint u_model, u_normal_matrix, u_view_projection;
-    GLint u_light_direction, u_eye_position, u_light_color;
-    GLint u_base_color, u_normal_scale, u_shininess, u_ambient;
+    GLint u_model, u_normal_matrix, u_view_projection, u_eye_position;
+    GLint u_base_color, u_metallic, u_roughness, u_normal_scale, u_occlusion_strength;
+    GLint u_emissive, u_alpha_cutoff, u_shininess, u_ambient, u_error_scale;
+    GLint u_uv_set, u_uv_transform;
+    GLint u_light_count, u_light_type, u_light_position, u_light_direction, u_light_radiance;
+    GLint u_light_range, u_light_cone;
 } bvi_program;
 
 /* The program for `features`, compiled and cached on first use. */

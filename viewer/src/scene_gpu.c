@@ -32,7 +32,8 @@ bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context)
     return BV_SUCCESS;
 }
 
-/* One buffer holds the attribute arrays back to back: positions, normals, tangents, uv0. */
+/* One buffer holds the attribute arrays back to back: positions, normals, tangents, uv0, uv1,
+ * colours. */
 static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
 {
     size_t n = p->vertex_count;
@@ -45,6 +46,8 @@ static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
         {p->normals, 3, BVI_ATTRIBUTE_NORMAL},
         {p->tangents, 4, BVI_ATTRIBUTE_TANGENT},
         {p->uv0, 2, BVI_ATTRIBUTE_UV0},
+        {p->uv1, 2, BVI_ATTRIBUTE_UV1},
+        {p->colors, 4, BVI_ATTRIBUTE_COLOR},
     };
     size_t total = 0;
     for (size_t i = 0; i < sizeof attributes / sizeof attributes[0]; i++) {

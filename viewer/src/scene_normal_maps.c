@@ -17,7 +17,7 @@ static double now_ms(void)
 }
 
 /* What the source looked like, said once per image: a grey image is a height map given as a
- * normal map by mistake; texels below the horizon cannot be surface normals. */
+ * normal map by mistake; many texels below the horizon cannot be surface normals. */
 static void log_source_problems(const bv_scene *scene, int image, const bvi_normal_source_stats *stats)
 {
     if (stats->grey) {
@@ -25,7 +25,9 @@ static void log_source_problems(const bv_scene *scene, int image, const bvi_norm
                 "image %d is grey (red = green = blue everywhere): a height map used as a normal "
                 "map? It shades as normals (2c - 1) all along (1, 1, 1)", image);
     }
-    if (stats->below_horizon) {
+    /* A few texels below the horizon are compression noise (DamagedHelmet's JPEG has 25 of
+     * 4 million); a thousandth of the map is a real problem. */
+    if (stats->below_horizon > stats->texels / 1000) {
         bvi_log(scene->context, BV_LOG_WARNING,
                 "image %d as a normal map: %llu of %llu texels point below the surface (z < 0)",
                 image, (unsigned long long)stats->below_horizon, (unsigned long long)stats->texels);

@@ -7,5 +7,7 @@
 extern const char bvi_shader_bump_vert[];
 extern const char bvi_shader_bump_frag[];
 extern const char bvi_shader_normal_decode_glsl[];
+extern const char bvi_shader_pbr_glsl[];
+extern const char bvi_shader_surface_frame_glsl[];
 
 #endif
