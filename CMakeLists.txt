@@ -64,6 +64,7 @@ target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohman
 
 # The static core library: viewer/ + samples' built-in scene + the glue.
 add_library(bumpview_core STATIC
+    viewer/src/bc5.c
     viewer/src/egl_context.c
     viewer/src/error.c
     viewer/src/flat_normals.c

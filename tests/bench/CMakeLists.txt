@@ -20,3 +20,17 @@ add_executable(tangent_bench tangent_bench.c)
 target_compile_options(tangent_bench PRIVATE ${BV_WARNINGS})
 target_compile_definitions(tangent_bench PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(tangent_bench PRIVATE bv_test_meshes)
+
+# BC5 on the shared normal maps (tests/bench/bc5_bench.sh), beside Debian's libsquish (through a
+# small C++ file of the glue, linked only here) and stb_dxt (its header compiled in bc5_stb.c).
+# (Debian's libsquish.pc has an empty prefix, which names /include; the files are found directly.)
+find_path(BV_SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(BV_SQUISH_LIBRARY squish REQUIRED)
+find_path(BV_STB_INCLUDE_DIR stb_dxt.h PATH_SUFFIXES stb REQUIRED)
+add_executable(bc5_bench bc5_bench.c bc5_stb.c ${PROJECT_SOURCE_DIR}/third_party_glue/bench_squish.cpp)
+target_compile_options(bc5_bench PRIVATE ${BV_WARNINGS})
+set_source_files_properties(bc5_stb.c PROPERTIES COMPILE_OPTIONS "-w")
+target_compile_definitions(bc5_bench PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+target_include_directories(bc5_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${PROJECT_SOURCE_DIR}/third_party_glue
+                           ${BV_SQUISH_INCLUDE_DIR} ${BV_STB_INCLUDE_DIR})
+target_link_libraries(bc5_bench PRIVATE bumpview_core ${BV_SQUISH_LIBRARY} m)
