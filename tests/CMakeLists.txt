@@ -29,5 +29,6 @@ set(BV_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH "the shared 
 
 add_subdirectory(assets)
 add_subdirectory(corpus)
+add_subdirectory(formats)
 add_subdirectory(tangents)
 add_subdirectory(bench)

@@ -347,20 +347,6 @@ static void min_max(const uint8_t values[16], int32_t *lo, int32_t *hi)
     *lo = l, *hi = h;
 }
 
-/* Min and max of the values strictly inside (0, 255); false when there are none. */
-static bool inner_min_max(const uint8_t values[16], int32_t *lo, int32_t *hi)
-{
-    int32_t l = 255, h = 0;
-    for (int i = 0; i < 16; i++) {
-        if (values[i] != 0 && values[i] != 255) {
-            l = values[i] < l ? values[i] : l;
-            h = values[i] > h ? values[i] : h;
-        }
-    }
-    *lo = l, *hi = h;
-    return l <= h;
-}
-
 /* Pairs for values in [lo, hi] that fill only `used` of a mode's `levels` steps: the palette
  * stretched beyond them so that evenly spaced values (gradients) can fall on its entries. */
 static void try_stretched(const scaled_values *s, bc4_fit *best, int32_t lo, int32_t hi, int32_t levels)
@@ -407,16 +393,32 @@ static bc4_fit search_8(const scaled_values *s, int32_t lo, int32_t hi)
     return stretched.error < best.error ? stretched : best;
 }
 
-/* The 6-value mode, from the range of the values that 0 and 255 do not take exactly. */
+#define OUTLIERS_TRIED 3 /* values at either end left to 0 and 255 */
+
+static void sort_values(const uint8_t values[16], uint8_t sorted[16])
+{
+    for (int i = 0; i < 16; i++) {
+        int j = i;
+        for (; j > 0 && sorted[j - 1] > values[i]; j--) {
+            sorted[j] = sorted[j - 1];
+        }
+        sorted[j] = values[i];
+    }
+}
+
+/* The 6-value mode: the interpolated range over the values less up to 3 at either end (those the
+ * explicit 0 and 255 may take), and the stretched pairs of the whole range; the best refined. */
 static bc4_fit search_6(const uint8_t values[16], const scaled_values *s)
 {
-    int32_t lo, hi;
-    if (!inner_min_max(values, &lo, &hi)) {
-        /* Only 0 and 255: the explicit entries are exact whatever the endpoints. */
-        return (bc4_fit){MODE_6, 0, 0, 0};
+    uint8_t sorted[16];
+    sort_values(values, sorted);
+    bc4_fit best = {MODE_6, sorted[0], sorted[15], fit_error(s, MODE_6, sorted[0], sorted[15])};
+    try_stretched(s, &best, sorted[0], sorted[15], LEVELS_6);
+    for (int low = 0; low <= OUTLIERS_TRIED; low++) {
+        for (int high = 0; high <= OUTLIERS_TRIED; high++) {
+            try_pair(s, &best, sorted[low], sorted[15 - high]);
+        }
     }
-    bc4_fit best = {MODE_6, lo, hi, fit_error(s, MODE_6, lo, hi)};
-    try_stretched(s, &best, lo, hi, LEVELS_6);
     refine(s, &best);
     return best;
 }
@@ -431,6 +433,16 @@ static bool explicit_ends_may_help(int32_t lo, int32_t hi, uint32_t error)
     return to_zero < error || to_max < error;
 }
 
+static bool only_extremes(const uint8_t values[16])
+{
+    for (int i = 0; i < 16; i++) {
+        if (values[i] != 0 && values[i] != 255) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void bvi_bc4_encode_block(const uint8_t values[16], uint8_t out[8])
 {
     int32_t lo, hi;
@@ -439,6 +451,15 @@ void bvi_bc4_encode_block(const uint8_t values[16], uint8_t out[8])
         /* A constant block is exact in the 6-value mode with both endpoints on the value. */
         static const uint8_t zero_codes[16] = {0};
         pack_block((uint8_t)lo, (uint8_t)lo, zero_codes, out);
+        return;
+    }
+    if (only_extremes(values)) {
+        /* Only 0 and 255: the 6-value mode's explicit entries, codes 6 and 7 (e0 = 0 <= e1 = 255). */
+        uint8_t codes[16];
+        for (int i = 0; i < 16; i++) {
+            codes[i] = values[i] ? 7 : 6;
+        }
+        pack_block(0, 255, codes, out);
         return;
     }
     scaled_values s;
