@@ -357,7 +357,8 @@ static void try_stretched(const scaled_values *s, bc4_fit *best, int32_t lo, int
         if (span > 255) {
             break;
         }
-        int32_t l = lo + span <= 255 ? lo : 255 - span;
+        /* From lo, the min on an entry; where that passes 255, down from hi, the max on one. */
+        int32_t l = lo + span <= 255 ? lo : hi - span >= 0 ? hi - span : 0;
         try_pair(s, best, l, l + span);
     }
 }
