@@ -239,7 +239,7 @@ static uint8_t *crop_of(const rg_image *image, rg_image *crop, uint32_t *x_out, 
 
 static void print_rule(void)
 {
-    printf("|-------------------------|-----------------|---------|---------|---------|----------|\n");
+    printf("|------------------------------------------|-----------------|---------|---------|---------|----------|\n");
 }
 
 static void bench_whole(const char *name, const rg_image *image, int runs)
@@ -252,7 +252,7 @@ static void bench_whole(const char *name, const rg_image *image, int runs)
     for (int e = OURS; e < EXHAUSTIVE; e++) {
         double mpix = median_mpix_per_s((encoder)e, image, rgba, blocks, runs);
         quality q = measure(image, blocks, rg);
-        printf("| %-23s | %-15s | %7.2f | %7.2f | %7.3f | %8.1f |\n", e == OURS ? label : "", encoder_names[e],
+        printf("| %-40s | %-15s | %7.2f | %7.2f | %7.3f | %8.1f |\n", e == OURS ? label : "", encoder_names[e],
                q.psnr[0], q.psnr[1], q.angle_degrees, mpix);
         fflush(stdout);
     }
@@ -281,7 +281,7 @@ static void bench_crop(const char *name, const rg_image *image, bool exhaustive,
         for (int c = 0; c < 2 && exhaustive; c++) {
             snprintf(gap[c], sizeof gap[c], "%+.3f", q[order[i]].psnr[c] - q[EXHAUSTIVE].psnr[c]);
         }
-        printf("| %-23s | %-10s | %7.2f | %7.2f | %7.3f | %7s | %7s | %9.1f |\n", i == (exhaustive ? 0 : 1) ? label : "",
+        printf("| %-40s | %-10s | %7.2f | %7.2f | %7.3f | %7s | %7s | %9.1f |\n", i == (exhaustive ? 0 : 1) ? label : "",
                encoder_names[order[i]], q[order[i]].psnr[0], q[order[i]].psnr[1], q[order[i]].angle_degrees, gap[0],
                gap[1], ms);
         fflush(stdout);
@@ -334,7 +334,7 @@ int main(int argc, char **argv)
 
     printf("BC5 on normal maps, whole images: PSNR per channel (dB), mean angular error of the decoded\n"
            "normal (degrees), megapixels per second (median of %d runs; one thread unless said)\n\n", runs);
-    printf("| %-23s | %-15s | %7s | %7s | %7s | %8s |\n", "image", "encoder", "R dB", "G dB", "angle", "Mpix/s");
+    printf("| %-40s | %-15s | %7s | %7s | %7s | %8s |\n", "image", "encoder", "R dB", "G dB", "angle", "Mpix/s");
     print_rule();
     for (int i = 0; i < count; i++) {
         const bv_image *b = &images[i].image;
@@ -344,9 +344,9 @@ int main(int argc, char **argv)
 
     printf("\nThe most detailed 256x256 tile of each (origin after @): gap = PSNR - exhaustive PSNR (dB);\n"
            "ms = one encoding of the crop, one thread\n\n");
-    printf("| %-23s | %-10s | %7s | %7s | %7s | %7s | %7s | %9s |\n", "crop", "encoder", "R dB", "G dB", "angle",
+    printf("| %-40s | %-10s | %7s | %7s | %7s | %7s | %7s | %9s |\n", "crop", "encoder", "R dB", "G dB", "angle",
            "gap R", "gap G", "ms");
-    printf("|-------------------------|------------|---------|---------|---------|---------|---------|-----------|\n");
+    printf("|------------------------------------------|------------|---------|---------|---------|---------|---------|-----------|\n");
     double worst = -INFINITY, sum = 0;
     for (int i = 0; i < count; i++) {
         const bv_image *b = &images[i].image;
