@@ -11,9 +11,12 @@
  * the two modes are compared at the common scale 35 (x 25 for the 8-value mode, x 49 for the
  * 6-value mode).
  *
- * The encoder searches both modes: from the min/max endpoints (for the 6-value mode, those of the
- * values that 0 and 255 do not take), a few rounds of least squares with the assignments fixed,
- * then a descent over the neighbouring endpoint pairs. */
+ * The encoder searches the 8-value mode first: the 25 pairs within 2 of min/max (where most optima
+ * lie), refined (least squares with the assignments fixed, then a descent over neighbouring
+ * pairs), against the "stretched" pairs whose palette spans the values with fewer than 7 steps
+ * (evenly spaced values, as in gradients, then fall on its entries), refined alike. The 6-value
+ * mode is searched alike only when its explicit 0 or 255 could pay. Errors are exact integers, 16
+ * values at once in SSE2 registers where there are any. */
 #include "bc5.h"
 
 #include "parallel.h"
@@ -80,10 +83,15 @@ typedef struct midpoints {
 static inline midpoints midpoints_of(int32_t d, int levels)
 {
     midpoints p;
-    __m128i one = _mm_set1_epi16((int16_t)d), two = _mm_add_epi16(one, one);
+    __m128i one = _mm_set1_epi16((int16_t)d), two = _mm_add_epi16(one, one), four = _mm_add_epi16(two, two);
     p.m[0] = one;
-    for (int j = 1; j < levels; j++) {
-        p.m[j] = _mm_add_epi16(p.m[j - 1], two);
+    p.m[1] = _mm_add_epi16(one, two);
+    p.m[2] = _mm_add_epi16(one, four);
+    p.m[3] = _mm_add_epi16(p.m[1], four);
+    p.m[4] = _mm_add_epi16(p.m[2], four);
+    if (levels == LEVELS_8) {
+        p.m[5] = _mm_add_epi16(p.m[3], four);
+        p.m[6] = _mm_add_epi16(p.m[4], four);
     }
     return p;
 }
@@ -300,12 +308,8 @@ static bool least_squares(const scaled_values *s, const bc4_fit *fit, int32_t *l
     return true;
 }
 
-#include <stdlib.h>
-static int knob(const char *name, int fallback) { const char *v = getenv(name); return v ? atoi(v) : fallback; }
-static int K_WIN = -1, K_ROUNDS, K_DESC, K_ALL, K_WIN2;
-static void knobs(void) { if (K_WIN < 0) { K_WIN = knob("WIN", 1); K_ROUNDS = knob("ROUNDS", 2); K_DESC = knob("DESC", 2); K_ALL = knob("ALL", 0); K_WIN2 = knob("WIN2", 0);} }
-#define LEAST_SQUARES_ROUNDS K_ROUNDS
-#define DESCENT_STEPS K_DESC
+#define LEAST_SQUARES_ROUNDS 2
+#define DESCENT_STEPS 2
 
 /* Least squares rounds from the best pair while they improve, then a descent to the best of the
  * eight neighbouring pairs while one is better. */
@@ -343,20 +347,6 @@ static void min_max(const uint8_t values[16], int32_t *lo, int32_t *hi)
     *lo = l, *hi = h;
 }
 
-/* Min and max of the values strictly inside (0, 255); false when there are none. */
-static bool inner_min_max(const uint8_t values[16], int32_t *lo, int32_t *hi)
-{
-    int32_t l = 255, h = 0;
-    for (int i = 0; i < 16; i++) {
-        if (values[i] != 0 && values[i] != 255) {
-            l = values[i] < l ? values[i] : l;
-            h = values[i] > h ? values[i] : h;
-        }
-    }
-    *lo = l, *hi = h;
-    return l <= h;
-}
-
 /* Pairs for values in [lo, hi] that fill only `used` of a mode's `levels` steps: the palette
  * stretched beyond them so that evenly spaced values (gradients) can fall on its entries. */
 static void try_stretched(const scaled_values *s, bc4_fit *best, int32_t lo, int32_t hi, int32_t levels)
@@ -367,13 +357,16 @@ static void try_stretched(const scaled_values *s, bc4_fit *best, int32_t lo, int
         if (span > 255) {
             break;
         }
-        int32_t l = lo + span <= 255 ? lo : 255 - span;
+        /* From lo, the min on an entry; where that passes 255, down from hi, the max on one. */
+        int32_t l = lo + span <= 255 ? lo : hi - span >= 0 ? hi - span : 0;
         try_pair(s, best, l, l + span);
     }
 }
 
-/* The 8-value mode: the pairs around min/max (most optima are within one of them), stretched
- * pairs, then refinement. */
+#define WINDOW 2 /* the pairs within 2 of min/max hold most optima (of 8-value blocks) */
+
+/* The 8-value mode: the best of the pairs around min/max, refined, against the best of the
+ * stretched pairs, refined. */
 static bc4_fit search_8(const scaled_values *s, int32_t lo, int32_t hi)
 {
     bc4_fit best = {MODE_8, lo, hi, fit_error(s, MODE_8, lo, hi)};
@@ -385,45 +378,48 @@ static bc4_fit search_8(const scaled_values *s, int32_t lo, int32_t hi)
         int32_t l = lo + LEVELS_8 <= 255 ? lo : 255 - LEVELS_8;
         return (bc4_fit){MODE_8, l, l + LEVELS_8, 0};
     }
-    knobs();
-    for (int dl = -K_WIN; dl <= K_WIN; dl++) {
-        for (int dh = -K_WIN; dh <= K_WIN; dh++) {
+    for (int dl = -WINDOW; dl <= WINDOW; dl++) {
+        for (int dh = -WINDOW; dh <= WINDOW; dh++) {
             if (dl || dh) {
                 try_pair(s, &best, lo + dl, hi + dh);
             }
         }
     }
-    if (K_ALL) {
-        bc4_fit w = best; refine(s, &w);
-        int32_t range = hi - lo;
-        for (int32_t used = LEVELS_8 - 1; used >= 2; used--) {
-            int32_t span = (LEVELS_8 * range + used / 2) / used;
-            if (span > 255) break;
-            int32_t l = lo + span <= 255 ? lo : 255 - span;
-            bc4_fit f = {MODE_8, l, l + span, fit_error(s, MODE_8, l, l + span)};
-            refine(s, &f);
-            if (f.error < w.error) w = f;
-        }
-        best = w;
-    } else {
-    try_stretched(s, &best, lo, hi, LEVELS_8);
     refine(s, &best);
+    bc4_fit stretched = {MODE_8, lo, hi, UINT32_MAX};
+    try_stretched(s, &stretched, lo, hi, LEVELS_8);
+    if (best.error > 0 && stretched.error < UINT32_MAX) {
+        refine(s, &stretched);
     }
-    int32_t cl = best.lo, ch = best.hi;
-    for (int dl = -K_WIN2; dl <= K_WIN2; dl++) for (int dh = -K_WIN2; dh <= K_WIN2; dh++) try_pair(s, &best, cl + dl, ch + dh);
-    return best;
+    return stretched.error < best.error ? stretched : best;
 }
 
-/* The 6-value mode, from the range of the values that 0 and 255 do not take exactly. */
+#define OUTLIERS_TRIED 3 /* values at either end left to 0 and 255 */
+
+static void sort_values(const uint8_t values[16], uint8_t sorted[16])
+{
+    for (int i = 0; i < 16; i++) {
+        int j = i;
+        for (; j > 0 && sorted[j - 1] > values[i]; j--) {
+            sorted[j] = sorted[j - 1];
+        }
+        sorted[j] = values[i];
+    }
+}
+
+/* The 6-value mode: the interpolated range over the values less up to 3 at either end (those the
+ * explicit 0 and 255 may take), and the stretched pairs of the whole range; the best refined. */
 static bc4_fit search_6(const uint8_t values[16], const scaled_values *s)
 {
-    int32_t lo, hi;
-    if (!inner_min_max(values, &lo, &hi)) {
-        /* Only 0 and 255: the explicit entries are exact whatever the endpoints. */
-        return (bc4_fit){MODE_6, 0, 0, 0};
+    uint8_t sorted[16];
+    sort_values(values, sorted);
+    bc4_fit best = {MODE_6, sorted[0], sorted[15], fit_error(s, MODE_6, sorted[0], sorted[15])};
+    try_stretched(s, &best, sorted[0], sorted[15], LEVELS_6);
+    for (int low = 0; low <= OUTLIERS_TRIED; low++) {
+        for (int high = 0; high <= OUTLIERS_TRIED; high++) {
+            try_pair(s, &best, sorted[low], sorted[15 - high]);
+        }
     }
-    bc4_fit best = {MODE_6, lo, hi, fit_error(s, MODE_6, lo, hi)};
-    try_stretched(s, &best, lo, hi, LEVELS_6);
     refine(s, &best);
     return best;
 }
@@ -438,6 +434,16 @@ static bool explicit_ends_may_help(int32_t lo, int32_t hi, uint32_t error)
     return to_zero < error || to_max < error;
 }
 
+static bool only_extremes(const uint8_t values[16])
+{
+    for (int i = 0; i < 16; i++) {
+        if (values[i] != 0 && values[i] != 255) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void bvi_bc4_encode_block(const uint8_t values[16], uint8_t out[8])
 {
     int32_t lo, hi;
@@ -446,6 +452,15 @@ void bvi_bc4_encode_block(const uint8_t values[16], uint8_t out[8])
         /* A constant block is exact in the 6-value mode with both endpoints on the value. */
         static const uint8_t zero_codes[16] = {0};
         pack_block((uint8_t)lo, (uint8_t)lo, zero_codes, out);
+        return;
+    }
+    if (only_extremes(values)) {
+        /* Only 0 and 255: the 6-value mode's explicit entries, codes 6 and 7 (e0 = 0 <= e1 = 255). */
+        uint8_t codes[16];
+        for (int i = 0; i < 16; i++) {
+            codes[i] = values[i] ? 7 : 6;
+        }
+        pack_block(0, 255, codes, out);
         return;
     }
     scaled_values s;
