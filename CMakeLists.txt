@@ -70,7 +70,6 @@ add_library(bumpview_core STATIC
     viewer/src/egl_context.c
     viewer/src/error.c
     viewer/src/flat_normals.c
-    viewer/src/bc5.c
     viewer/src/half_float.c
     viewer/src/image.c
     viewer/src/large_alloc.c
