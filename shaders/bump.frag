@@ -29,6 +29,7 @@ uniform float u_shininess;        // Blinn-Phong exponent
 uniform float u_ambient;
 uniform vec3 u_eye_position;      // world space
 uniform float u_error_scale;      // degrees at the top of the error view's scale
+uniform float u_green_sign;       // -1 flips the map's green channel (the other convention)
 
 #define MAX_LIGHTS 8
 uniform int u_light_count;
@@ -76,7 +77,8 @@ vec2 slot_uv(int slot)
 vec3 map_normal(vec2 uv)
 {
 #ifdef HAS_NORMAL_MAP
-    return bv_decode_normal(texture(u_normal_texture, uv), u_normal_scale);
+    vec3 n = bv_decode_normal(texture(u_normal_texture, uv), u_normal_scale);
+    return vec3(n.x, n.y * u_green_sign, n.z);
 #else
     return vec3(0.0, 0.0, 1.0);
 #endif

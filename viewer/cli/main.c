@@ -48,6 +48,8 @@ static const char help_text[] =
     "  --view V                    lit (default), normal, tangent, bitangent, uv0, normal-texel,\n"
     "                              tangent-normal or error (angle to the float reference)\n"
     "  --error-scale DEG           the error view's white point (default 2 degrees)\n"
+    "  --flip-green                flip the normal map's green channel (the other convention)\n"
+    "  --ignore-tangents           draw with a constant tangent instead of the vertex tangents\n"
     "  --ortho                     orthographic orbit camera, framed on the scene\n"
     "  --camera N                  the file's camera N (as placed in the drawn scene)\n"
     "  --background R,G,B          clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25)\n"

@@ -247,6 +247,14 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         out->view.camera.file_camera++; /* the API counts from 1; 0 is the orbit */
         return true;
     }
+    if (strcmp(arg, "--flip-green") == 0) {
+        out->view.flip_green = true;
+        return true;
+    }
+    if (strcmp(arg, "--ignore-tangents") == 0) {
+        out->view.ignore_tangents = true;
+        return true;
+    }
     if (strcmp(arg, "--ortho") == 0) {
         out->view.camera.orthographic = true;
         return true;

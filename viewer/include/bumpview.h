@@ -229,12 +229,20 @@ typedef struct bv_view_desc {
     /* Toksvig's factor: where a minified normal map's normals spread (their mean is short), the
      * specular exponent drops (the roughness rises) to match, instead of aliasing into sparkles. */
     bool toksvig;
+    /* Deliberate mistakes, to see what they do to an asset (and to prove tests catch them):
+     * the normal map's green channel flipped (a map made for the other convention), and the
+     * vertex tangents ignored (a constant tangent instead). */
+    bool flip_green;
+    bool ignore_tangents;
     bool custom_background;
     float background[3]; /* sRGB, 0 to 1, with custom_background; else a dark grey */
 } bv_view_desc;
 
 /* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */
 bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc);
+/* The GPU time of the last bv_render's draws (a GL_TIME_ELAPSED query: uploads and shader
+ * compilation outside the draws are not in it), in milliseconds. */
+bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms);
 
 /* ---- images ------------------------------------------------------------------------------------ */
 

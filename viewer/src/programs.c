@@ -128,6 +128,7 @@ static void find_uniforms(bvi_program *program)
     FIND(u_shininess);
     FIND(u_ambient);
     FIND(u_error_scale);
+    FIND(u_green_sign);
     FIND(u_uv_set);
     FIND(u_uv_transform);
     FIND(u_light_count);

@@ -68,7 +68,7 @@ typedef struct bvi_program {
     GLuint program;
     GLint u_model, u_normal_matrix, u_view_projection, u_eye_position;
     GLint u_base_color, u_metallic, u_roughness, u_normal_scale, u_occlusion_strength;
-    GLint u_emissive, u_alpha_cutoff, u_shininess, u_ambient, u_error_scale;
+    GLint u_emissive, u_alpha_cutoff, u_shininess, u_ambient, u_error_scale, u_green_sign;
     GLint u_uv_set, u_uv_transform;
     GLint u_light_count, u_light_type, u_light_position, u_light_direction, u_light_radiance;
     GLint u_light_range, u_light_cone;

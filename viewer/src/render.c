@@ -430,6 +430,7 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
     glUniform1f(p->u_shininess, setup->shininess);
     glUniform1f(p->u_ambient, pbr ? PBR_AMBIENT : PHONG_AMBIENT);
     glUniform1f(p->u_error_scale, setup->error_scale);
+    glUniform1f(p->u_green_sign, setup->desc->flip_green ? -1.0f : 1.0f);
     glUniform1i(p->u_light_count, l->count);
     glUniform1iv(p->u_light_type, l->count, l->type);
     glUniform3fv(p->u_light_position, l->count, &l->position[0][0]);
@@ -476,7 +477,11 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     }
     glBindVertexArray(vertex_array);
     /* Attributes a primitive lacks read these constants (generic attributes are not VAO state). */
-    if (!primitive->tangents) {
+    bool ignore_tangents = setup->desc->ignore_tangents && primitive->tangents;
+    if (ignore_tangents) {
+        glDisableVertexAttribArray(BVI_ATTRIBUTE_TANGENT);
+    }
+    if (!primitive->tangents || ignore_tangents) {
         glVertexAttrib4f(BVI_ATTRIBUTE_TANGENT, 1.0f, 0.0f, 0.0f, 1.0f);
     }
     if (!primitive->uv0) {
@@ -492,6 +497,9 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
         glVertexAttrib3f(BVI_ATTRIBUTE_NORMAL, 0.0f, 0.0f, 1.0f);
     }
     glDrawElements(GL_TRIANGLES, (GLsizei)primitive->index_count, GL_UNSIGNED_INT, NULL);
+    if (ignore_tangents) {
+        glEnableVertexAttribArray(BVI_ATTRIBUTE_TANGENT); /* the VAO keeps its own state */
+    }
     glBindVertexArray(0);
     return BV_SUCCESS;
 }
@@ -568,6 +576,15 @@ static float srgb_to_linear(float c)
     return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
 }
 
+bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms)
+{
+    if (!target || !out_ms || target->last_frame_ms < 0.0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "frame time: no target, or nothing rendered yet");
+    }
+    *out_ms = target->last_frame_ms;
+    return BV_SUCCESS;
+}
+
 bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc)
 {
     if (!target || !scene || !desc) {
@@ -612,12 +629,20 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
                  srgb_to_linear(background[2]), 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!target->timer_query) {
+        glGenQueries(1, &target->timer_query);
+    }
+    glBeginQuery(GL_TIME_ELAPSED, target->timer_query);
     result = draw_scene(scene, &setup);
+    glEndQuery(GL_TIME_ELAPSED);
     glUseProgram(0);
     glFrontFace(GL_CCW);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     /* Waiting here makes the render's cost visible where it is spent, not in the read-back. */
     glFinish();
+    GLuint64 elapsed_ns = 0;
+    glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
+    target->last_frame_ms = (double)elapsed_ns / 1e6;
     GLenum error = glGetError();
     if (result == BV_SUCCESS && error != GL_NO_ERROR) {
         result = bvi_fail(BV_ERROR_GL, "rendering failed (GL error 0x%x)", error);

@@ -90,7 +90,8 @@ bv_result bv_target_create(bv_context *context, const bv_target_desc *desc, bv_t
     if (!target) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_target_create: out of memory");
     }
-    *target = (bv_target){.context = context, .width = width, .height = height, .samples = samples};
+    *target = (bv_target){.context = context, .width = width, .height = height, .samples = samples,
+                          .last_frame_ms = -1.0};
     result = build_framebuffers(target);
     if (result != BV_SUCCESS) {
         bv_target_destroy(target);
@@ -110,6 +111,7 @@ void bv_target_destroy(bv_target *target)
         GLuint renderbuffers[] = {target->draw_color, target->draw_depth, target->resolve_color};
         glDeleteFramebuffers(2, framebuffers);
         glDeleteRenderbuffers(3, renderbuffers);
+        glDeleteQueries(1, &target->timer_query);
     }
     free(target);
 }

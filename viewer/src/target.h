@@ -11,6 +11,8 @@ struct bv_target {
     GLuint draw_color, draw_depth;
     GLuint resolve_framebuffer; /* single-sampled, read back */
     GLuint resolve_color;
+    GLuint timer_query;       /* GL_TIME_ELAPSED around each bv_render's draws */
+    double last_frame_ms;     /* its result; negative before the first render */
 };
 
 #endif
