@@ -21,7 +21,8 @@ static float srgb_to_linear(uint8_t c)
     return v <= 0.04045f ? v / 12.92f : powf((v + 0.055f) / 1.055f, 2.4f);
 }
 
-static bool draw(bv_context *context, bv_scene *scene, int w, int h, bool toksvig, bv_image *out)
+static bool draw(bv_context *context, bv_scene *scene, int w, int h, bv_shading shading,
+                 bool toksvig, bv_image *out)
 {
     bv_target *target = NULL;
     bv_result result = bv_target_create(context, &(bv_target_desc){.width = w, .height = h}, &target);
@@ -29,7 +30,7 @@ static bool draw(bv_context *context, bv_scene *scene, int w, int h, bool toksvi
     if (result != BV_SUCCESS) {
         return false;
     }
-    bv_view_desc view = {.shininess = SHININESS, .toksvig = toksvig,
+    bv_view_desc view = {.shading = shading, .shininess = SHININESS, .toksvig = toksvig,
                          .light_direction = {0.2f, 0.3f, 0.93f}};
     result = bv_render(target, scene, &view);
     CHECK(result == BV_SUCCESS, "render: %s", bv_last_error());
@@ -72,20 +73,23 @@ int main(void)
         return 1;
     }
     CHECK(bv_scene_create(&(bv_scene_desc){0}, &scene) == BV_SUCCESS, "sample: %s", bv_last_error());
-    bv_image truth = {0}, plain = {0}, toksvig = {0};
-    if (scene && draw(context, scene, SMALL_W * FACTOR, SMALL_H * FACTOR, false, &truth) &&
-        draw(context, scene, SMALL_W, SMALL_H, false, &plain) &&
-        draw(context, scene, SMALL_W, SMALL_H, true, &toksvig)) {
-        double without = distance_to_truth(&plain, &truth), with = distance_to_truth(&toksvig, &truth);
-        printf("minified %dx%d against %dx supersampled truth, shininess %.0f: mean linear "
-               "difference x1000 without Toksvig %.3f, with %.3f (%.2fx)\n",
-               SMALL_W, SMALL_H, FACTOR, (double)SHININESS, without, with, without / with);
-        CHECK(with < without, "Toksvig (%.3f) should come closer to the truth than without (%.3f)",
-              with, without);
+    for (int shading = BV_SHADING_PBR; scene && shading <= BV_SHADING_PHONG; shading++) {
+        const char *name = shading == BV_SHADING_PBR ? "pbr" : "phong (shininess 32)";
+        bv_image truth = {0}, plain = {0}, toksvig = {0};
+        if (draw(context, scene, SMALL_W * FACTOR, SMALL_H * FACTOR, shading, false, &truth) &&
+            draw(context, scene, SMALL_W, SMALL_H, shading, false, &plain) &&
+            draw(context, scene, SMALL_W, SMALL_H, shading, true, &toksvig)) {
+            double without = distance_to_truth(&plain, &truth), with = distance_to_truth(&toksvig, &truth);
+            printf("%s: minified %dx%d against %dx supersampled truth: mean linear difference "
+                   "x1000 without Toksvig %.3f, with %.3f (%.2fx closer)\n",
+                   name, SMALL_W, SMALL_H, FACTOR, without, with, without / with);
+            CHECK(with < without, "%s: Toksvig (%.3f) should come closer to the truth than without (%.3f)",
+                  name, with, without);
+        }
+        bv_image_free(&truth);
+        bv_image_free(&plain);
+        bv_image_free(&toksvig);
     }
-    bv_image_free(&truth);
-    bv_image_free(&plain);
-    bv_image_free(&toksvig);
     bv_scene_destroy(scene);
     bv_context_destroy(context);
     return check_exit_code();
