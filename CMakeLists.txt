@@ -53,6 +53,8 @@ add_library(bumpview_glue OBJECT
     third_party_glue/gltf_fs.cpp
     third_party_glue/gltf_load.cpp
     third_party_glue/gltf_precheck.cpp
+    third_party_glue/gltf_ranges.cpp
+    third_party_glue/gltf_rewrite.cpp
     third_party_glue/gltf_write.cpp
     third_party_glue/image_decode.cpp
     third_party_glue/image_io.cpp)

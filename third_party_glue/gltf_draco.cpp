@@ -44,26 +44,6 @@ std::vector<bvi_draco_primitive> find_and_hide(json &doc)
     return found;
 }
 
-// The same GLB with another JSON chunk (space-padded to 4 bytes, glTF 2.0 section 4.4.3).
-std::vector<unsigned char> replace_glb_json(const std::vector<unsigned char> &glb, size_t json_size,
-                                            std::string text)
-{
-    text.append((4 - text.size() % 4) % 4, ' ');
-    std::vector<unsigned char> out(glb.begin(), glb.begin() + 12);
-    auto put_u32 = [&out](size_t at, uint64_t value) {
-        for (int i = 0; i < 4; i++) {
-            out[at + size_t(i)] = uint8_t(value >> (8 * i));
-        }
-    };
-    out.resize(20);
-    put_u32(12, text.size());
-    put_u32(16, bvi_glb_chunk_json);
-    out.insert(out.end(), text.begin(), text.end());
-    out.insert(out.end(), glb.begin() + 20 + long(json_size), glb.end());
-    put_u32(8, out.size());
-    return out;
-}
-
 template <typename T>
 bool draco_values(const draco::PointAttribute &attribute, uint32_t points, int components,
                   std::vector<unsigned char> &out)
@@ -186,16 +166,9 @@ bool decode_draco_primitive(tinygltf::Model &model, const bvi_draco_primitive &r
 
 } // namespace
 
-std::vector<bvi_draco_primitive> bvi_hide_draco(nlohmann::json &doc, bool binary, size_t json_size,
-                                                std::vector<unsigned char> &bytes)
+std::vector<bvi_draco_primitive> bvi_hide_draco(nlohmann::json &doc)
 {
-    std::vector<bvi_draco_primitive> found = find_and_hide(doc);
-    if (!found.empty()) {
-        std::string text = doc.dump();
-        bytes = binary ? replace_glb_json(bytes, json_size, std::move(text))
-                       : std::vector<unsigned char>(text.begin(), text.end());
-    }
-    return found;
+    return find_and_hide(doc);
 }
 
 bool bvi_decode_draco(tinygltf::Model &model, const std::vector<bvi_draco_primitive> &primitives,

@@ -25,10 +25,9 @@ struct bvi_draco_primitive {
 };
 
 // Records and hides the Draco primitives of `doc` (already through bvi_precheck_gltf). When there
-// are any, `bytes` (the file: a GLB when `binary`, whose JSON chunk is `json_size` bytes, else the
-// JSON text) is rewritten with that JSON, for tinygltf to parse instead.
-std::vector<bvi_draco_primitive> bvi_hide_draco(nlohmann::json &doc, bool binary, size_t json_size,
-                                                std::vector<unsigned char> &bytes);
+// are any, the file is to be rewritten with that JSON (bvi_rewrite_json), for tinygltf to parse
+// instead.
+std::vector<bvi_draco_primitive> bvi_hide_draco(nlohmann::json &doc);
 
 // After tinygltf has parsed the rewritten file: each hidden primitive gets its indices back and
 // its accessors pointed at the decoded data, appended to `model` as buffers and bufferViews of

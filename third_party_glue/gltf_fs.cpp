@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -49,18 +51,28 @@ bool admit(const bvi_sandbox &sandbox, const std::string &path, std::string &rea
     return true;
 }
 
-// Reads a whole file under the sandbox's rules; on failure `problem` says why, without the path.
-bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
-                  std::vector<unsigned char> &out, std::string &problem)
+// admit(), and the file within the size cap.
+bool admit_capped(const bvi_sandbox &sandbox, const std::string &path, std::string &real,
+                  struct stat &info, std::string &problem)
 {
-    std::string real;
-    struct stat info;
     if (!admit(sandbox, path, real, info, problem)) {
         return false;
     }
     if (uint64_t(info.st_size) > sandbox.max_bytes) {
         problem = std::to_string(info.st_size) + " bytes, over the limit of " +
                   std::to_string(sandbox.max_bytes) + " (--max-buffer-size raises it)";
+        return false;
+    }
+    return true;
+}
+
+// Reads a whole file under the sandbox's rules; on failure `problem` says why, without the path.
+bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
+                  std::vector<unsigned char> &out, std::string &problem)
+{
+    std::string real;
+    struct stat info;
+    if (!admit_capped(sandbox, path, real, info, problem)) {
         return false;
     }
     FILE *file = std::fopen(real.c_str(), "rb");
@@ -78,6 +90,43 @@ bool read_checked(const bvi_sandbox &sandbox, const std::string &path,
     return true;
 }
 
+// Reads `parts` of the file at `real`, opened once; its size is checked again on the open file,
+// which may have changed since it was admitted.
+bool read_parts(const std::string &real, uint64_t whole_size, const std::vector<bvi_file_part> &parts,
+                std::vector<unsigned char> &out, std::string &problem)
+{
+    int fd = open(real.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        problem = std::strerror(errno);
+        return false;
+    }
+    struct stat info;
+    bool ok = fstat(fd, &info) == 0 && uint64_t(info.st_size) == whole_size;
+    if (!ok) {
+        problem = "changed size while being read";
+    }
+    for (size_t i = 0; ok && i < parts.size(); i++) {
+        const bvi_file_part &part = parts[i];
+        ok = part.offset <= whole_size && part.length <= whole_size - part.offset &&
+             part.to <= out.size() && part.length <= out.size() - part.to;
+        for (uint64_t done = 0; ok && done < part.length;) {
+            ssize_t got = pread(fd, out.data() + part.to + done, size_t(part.length - done),
+                                off_t(part.offset + done));
+            if (got < 0 && errno == EINTR) {
+                continue;
+            }
+            if (got <= 0) {
+                problem = got < 0 ? std::strerror(errno) : "short read";
+                ok = false;
+            } else {
+                done += uint64_t(got);
+            }
+        }
+    }
+    close(fd);
+    return ok;
+}
+
 // Every candidate that expand_uri_path kept "exists": the read then says precisely why a file
 // cannot be had (missing, a directory, outside the folder, too large) instead of tinygltf's bare
 // "File not found".
@@ -88,9 +137,9 @@ bool file_exists(const std::string &path, void *) { return !path.empty(); }
 // working directory, which a URI has no business reaching: dropped here). A URI that is itself
 // an absolute path arrives as "<folder>//etc/passwd" and is taken as the path it names, for the
 // sandbox to judge.
-std::string expand_uri_path(const std::string &path, void *user_data)
+std::string expand_in(const bvi_sandbox &sandbox, const std::string &path)
 {
-    const std::string &root = static_cast<const bvi_sandbox *>(user_data)->root;
+    const std::string &root = sandbox.root;
     std::string prefix = root.back() == '/' ? root : root + "/";
     if (path.compare(0, prefix.size(), prefix) != 0) {
         return std::string();
@@ -99,6 +148,11 @@ std::string expand_uri_path(const std::string &path, void *user_data)
         return path.substr(prefix.size());
     }
     return path;
+}
+
+std::string expand_uri_path(const std::string &path, void *user_data)
+{
+    return expand_in(*static_cast<const bvi_sandbox *>(user_data), path);
 }
 
 bool read_whole_file(std::vector<unsigned char> *out, std::string *error, const std::string &path,
@@ -134,6 +188,51 @@ bool bvi_sandbox_read(const bvi_sandbox &sandbox, const std::string &path,
         return false;
     }
     return true;
+}
+
+std::string bvi_sandbox_buffer_path(const bvi_sandbox &sandbox, const std::string &uri)
+{
+    // tinygltf's dlib::urldecode: '+' is a space, "%XY" a byte (a non-hex digit counts as 0).
+    auto hex = [](char c) {
+        return c >= '0' && c <= '9'   ? c - '0'
+               : c >= 'a' && c <= 'f' ? c - 'a' + 10
+               : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                      : 0;
+    };
+    std::string decoded;
+    for (size_t i = 0; i < uri.size(); i++) {
+        if (uri[i] == '+') {
+            decoded += ' ';
+        } else if (uri[i] == '%' && uri.size() > i + 2) {
+            decoded += char(hex(uri[i + 1]) << 4 | hex(uri[i + 2]));
+            i += 2;
+        } else {
+            decoded += uri[i];
+        }
+    }
+    // tinygltf's JoinPath, then our expand_uri_path.
+    const std::string &root = sandbox.root;
+    return expand_in(sandbox, root.back() == '/' ? root + decoded : root + "/" + decoded);
+}
+
+bool bvi_sandbox_read_parts(const bvi_sandbox &sandbox, const std::string &path, uint64_t whole_size,
+                            const std::vector<bvi_file_part> &parts, std::vector<unsigned char> &out,
+                            std::string &error)
+{
+    std::string real, problem;
+    struct stat info;
+    bool ok = admit_capped(sandbox, path, real, info, problem);
+    if (ok && uint64_t(info.st_size) != whole_size) {
+        problem = std::to_string(info.st_size) + " bytes, not " + std::to_string(whole_size);
+        ok = false;
+    }
+    if (ok && !read_parts(real, whole_size, parts, out, problem)) {
+        ok = false;
+    }
+    if (!ok) {
+        error = path + ": " + problem;
+    }
+    return ok;
 }
 
 uint64_t bvi_sandbox_file_size(const bvi_sandbox &sandbox, const std::string &path)

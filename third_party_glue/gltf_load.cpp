@@ -6,6 +6,8 @@
 #include "gltf_draco.h"
 #include "gltf_fs.h"
 #include "gltf_precheck.h"
+#include "gltf_ranges.h"
+#include "gltf_rewrite.h"
 #include "image_decode.h"
 #include "tinygltf_config.h"
 
@@ -148,8 +150,10 @@ double number(const tinygltf::Value &object, const char *key, double fallback)
 
 // tinygltf's file access through the sandbox, remembering the last read: tinygltf's own message
 // for a buffer that cannot be had names neither the buffer nor, for a wrong size, the sizes.
+// A buffer cut down to what the drawn scene needs is served from memory (see gltf_ranges.h).
 struct logged_fs {
     tinygltf::FsCallbacks inner;
+    bvi_buffer_plan *plan = nullptr;
     size_t reads = 0;
     bool failed = false;
     size_t size = 0;
@@ -172,7 +176,8 @@ struct logged_fs {
     {
         logged_fs &log = of(user_data);
         log.problem.clear();
-        bool ok = log.inner.ReadWholeFile(out, &log.problem, path, log.inner.user_data);
+        bool ok = (log.plan && bvi_serve_compacted(*log.plan, path, *out)) ||
+                  log.inner.ReadWholeFile(out, &log.problem, path, log.inner.user_data);
         log.reads++;
         log.failed = !ok;
         log.size = ok ? out->size() : 0;
@@ -297,6 +302,7 @@ private:
         }
         tinygltf::TinyGLTF gltf;
         fs_log_.inner = bvi_sandbox_callbacks(&sandbox_);
+        fs_log_.plan = &buffer_plan_;
         gltf.SetFsCallbacks(fs_log_.callbacks());
         gltf.SetImageLoader(keep_encoded_image, &sandbox_.max_bytes);
         std::string error, warning;
@@ -312,6 +318,8 @@ private:
         if (!ok) {
             return explain_failure(error);
         }
+        bvi_restore_buffers(buffer_plan_, model_);
+        report_.buffers = buffer_plan_.counts;
         if (!warning.empty()) {
             trim(warning);
             warn(warning);
@@ -334,8 +342,9 @@ private:
     }
 
     // See gltf_precheck.h. Kept from the JSON for later: the buffers (to name one that tinygltf
-    // cannot load) and the Draco primitives, which leave `bytes` with a JSON where they are hidden
-    // from tinygltf (see gltf_draco.h).
+    // cannot load), the plan of the buffers cut down to what the drawn scene needs (see
+    // gltf_ranges.h) and the Draco primitives; either of the last two leaves `bytes` with a JSON
+    // rewritten for tinygltf (see gltf_draco.h).
     bv_result check_before_parsing(std::vector<unsigned char> &bytes, bool binary)
     {
         bvi_problem found;
@@ -352,7 +361,12 @@ private:
                 json_buffers_.push_back({external ? uri : "", external, buffer["byteLength"].get<uint64_t>()});
             }
         }
-        draco_ = bvi_hide_draco(doc, binary, json_size, bytes);
+        // The plan first: it follows the Draco extensions to their bufferViews.
+        bool rewrite = bvi_plan_buffers(doc, options_.scene, binary, json_size, bytes, sandbox_, buffer_plan_);
+        draco_ = bvi_hide_draco(doc);
+        if (rewrite || !draco_.empty()) {
+            bvi_rewrite_json(doc, binary, json_size, bytes);
+        }
         return BV_SUCCESS;
     }
 
@@ -1084,10 +1098,11 @@ private:
                 continue;
             }
             const tinygltf::Image &image = model_.images[i];
-            const unsigned char *bytes = nullptr;
             size_t size = image.as_is ? image.image.size() : 0;
-            if (image.bufferView >= 0 && !locate_view(image.bufferView, bytes, size)) {
-                size = 0;
+            if (image.bufferView >= 0 && size_t(image.bufferView) < model_.bufferViews.size()) {
+                // Its encoded size as the file gives it (the precheck has put it inside its buffer);
+                // its bytes may never have been read (see gltf_ranges.h).
+                size = model_.bufferViews[size_t(image.bufferView)].byteLength;
             }
             if (image.bufferView < 0 && !image.as_is) {
                 // Its encoded size, as the decoder would read it (under the same rules), unread.
@@ -1135,6 +1150,7 @@ private:
     std::string file_;
     bvi_sandbox sandbox_;
     logged_fs fs_log_;
+    bvi_buffer_plan buffer_plan_;
     std::vector<json_buffer> json_buffers_;
     std::vector<bvi_draco_primitive> draco_;
     tinygltf::Model model_;

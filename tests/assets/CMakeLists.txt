@@ -6,6 +6,7 @@
 add_library(bv_unused_scene STATIC unused_scene.c)
 target_include_directories(bv_unused_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(bv_unused_scene PRIVATE ${BV_WARNINGS})
+target_compile_definitions(bv_unused_scene PRIVATE _POSIX_C_SOURCE=200809L) # open_memstream
 
 add_executable(test_assets test_assets.c)
 target_compile_options(test_assets PRIVATE ${BV_WARNINGS})

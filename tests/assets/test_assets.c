@@ -615,7 +615,8 @@ static void print_report(const char *name, const bv_load_report *r)
 {
     printf("%s:\n", name);
     const struct { const char *what; const bv_load_counts *c; } rows[] = {
-        {"nodes", &r->nodes}, {"primitives", &r->primitives}, {"accessors", &r->accessors}, {"images", &r->images}};
+        {"nodes", &r->nodes}, {"primitives", &r->primitives}, {"accessors", &r->accessors}, {"images", &r->images},
+        {"buffers", &r->buffers}};
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         printf("  %-10s loaded %u (%llu B), skipped %u (%llu B)\n", rows[i].what, rows[i].c->loaded,
                (unsigned long long)rows[i].c->loaded_bytes, rows[i].c->skipped,
@@ -662,6 +663,16 @@ static void check_default_scene(const bv_scene *scene, const bvt_unused_scene *f
     CHECK(r->images.skipped_bytes == with_uri, "images skipped %llu B, expected %llu B (bufferView "
           "%llu + file %llu)", (unsigned long long)r->images.skipped_bytes, (unsigned long long)with_uri,
           (unsigned long long)file->big_image_png_bytes, (unsigned long long)file->uri_image_png_bytes);
+    /* Of the buffer, only the triangle's views are read from the .bin (or kept of the GLB's BIN
+     * chunk): the 12 MB of the unused mesh and image never are. */
+    uint64_t unread = file->buffer_bytes - file->used_buffer_bytes;
+    CHECK(r->buffers.loaded == 1 && r->buffers.skipped == 0 && r->buffers.loaded_bytes == file->used_buffer_bytes &&
+              r->buffers.skipped_bytes == unread,
+          "buffers: %u loaded (%llu B read), %u skipped (%llu B unread), expected 1 (%llu B), 0 (%llu B)",
+          r->buffers.loaded, (unsigned long long)r->buffers.loaded_bytes, r->buffers.skipped,
+          (unsigned long long)r->buffers.skipped_bytes, (unsigned long long)file->used_buffer_bytes,
+          (unsigned long long)unread);
+    CHECK(!with_unused || unread > 12000000, "only %llu B unread", (unsigned long long)unread);
 }
 
 /* Scene 1 draws the large mesh too: the same counts must then say "loaded", which shows that the
@@ -680,6 +691,10 @@ static void check_everything_used(const bv_scene *scene, const bvt_unused_scene 
           "something skipped in the scene that uses everything");
     CHECK(r->accessors.loaded_bytes == file->used_accessor_bytes + file->unused_accessor_bytes,
           "accessors loaded %llu B", (unsigned long long)r->accessors.loaded_bytes);
+    CHECK(r->buffers.loaded == 1 && r->buffers.loaded_bytes == file->buffer_bytes && r->buffers.skipped_bytes == 0,
+          "buffers: %u loaded (%llu B), %llu B unread; expected the whole %llu B", r->buffers.loaded,
+          (unsigned long long)r->buffers.loaded_bytes, (unsigned long long)r->buffers.skipped_bytes,
+          (unsigned long long)file->buffer_bytes);
     CHECK(info.image_count == 3 && r->images.loaded == 3 && r->images.loaded_bytes == pixels,
           "%u images decoded (%llu B, expected %llu B)", r->images.loaded,
           (unsigned long long)r->images.loaded_bytes, (unsigned long long)pixels);
@@ -693,22 +708,28 @@ static void check_everything_used(const bv_scene *scene, const bvt_unused_scene 
 
 static void test_skip_unused(void)
 {
-    bvt_unused_scene with, without;
+    bvt_unused_scene with, without, glb;
     bool written = bvt_write_unused_scene(work_dir, "skip_with", true, &with) &&
-                   bvt_write_unused_scene(work_dir, "skip_without", false, &without);
+                   bvt_write_unused_scene(work_dir, "skip_without", false, &without) &&
+                   bvt_write_unused_scene_glb(work_dir, "skip_glb", &glb);
     CHECK(written, "cannot write the generated files into %s", work_dir);
     if (!written) {
         return;
     }
-    bv_scene *a = load(with.gltf_path);
+    /* The .gltf with its .bin, and the same as a GLB (the buffer in the BIN chunk). */
+    const bvt_unused_scene *files[] = {&with, &glb};
+    for (size_t i = 0; i < 2; i++) {
+        bv_scene *a = load(files[i]->gltf_path);
+        bv_scene *all = load_desc(files[i]->gltf_path, (bv_scene_desc){.override_scene = true, .scene = 1});
+        printf("%s\n", files[i]->gltf_path);
+        if (a) check_default_scene(a, files[i], true);
+        if (all) check_everything_used(all, files[i]);
+        bv_scene_destroy(all);
+        bv_scene_destroy(a);
+    }
     bv_scene *b = load(without.gltf_path);
-    bv_scene *all = load_desc(with.gltf_path, (bv_scene_desc){.override_scene = true, .scene = 1});
-    if (a) check_default_scene(a, &with, true);
     if (b) check_default_scene(b, &without, false);
-    if (all) check_everything_used(all, &with);
-    bv_scene_destroy(all);
     bv_scene_destroy(b);
-    bv_scene_destroy(a);
 }
 
 /* ---- main ------------------------------------------------------------------------------------- */

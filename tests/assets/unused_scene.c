@@ -277,7 +277,8 @@ static void write_views(FILE *f, const view *views, int count)
     fprintf(f, "  ],\n");
 }
 
-static void write_json(FILE *f, const char *name, bool with_unused, const view *views, size_t bin_size)
+/* `glb`: the buffer is the GLB's BIN chunk (no URI). */
+static void write_json(FILE *f, const char *name, bool with_unused, bool glb, const view *views, size_t bin_size)
 {
     int vertices = BVT_GRID_X * BVT_GRID_Y, indices = (BVT_GRID_X - 1) * (BVT_GRID_Y - 1) * 6;
     fprintf(f, "{\n  \"asset\": {\"version\": \"2.0\", \"generator\": \"bumpview tests/assets\"},\n");
@@ -320,7 +321,11 @@ static void write_json(FILE *f, const char *name, bool with_unused, const view *
     }
     fprintf(f, "  ],\n");
     write_views(f, views, with_unused ? VIEW_COUNT : VIEW_BIG_POS);
-    fprintf(f, "  \"buffers\": [{\"uri\": \"%s.bin\", \"byteLength\": %zu}]\n}\n", name, bin_size);
+    if (glb) {
+        fprintf(f, "  \"buffers\": [{\"byteLength\": %zu}]\n}\n", bin_size);
+    } else {
+        fprintf(f, "  \"buffers\": [{\"uri\": \"%s.bin\", \"byteLength\": %zu}]\n}\n", name, bin_size);
+    }
 }
 
 /* ---- files ----------------------------------------------------------------------------------- */
@@ -344,7 +349,7 @@ static bool write_json_file(const char *path, const char *name, bool with_unused
         fprintf(stderr, "cannot write %s\n", path);
         return false;
     }
-    write_json(f, name, with_unused, views, bin_size);
+    write_json(f, name, with_unused, false, views, bin_size);
     bool ok = !ferror(f);
     ok = fclose(f) == 0 && ok;
     if (!ok) {
@@ -353,8 +358,44 @@ static bool write_json_file(const char *path, const char *name, bool with_unused
     return ok;
 }
 
-static void fill_expectations(bool with_unused, const view *views, bvt_unused_scene *out)
+/* glTF 2.0 section 4.4: a 12-byte header, the JSON chunk (space-padded to 4 bytes), the BIN
+ * chunk (zero-padded). */
+static bool write_glb_file(const char *path, const char *name, const view *views, const bytes *bin)
 {
+    char *json = NULL;
+    size_t json_size = 0;
+    FILE *text = open_memstream(&json, &json_size);
+    if (!text) {
+        fprintf(stderr, "%s: out of memory\n", path);
+        return false;
+    }
+    write_json(text, name, true, true, views, bin->size);
+    bool ok = fclose(text) == 0;
+    size_t json_padded = (json_size + 3) / 4 * 4, bin_padded = (bin->size + 3) / 4 * 4;
+    bytes glb = {0};
+    append(&glb, "glTF", 4);
+    append_u32_le(&glb, 2);
+    append_u32_le(&glb, (uint32_t)(12 + 8 + json_padded + 8 + bin_padded));
+    append_u32_le(&glb, (uint32_t)json_padded);
+    append(&glb, "JSON", 4);
+    append(&glb, json, json_size);
+    for (size_t i = json_size; i < json_padded; i++) {
+        append_byte(&glb, ' ');
+    }
+    append_u32_le(&glb, (uint32_t)bin_padded);
+    append(&glb, "BIN\0", 4);
+    append(&glb, bin->data, bin->size);
+    align4(&glb);
+    ok = ok && !glb.failed && write_file(path, glb.data, glb.size);
+    free(json);
+    free(glb.data);
+    return ok;
+}
+
+static void fill_expectations(bool with_unused, const view *views, size_t bin_size, bvt_unused_scene *out)
+{
+    out->buffer_bytes = bin_size;
+    out->used_buffer_bytes = views[VIEW_SMALL_PNG].offset + views[VIEW_SMALL_PNG].length;
     /* POSITION, NORMAL (3 vec3 floats each), TEXCOORD_0 (3 vec2), 3 unsigned short indices. */
     out->used_accessors = 4;
     out->used_accessor_bytes = 36 + 36 + 24 + 6;
@@ -371,8 +412,8 @@ static void fill_expectations(bool with_unused, const view *views, bvt_unused_sc
     }
 }
 
-bool bvt_write_unused_scene(const char *directory, const char *name, bool with_unused,
-                            bvt_unused_scene *out)
+static bool write_scene(const char *directory, const char *name, bool with_unused, bool glb,
+                        bvt_unused_scene *out)
 {
     memset(out, 0, sizeof *out);
     view views[VIEW_COUNT] = {{0, 0}};
@@ -382,11 +423,12 @@ bool bvt_write_unused_scene(const char *directory, const char *name, bool with_u
         write_big_mesh(&bin, views);
     }
     char bin_path[1024];
-    snprintf(out->gltf_path, sizeof out->gltf_path, "%s/%s.gltf", directory, name);
+    snprintf(out->gltf_path, sizeof out->gltf_path, "%s/%s.%s", directory, name, glb ? "glb" : "gltf");
     snprintf(bin_path, sizeof bin_path, "%s/%s.bin", directory, name);
-    bool ok = !bin.failed && write_file(bin_path, bin.data, bin.size) &&
-              write_json_file(out->gltf_path, name, with_unused, views, bin.size);
-    fill_expectations(with_unused, views, out);
+    bool ok = !bin.failed && (glb ? write_glb_file(out->gltf_path, name, views, &bin)
+                                  : write_file(bin_path, bin.data, bin.size) &&
+                                        write_json_file(out->gltf_path, name, with_unused, views, bin.size));
+    fill_expectations(with_unused, views, bin.size, out);
     free(bin.data);
     if (ok && with_unused) {
         bytes png = {0};
@@ -400,4 +442,15 @@ bool bvt_write_unused_scene(const char *directory, const char *name, bool with_u
         fprintf(stderr, "%s: out of memory\n", name);
     }
     return ok;
+}
+
+bool bvt_write_unused_scene(const char *directory, const char *name, bool with_unused,
+                            bvt_unused_scene *out)
+{
+    return write_scene(directory, name, with_unused, false, out);
+}
+
+bool bvt_write_unused_scene_glb(const char *directory, const char *name, bvt_unused_scene *out)
+{
+    return write_scene(directory, name, true, true, out);
 }

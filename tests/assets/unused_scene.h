@@ -19,7 +19,7 @@
 #define BVT_SMALL_IMAGE_SIDE 4
 
 typedef struct bvt_unused_scene {
-    char gltf_path[1024];
+    char gltf_path[1024];          /* the .gltf (or .glb) */
     char uri_image_path[1024];     /* the external unused PNG (only with the unused parts) */
     /* What the file holds, by what the default scene (0) reaches. */
     uint32_t used_accessors, unused_accessors;
@@ -29,6 +29,8 @@ typedef struct bvt_unused_scene {
     uint64_t big_image_png_bytes;     /* encoded, in the buffer */
     uint64_t uri_image_png_bytes;     /* encoded, in its own file */
     uint32_t big_triangles;
+    uint64_t buffer_bytes;      /* the buffer's byteLength */
+    uint64_t used_buffer_bytes; /* the triangle's bufferViews, together at the buffer's start */
 } bvt_unused_scene;
 
 /* Writes DIRECTORY/NAME.gltf and NAME.bin (and, with the unused parts, NAME_unused.png). Scene 0 (the default) draws the triangle; scene 1 draws the triangle
@@ -36,6 +38,10 @@ typedef struct bvt_unused_scene {
  * Returns false with a message on stderr when a file cannot be written. */
 bool bvt_write_unused_scene(const char *directory, const char *name, bool with_unused,
                             bvt_unused_scene *out);
+
+/* The same scene with the unused parts as DIRECTORY/NAME.glb, its buffer in the BIN chunk (and
+ * NAME_unused.png beside it). */
+bool bvt_write_unused_scene_glb(const char *directory, const char *name, bvt_unused_scene *out);
 
 /* The pixel the generated images hold at (x, y) of a side x side image, RGB. */
 void bvt_pattern_pixel(int x, int y, int side, uint8_t rgb[3]);

@@ -145,6 +145,7 @@ static void print_scene(const bv_scene *scene, const char *input)
         print_counts("primitives", &load->primitives);
         print_counts("accessors", &load->accessors);
         print_counts("images", &load->images);
+        print_counts("buffers", &load->buffers);
         fprintf(stderr,
                 "bumpview:   parse %.1f ms, convert %.1f ms (Draco %.1f ms, %u primitives), "
                 "image decode %.1f ms (%d threads), "
