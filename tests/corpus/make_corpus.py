@@ -460,6 +460,42 @@ def extension_cases(c):
            bin_bytes=garbage)
 
 
+def unused_tail_cases(c):
+    """A buffer of which over 1 MiB is not needed is read only in the needed ranges (or compacted
+    in a GLB's BIN chunk; see gltf_ranges.h): what it loads and the errors it gives must be the
+    same as for a buffer read whole, sizes named as the file gives them."""
+    tail = b"\x5a" * (2 << 20)  # after the triangle: 2 MiB that no bufferView of the scene reaches
+    big = base_bin() + tail
+
+    def tailed(change=lambda g: None, **options):
+        gltf = edited(change, textured=False, **options)
+        gltf["buffers"][0]["byteLength"] = len(big)
+        # An unreached bufferView and an image no material uses, in the tail.
+        gltf["bufferViews"].append({"buffer": 0, "byteOffset": len(base_bin()) + 4096, "byteLength": 4096})
+        gltf["images"] = [{"bufferView": len(gltf["bufferViews"]) - 1, "mimeType": "image/png"}]
+        return gltf
+    c.gltf("valid_unused_tail", tailed(), bin_bytes=big)
+    c.glb("valid_unused_tail_binary", glb(dumps(tailed(buffer_uri=None)), big))
+    # The PNG of a drawn material after the tail: its bufferView moves in the compacted buffer.
+    image = png(8, 8)
+    gltf = base_gltf(buffer_uri=None)
+    gltf["buffers"][0]["byteLength"] = len(big) + len(image)
+    gltf["bufferViews"].append({"buffer": 0, "byteOffset": len(big), "byteLength": len(image)})
+    gltf["images"] = [{"bufferView": 3, "mimeType": "image/png"}]
+    c.glb("valid_unused_tail_image_after", glb(dumps(gltf), big + image))
+    c.gltf("range_accessor_past_view_unused_tail", tailed(lambda g: g["accessors"][1].update(byteOffset=8)),
+           bin_bytes=big)
+    c.gltf("range_view_past_buffer_unused_tail",
+           tailed(lambda g: g["bufferViews"][1].update(byteLength=len(big))), bin_bytes=big)
+    c.glb("range_view_past_buffer_unused_tail_binary",
+          glb(dumps(tailed(lambda g: g["bufferViews"][1].update(byteLength=len(big)), buffer_uri=None)), big))
+    c.gltf("ref_buffer_view_unused_tail", tailed(lambda g: g["accessors"][1].update(bufferView=9)), bin_bytes=big)
+    c.gltf("file_bin_wrong_size_unused_tail", tailed(), bin_bytes=big[:-4])
+    folder = c.gltf("file_symlink_outside_unused_tail", tailed(buffer_uri="link.bin"), bin_bytes=False)
+    c.write(c.outside, "secret_big.bin", big)
+    os.symlink("../_outside/secret_big.bin", os.path.join(folder, "link.bin"))
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: make_corpus.py OUT_DIR")
@@ -468,7 +504,7 @@ def main():
     corpus = Corpus(root)
     os.makedirs(corpus.cases)
     for group in (valid_cases, glb_cases, json_cases, type_cases, range_cases, reference_cases,
-                  file_cases, graph_cases, extension_cases):
+                  file_cases, graph_cases, extension_cases, unused_tail_cases):
         group(corpus)
     corpus.finish()
 

@@ -103,6 +103,15 @@ draco_indices_too_narrow|300 points are more than accessor 0's 8-bit indices can
 draco_buffer_view_out_of_range|KHR_draco_mesh_compression.bufferView: bufferView 40 does not exist|
 draco_view_past_buffer|bufferViews[2] (offset 8, length 1073741824) overruns its buffer of 68 bytes|
 draco_attribute_accessor_out_of_range|KHR_draco_mesh_compression.attributes.POSITION: accessor 40 does not exist|
+valid_unused_tail||
+valid_unused_tail_binary||
+valid_unused_tail_image_after||
+range_accessor_past_view_unused_tail|accessor 1: 3 elements of 12 bytes every 12 from offset 8 overrun bufferViews[1] of 36 bytes|
+range_view_past_buffer_unused_tail|bufferViews[1] (offset 8, length 2097220) overruns its buffer of 2097220 bytes|
+range_view_past_buffer_unused_tail_binary|bufferViews[1] (offset 8, length 2097220) overruns its buffer of 2097220 bytes|
+ref_buffer_view_unused_tail|accessor 1: bufferView 9 does not exist|
+file_bin_wrong_size_unused_tail|buffers[0].uri: base.bin is 2097216 bytes, but buffers[0].byteLength is 2097220|
+file_symlink_outside_unused_tail|buffers[0].uri: link.bin: resolves to|
 END
 )
 
