@@ -1,6 +1,5 @@
 // Only the parts of the buffers that the drawn scene needs (see gltf_ranges.h).
 #include "gltf_ranges.h"
-#include "gltf_shared.h"
 
 #include <nlohmann/json.hpp>
 
@@ -19,8 +18,17 @@ const uint64_t merge_gap = 4096;
 // Ranges keep their offsets modulo this in the compacted buffer, so that every alignment in the
 // file (glTF 3.6.2.4: accessors aligned to their component size) holds there too.
 const uint64_t keep_alignment = 16;
-// No file or glTF URI contains it (checked), so the read callback can tell the compacted buffers.
-const char *const marker_stem = "bumpview-compacted-buffer-";
+// The file name that tinygltf is given for a compacted buffer: no buffer of the file may name one
+// so (checked), so that the read callback can tell the compacted buffers.
+const std::string marker_stem = "bumpview-compacted-buffer-";
+
+// Whether the file name that ends `path` is `name` (with `prefix`: starts with it).
+bool names(const std::string &path, const std::string &name, bool prefix = false)
+{
+    size_t slash = path.rfind('/');
+    std::string last = slash == std::string::npos ? path : path.substr(slash + 1);
+    return prefix ? last.compare(0, name.size(), name) == 0 : last == name;
+}
 
 const json &top(const json &doc, const char *name)
 {
@@ -199,7 +207,8 @@ bool plan_ranges(const json &views, const std::vector<size_t> &needed, uint64_t 
 {
     std::vector<range> found;
     for (size_t v : needed) {
-        uint64_t offset = views[v].value("byteOffset", uint64_t(0)), size = views[v]["byteLength"].get<uint64_t>();
+        uint64_t offset = views[v].value("byteOffset", uint64_t(0));
+        uint64_t size = views[v]["byteLength"].get<uint64_t>();
         if (offset > length || size > length - offset) {
             return false; // the loader reports it, against this buffer's real length
         }
@@ -303,7 +312,9 @@ bool bvi_plan_buffers(json &doc, int scene, bool binary, size_t json_size, std::
     for (const json &buffer : buffers) {
         auto uri = buffer.find("uri");
         bin_buffers += uri == buffer.end();
-        if (uri != buffer.end() && uri->get_ref<const std::string &>().find(marker_stem) != std::string::npos) {
+        const std::string *text = uri == buffer.end() ? nullptr : &uri->get_ref<const std::string &>();
+        if (text && text->compare(0, 5, "data:") != 0 &&
+            names(bvi_sandbox_buffer_path(sandbox, *text), marker_stem, true)) {
             return false;
         }
     }
@@ -325,7 +336,8 @@ bool bvi_plan_buffers(json &doc, int scene, bool binary, size_t json_size, std::
         json &buffer = doc["buffers"][b];
         auto uri = buffer.find("uri");
         bool bin_chunk = uri == buffer.end();
-        if (bin_chunk ? !binary || bin_buffers != 1 : uri->get_ref<const std::string &>().compare(0, 5, "data:") == 0) {
+        bool data_uri = !bin_chunk && uri->get_ref<const std::string &>().compare(0, 5, "data:") == 0;
+        if (bin_chunk ? !binary || bin_buffers != 1 : data_uri) {
             continue; // a data: URI is in memory already; BIN chunks shared by buffers are rare
         }
         uint64_t length = buffer["byteLength"].get<uint64_t>(), compacted_size = 0;
@@ -365,9 +377,7 @@ bool bvi_plan_buffers(json &doc, int scene, bool binary, size_t json_size, std::
 bool bvi_serve_compacted(bvi_buffer_plan &plan, const std::string &path, std::vector<unsigned char> &out)
 {
     for (bvi_buffer_plan::compacted &buffer : plan.buffers) {
-        const std::string &name = buffer.marker;
-        if (!name.empty() && path.size() > name.size() &&
-            path.compare(path.size() - name.size(), name.size(), name) == 0 && path[path.size() - name.size() - 1] == '/') {
+        if (!buffer.marker.empty() && names(path, buffer.marker)) {
             out.swap(buffer.data);
             return true;
         }

@@ -483,6 +483,11 @@ def unused_tail_cases(c):
     gltf["bufferViews"].append({"buffer": 0, "byteOffset": len(big), "byteLength": len(image)})
     gltf["images"] = [{"bufferView": 3, "mimeType": "image/png"}]
     c.glb("valid_unused_tail_image_after", glb(dumps(gltf), big + image))
+    # A second buffer (2 MiB) of which the drawn scene needs nothing: none of it is read.
+    gltf = base_gltf(textured=False)
+    gltf["buffers"].append({"uri": "unused.bin", "byteLength": len(tail)})
+    gltf["bufferViews"].append({"buffer": 1, "byteOffset": 0, "byteLength": len(tail)})
+    c.case("valid_unused_buffer", ".gltf", {"": gltf, "base.bin": base_bin(), "unused.bin": tail})
     c.gltf("range_accessor_past_view_unused_tail", tailed(lambda g: g["accessors"][1].update(byteOffset=8)),
            bin_bytes=big)
     c.gltf("range_view_past_buffer_unused_tail",

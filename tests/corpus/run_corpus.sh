@@ -106,6 +106,7 @@ draco_attribute_accessor_out_of_range|KHR_draco_mesh_compression.attributes.POSI
 valid_unused_tail||
 valid_unused_tail_binary||
 valid_unused_tail_image_after||
+valid_unused_buffer||
 range_accessor_past_view_unused_tail|accessor 1: 3 elements of 12 bytes every 12 from offset 8 overrun bufferViews[1] of 36 bytes|
 range_view_past_buffer_unused_tail|bufferViews[1] (offset 8, length 2097220) overruns its buffer of 2097220 bytes|
 range_view_past_buffer_unused_tail_binary|bufferViews[1] (offset 8, length 2097220) overruns its buffer of 2097220 bytes|
