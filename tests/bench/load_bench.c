@@ -7,7 +7,8 @@
  *          total=.. parse=.. decode=.. convert=.. draco=.. threads=.. triangles=.. images=..
  *          (convert includes draco)
  *        load_bench --generate DIR   writes DIR/skip_with.gltf (a triangle beside a large unused
- *          mesh and large unused images) and DIR/skip_without.gltf (the triangle alone) */
+ *          mesh and large unused images), DIR/skip_without.gltf (the triangle alone) and
+ *          DIR/skipglb_with.glb (skip_with as a GLB) */
 #include "bumpview.h"
 #include "unused_scene.h"
 
@@ -86,12 +87,13 @@ static int bench(const char *path, int runs)
 
 static int generate(const char *directory)
 {
-    bvt_unused_scene with, without;
+    bvt_unused_scene with, without, glb;
     if (!bvt_write_unused_scene(directory, "skip_with", true, &with) ||
-        !bvt_write_unused_scene(directory, "skip_without", false, &without)) {
+        !bvt_write_unused_scene(directory, "skip_without", false, &without) ||
+        !bvt_write_unused_scene_glb(directory, "skipglb_with", &glb)) {
         return 1;
     }
-    printf("%s\n%s\n", with.gltf_path, without.gltf_path);
+    printf("%s\n%s\n%s\n", with.gltf_path, without.gltf_path, glb.gltf_path);
     return 0;
 }
 

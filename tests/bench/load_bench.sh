@@ -95,23 +95,28 @@ done
 "$bench" --generate "$work" > /dev/null
 with=$("$bench" "$work/skip_with.gltf" "$runs")
 without=$("$bench" "$work/skip_without.gltf" "$runs")
+glb=$("$bench" "$work/skipglb_with.glb" "$runs")
 echo
 echo "skipping: a triangle with a 4x4 texture, beside a 200,000-vertex mesh (9.6 MB of accessors) and"
-echo "two PNGs (1024x1024 in the buffer, 512x512 as a file) that the drawn scene does not reach"
+echo "two PNGs (1024x1024 in the buffer, 512x512 as a file) that the drawn scene does not reach;"
+echo "skipglb_with.glb is skip_with.gltf as a GLB, its buffer in the BIN chunk"
 echo
 skip_row() { printf '| %-17s | %10s | %8s | %12s | %7s | %8s |\n' "$@"; }
 skip_row file "file bytes" parse "image decode" convert total
 printf '|%s|%s|%s|%s|%s|%s|\n' "$(dashes 19)" "$(dashes 12)" "$(dashes 10)" "$(dashes 14)" "$(dashes 9)" "$(dashes 10)"
-for name in with without; do
-    line=$with
-    [ "$name" = without ] && line=$without
+for name in skip_with skip_without skipglb_with; do
+    line=$with main=$name.gltf
+    [ "$name" = skip_without ] && line=$without
+    [ "$name" = skipglb_with ] && line=$glb main=$name.glb
     shopt -s nullglob
-    files=("$work/skip_$name".* "$work/skip_${name}_"*) # .gltf, .bin and the external PNG
+    files=("$work/$name".* "$work/${name}_"*) # .gltf, .bin (or .glb) and the external PNG
     shopt -u nullglob
     size=$(cat "${files[@]}" | wc -c)
-    skip_row "skip_$name.gltf" "$size" "$(field parse "$line")" "$(field decode "$line")" \
+    skip_row "$main" "$size" "$(field parse "$line")" "$(field decode "$line")" \
         "$(field convert "$line")" "$(field total "$line")"
 done
 awk -v a="$(field total "$with")" -v b="$(field total "$without")" \
     -v p="$(field parse "$with")" -v q="$(field parse "$without")" \
     'BEGIN { printf "\nwith / without: %.2f (target: within 1.10), %+.3f ms, of which parse %+.3f ms\n", a / b, a - b, p - q }'
+awk -v a="$(field total "$glb")" -v b="$(field total "$without")" \
+    'BEGIN { printf "GLB with / without: %.2f, %+.3f ms\n", a / b, a - b }'
