@@ -74,6 +74,7 @@ add_library(bumpview_core STATIC
     viewer/src/flat_normals.c
     viewer/src/half_float.c
     viewer/src/image.c
+    viewer/src/image_compare.c
     viewer/src/large_alloc.c
     viewer/src/math3d.c
     viewer/src/output_file.c
@@ -102,7 +103,7 @@ target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNIN
 target_link_libraries(bumpview_core
     PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
 
-add_executable(bumpview viewer/cli/main.c viewer/cli/options.c)
+add_executable(bumpview viewer/cli/main.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)

@@ -90,6 +90,38 @@ no_egl_vendor)
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json run shot --output a.png; expect_rc 4
     expect_err "no EGL display"; expect_err "libegl-mesa0"
     [ ! -e a.png ] || fail "a.png written without a context" ;;
+reference_same)
+    # The same view twice is identical (inf dB): exit 0, the metric printed.
+    run shot --output ref.png --size 96x72; expect_rc 0
+    run shot --output again.png --size 96x72 --reference ref.png; expect_rc 0
+    expect_out "YIQ PSNR inf (identical)"; expect_out ": same" ;;
+reference_different)
+    # Moving the light is a real difference: exit 1, metric and threshold printed, diff written,
+    # and the render itself still written.
+    run shot --output ref.png --size 96x72; expect_rc 0
+    run shot --output moved.png --size 96x72 --light 60,10 --reference ref.png --diff diff.png; expect_rc 1
+    expect_out "DIFFERENT"; expect_out "threshold 40.00 dB"
+    [ "$(png_size diff.png)" = "96x72" ] || fail "diff.png missing or of the wrong size"
+    [ -s moved.png ] || fail "the render was not written"
+    # A threshold low enough accepts it.
+    run shot --output moved.png --size 96x72 --light 60,10 --reference ref.png --threshold 5; expect_rc 0 ;;
+reference_size_mismatch)
+    run shot --output ref.png --size 96x72; expect_rc 0
+    run shot --output small.png --size 48x36 --reference ref.png; expect_rc 3
+    expect_err "differ in size: 48x36 against 96x72" ;;
+reference_missing)
+    run shot --output a.png --size 32x32 --reference nonexistent.png; expect_rc 3
+    expect_err "nonexistent.png" ;;
+diff_command)
+    run shot --output a.png --size 64x48; expect_rc 0
+    run shot --output b.png --size 64x48 --shading phong; expect_rc 0
+    run diff a.png a.png; expect_rc 0; expect_out "inf (identical)"
+    run diff a.png b.png --diff d.png; expect_rc 1; expect_out "DIFFERENT"
+    [ "$(png_size d.png)" = "64x48" ] || fail "d.png missing"
+    run diff a.png; expect_rc 2; expect_err "usage: bumpview diff"
+    run diff a.png b.png --threshold -3; expect_rc 2
+    echo "not an image" > bad.png
+    run diff a.png bad.png; expect_rc 3; expect_err "bad.png" ;;
 *)
     fail "unknown case" ;;
 esac

@@ -1,5 +1,7 @@
 /* The bumpview command: a client of the thin C API (bumpview.h) and nothing else. */
 #include "bumpview.h"
+#include "cli.h"
+#include "compare.h"
 #include "options.h"
 
 #include <stdio.h>
@@ -7,15 +9,10 @@
 #include <sys/resource.h>
 #include <time.h>
 
-enum exit_code {
-    EXIT_OK = 0,
-    EXIT_USAGE = 2,
-    EXIT_BAD_INPUT = 3,
-    EXIT_SYSTEM = 4,
-};
-
 static const char usage_text[] =
-    "usage: bumpview shot [FILE] --output PATH [options]\n"
+    "usage: bumpview shot [FILE] --output PATH [options] [--reference REF.png [--threshold DB]\n"
+    "                     [--diff DIFF.png]]\n"
+    "       bumpview diff A.png B.png [--diff DIFF.png] [--threshold DB]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview --help | --version\n";
 
@@ -66,32 +63,17 @@ static const char help_text[] =
     "  --timings                   print the time of each phase and the peak memory (stderr)\n"
     "  -v, --verbose               print the EGL platform, OpenGL version, renderer, scene\n"
     "\n"
+    "comparison (shot --reference, diff):\n"
+    "  --reference REF             compare the render with REF; exit 1 when it differs\n"
+    "  --threshold DB              YIQ PSNR below which images differ (default 40)\n"
+    "  --diff PATH                 write a heat-map diff image\n"
+    "\n"
     "exit codes:\n"
-    "  0  success\n"
+    "  0  success (and within the threshold)\n"
+    "  1  the images differ beyond the threshold\n"
     "  2  usage error\n"
     "  3  bad input file\n"
     "  4  rendering or system error (no EGL/OpenGL, output not writable, ...)\n";
-
-static int exit_code_for(bv_result result)
-{
-    switch (result) {
-    case BV_SUCCESS: return EXIT_OK;
-    case BV_ERROR_INVALID_ARGUMENT: return EXIT_USAGE;
-    case BV_ERROR_INVALID_FILE:
-    case BV_ERROR_UNSUPPORTED: return EXIT_BAD_INPUT;
-    case BV_ERROR_IO:
-    case BV_ERROR_NO_DISPLAY:
-    case BV_ERROR_GL:
-    case BV_ERROR_OUT_OF_MEMORY: break;
-    }
-    return EXIT_SYSTEM;
-}
-
-static int fail(bv_result result)
-{
-    fprintf(stderr, "bumpview: error: %s\n", bv_last_error());
-    return exit_code_for(result);
-}
 
 static double now_ms(void)
 {
@@ -172,8 +154,9 @@ static void print_scene(const bv_scene *scene, const char *input)
     }
 }
 
+/* With a reference, *compare_code gets the comparison's exit code. */
 static bv_result render_and_write(const shot_options *options, bv_context *context,
-                                  bv_scene *scene, phase_clock *clock)
+                                  bv_scene *scene, phase_clock *clock, int *compare_code)
 {
     bv_target *target = NULL;
     bv_image image = {0};
@@ -192,6 +175,10 @@ static bv_result render_and_write(const shot_options *options, bv_context *conte
     }
     if (result == BV_SUCCESS) {
         phase_done(clock, "encode");
+    }
+    if (result == BV_SUCCESS && options->compare.reference) {
+        *compare_code = bvc_compare_with_reference(&image, options->output, &options->compare);
+        phase_done(clock, "compare");
     }
     bv_image_free(&image);
     bv_target_destroy(target);
@@ -231,12 +218,13 @@ static int run_shot(int argc, char **argv)
     phase_clock clock = {.enabled = options.timings, .started = now_ms()};
     double start = clock.started;
 
+    int compare_code = EXIT_OK;
     /* The scene first: a bad input file is reported without paying for an OpenGL context. */
     bv_scene *scene = NULL;
     bv_result result = load_scene(&options, &scene);
     if (result != BV_SUCCESS) {
         bv_scene_destroy(scene);
-        return fail(result);
+        return bvc_fail(result);
     }
     phase_done(&clock, "scene");
 
@@ -249,12 +237,12 @@ static int run_shot(int argc, char **argv)
         if (options.verbose) {
             print_context(context);
         }
-        result = render_and_write(&options, context, scene, &clock);
+        result = render_and_write(&options, context, scene, &clock, &compare_code);
     }
-    int code = (result == BV_SUCCESS) ? EXIT_OK : fail(result);
+    int code = (result == BV_SUCCESS) ? compare_code : bvc_fail(result);
     bv_scene_destroy(scene);
     bv_context_destroy(context);
-    if (options.timings && code == EXIT_OK) {
+    if (options.timings && (code == EXIT_OK || code == EXIT_DIFFERENT)) {
         struct rusage usage;
         getrusage(RUSAGE_SELF, &usage);
         fprintf(stderr, "timing: %-10s %9.3f ms\n", "total", now_ms() - start);
@@ -279,7 +267,7 @@ static int run_export(int argc, char **argv)
         result = bv_scene_write_glb(scene, options.output, &(bv_export_desc){.generated_tangents = true});
     }
     bv_scene_destroy(scene);
-    return result == BV_SUCCESS ? EXIT_OK : fail(result);
+    return result == BV_SUCCESS ? EXIT_OK : bvc_fail(result);
 }
 
 int main(int argc, char **argv)
@@ -296,6 +284,9 @@ int main(int argc, char **argv)
     if (strcmp(command, "--version") == 0) {
         printf("bumpview %s\n", BV_VERSION_STRING);
         return EXIT_OK;
+    }
+    if (strcmp(command, "diff") == 0) {
+        return bvc_run_diff(argc - 2, argv + 2);
     }
     if (strcmp(command, "shot") == 0) {
         return run_shot(argc - 2, argv + 2);

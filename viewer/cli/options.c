@@ -247,6 +247,21 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         out->view.camera.file_camera++; /* the API counts from 1; 0 is the orbit */
         return true;
     }
+    if (is_option(arg, "--reference")) {
+        return take_value(p, arg, "--reference", &out->compare.reference);
+    }
+    if (is_option(arg, "--diff")) {
+        return take_value(p, arg, "--diff", &out->compare.diff_output);
+    }
+    if (is_option(arg, "--threshold")) {
+        float threshold = 0.0f;
+        if (!take_value(p, arg, "--threshold", &value) ||
+            !parse_float(p, "--threshold", value, &threshold)) {
+            return false;
+        }
+        out->compare.threshold_db = threshold;
+        return threshold > 0.0f || usage_error(p, "--threshold: must be positive (decibels)");
+    }
     if (strcmp(arg, "--flip-green") == 0) {
         out->view.flip_green = true;
         return true;

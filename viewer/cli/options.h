@@ -3,6 +3,7 @@
 #define BV_CLI_OPTIONS_H
 
 #include "bumpview.h"
+#include "compare.h"
 
 #include <stdbool.h>
 
@@ -13,6 +14,7 @@ typedef struct shot_options {
     bv_target_desc target;
     bv_view_desc view;
     bv_platform platform;
+    bvc_compare_options compare;
     bool verbose;
     bool timings;
 } shot_options;

@@ -266,6 +266,29 @@ bv_result bv_image_write(const bv_image *image, const char *path);
 bv_result bv_image_read(const char *path, bv_image *out_image);
 void bv_image_free(bv_image *image);
 
+/* ---- image comparison ---------------------------------------------------------------------------- */
+
+/* How far two images are apart, in the perceptual YIQ colour difference of Kotsarenko and Ramos
+ * (2010), pixelmatch's metric: per pixel 0.5053 dY^2 + 0.299 dI^2 + 0.1957 dQ^2 on 8-bit values
+ * (alpha blended onto white), whose largest value is 35215 (black against white). */
+typedef struct bv_compare_report {
+    /* 10 log10(35215 / mean difference): infinite for identical images. Above 50 dB no
+     * difference shows; 40 to 50 dB is a small one (another normal-map format, another
+     * driver's rasterization); below 40 dB the images differ (README, "Comparing images"). */
+    double psnr_db;
+    double max_difference;     /* sqrt of the largest pixel difference over 35215: 0 to 1 */
+    uint64_t differing_pixels; /* pixels over pixelmatch's default threshold (0.1) */
+    uint64_t pixels;
+} bv_compare_report;
+
+#define BV_COMPARE_DEFAULT_THRESHOLD_DB 40.0
+
+/* Compares two images of the same size; with `out_diff`, also makes the diff image (free it with
+ * bv_image_free): `a` faded to light grey where they agree, a heat ramp from red to white where
+ * they differ. Images of different sizes are an error (BV_ERROR_INVALID_ARGUMENT). */
+bv_result bv_image_compare(const bv_image *a, const bv_image *b, bv_compare_report *out_report,
+                           bv_image *out_diff);
+
 #ifdef __cplusplus
 }
 #endif
