@@ -34,7 +34,9 @@ if(BV_SANITIZE)
 endif()
 
 # Shaders are embedded into the binary so that it runs from any directory.
-set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag)
+set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
+    ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl
+    ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
 string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
 add_custom_command(
@@ -64,12 +66,19 @@ target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohman
 
 # The static core library: viewer/ + samples' built-in scene + the glue.
 add_library(bumpview_core STATIC
+    viewer/src/angle_stats.c
+    viewer/src/dds_write.c
     viewer/src/egl_context.c
     viewer/src/error.c
     viewer/src/flat_normals.c
     viewer/src/image.c
     viewer/src/large_alloc.c
     viewer/src/math3d.c
+    viewer/src/normal_formats.c
+    viewer/src/normal_gpu_check.c
+    viewer/src/normal_map_api.c
+    viewer/src/normal_map_measure.c
+    viewer/src/normal_upload.c
     viewer/src/output_file.c
     viewer/src/parallel.c
     viewer/src/programs.c
@@ -92,7 +101,8 @@ target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNIN
 target_link_libraries(bumpview_core
     PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
 
-add_executable(bumpview viewer/cli/main.c viewer/cli/options.c)
+add_executable(bumpview viewer/cli/main.c viewer/cli/options.c viewer/cli/exit_codes.c
+    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)

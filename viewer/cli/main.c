@@ -1,5 +1,7 @@
 /* The bumpview command: a client of the thin C API (bumpview.h) and nothing else. */
 #include "bumpview.h"
+#include "encode_command.h"
+#include "exit_codes.h"
 #include "options.h"
 
 #include <stdio.h>
@@ -7,16 +9,10 @@
 #include <sys/resource.h>
 #include <time.h>
 
-enum exit_code {
-    EXIT_OK = 0,
-    EXIT_USAGE = 2,
-    EXIT_BAD_INPUT = 3,
-    EXIT_SYSTEM = 4,
-};
-
 static const char usage_text[] =
     "usage: bumpview shot [FILE] --output PATH [options]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
+    "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
     "       bumpview --help | --version\n";
 
 static const char help_text[] =
@@ -28,6 +24,9 @@ static const char help_text[] =
     "  export FILE --output OUT.glb  write the drawn scene back as binary glTF with TANGENTs:\n"
     "                              the file's where present, MikkTSpace's elsewhere (all of them\n"
     "                              MikkTSpace's with --generate-tangents)\n"
+    "  encode IMAGE --format F     encode a normal map in a storage format, measure its error\n"
+    "                              against the float mip chain and its GPU cost; see\n"
+    "                              'bumpview encode --help'\n"
     "\n"
     "shot options:\n"
     "  -o, --output PATH           image to write; the format follows the extension (.png, .jpg,\n"
@@ -57,27 +56,6 @@ static const char help_text[] =
     "  2  usage error\n"
     "  3  bad input file\n"
     "  4  rendering or system error (no EGL/OpenGL, output not writable, ...)\n";
-
-static int exit_code_for(bv_result result)
-{
-    switch (result) {
-    case BV_SUCCESS: return EXIT_OK;
-    case BV_ERROR_INVALID_ARGUMENT: return EXIT_USAGE;
-    case BV_ERROR_INVALID_FILE:
-    case BV_ERROR_UNSUPPORTED: return EXIT_BAD_INPUT;
-    case BV_ERROR_IO:
-    case BV_ERROR_NO_DISPLAY:
-    case BV_ERROR_GL:
-    case BV_ERROR_OUT_OF_MEMORY: break;
-    }
-    return EXIT_SYSTEM;
-}
-
-static int fail(bv_result result)
-{
-    fprintf(stderr, "bumpview: error: %s\n", bv_last_error());
-    return exit_code_for(result);
-}
 
 static double now_ms(void)
 {
@@ -287,6 +265,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(command, "export") == 0) {
         return run_export(argc - 2, argv + 2);
+    }
+    if (strcmp(command, "encode") == 0) {
+        return run_encode(argc - 2, argv + 2);
     }
     fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
     return EXIT_USAGE;

@@ -216,6 +216,76 @@ bv_result bv_image_write(const bv_image *image, const char *path);
 bv_result bv_image_read(const char *path, bv_image *out_image);
 void bv_image_free(bv_image *image);
 
+/* ---- normal maps ------------------------------------------------------------------------------- */
+
+/* Encoding a normal map in one storage format and measuring what that costs: the float reference
+ * mip chain is built from the image (averaged and renormalized per level), every level encoded,
+ * and the CPU decode of exactly what the GPU holds (for bc5-driver, the blocks read back from
+ * the driver) compared with the chain. With a context the map is also uploaded, timed, and
+ * decoded by the GPU texel for texel, to check that the driver decodes as the CPU does. */
+
+/* 16 levels cover every side up to 32768 texels. */
+#define BV_NORMAL_MAP_MAX_LEVELS 16
+
+typedef struct bv_normal_map_desc {
+    const char *image_path;  /* the normal map: any image file OpenImageIO reads, 1 to 4 channels */
+    bv_normal_format format; /* 0: rgb8; not BV_NORMAL_FORMAT_NONE */
+    const char *dds_path;    /* NULL: write nothing; else a DDS file (DX10 header, every level),
+                                written whole or not at all */
+    bv_context *context;     /* NULL: no upload and no GPU check (bc5-driver then fails) */
+    int threads;             /* 0: one per core */
+} bv_normal_map_desc;
+
+/* Angles in degrees between decoded normals and the float chain's. */
+typedef struct bv_angle_error {
+    double mean_deg, p99_deg, max_deg; /* p99: the 99th percentile */
+} bv_angle_error;
+
+typedef struct bv_normal_map_level {
+    int width, height;
+    bv_angle_error error;
+    uint64_t gpu_bytes; /* the level's texture as its format stores it */
+} bv_normal_map_level;
+
+/* What the source image looked like. Many of these texels suggest a map that is not a
+ * tangent-space normal map (or not 2c - 1 encoded). */
+typedef struct bv_normal_map_source {
+    uint64_t texels;
+    uint64_t below_horizon; /* z < 0 */
+    uint64_t far_from_unit; /* | |2c - 1| - 1 | > 0.1 */
+    bool grey;              /* r == g == b everywhere: a height map, suspected */
+} bv_normal_map_source;
+
+typedef struct bv_normal_map_report {
+    int width, height, channels; /* of the image file */
+    bv_normal_format format;
+    int level_count;
+    bv_normal_map_level levels[BV_NORMAL_MAP_MAX_LEVELS];
+    bv_angle_error chain_error; /* over every texel of every level together */
+    uint64_t gpu_bytes;         /* all levels */
+    uint64_t dds_bytes;         /* the file written; 0 without dds_path */
+    double decode_ms;           /* reading and decoding the image file */
+    double chain_ms;            /* the float mip chain */
+    double encode_ms;           /* every level in the format (for bc5-driver: to RG8) */
+    double measure_ms;          /* the CPU decode and the error statistics */
+    double write_ms;            /* the DDS file */
+    bool gpu_measured;          /* a context was given: the figures below are set */
+    double upload_ms;           /* the whole chain to the GPU, finished (driver encoding included) */
+    double gpu_check_max_deg;   /* the largest angle between the GPU's and the CPU's decode of
+                                   the same texel, over all texels and levels */
+    double gpu_check_ms;
+    bv_normal_map_source source;
+    int threads;                /* threads used */
+} bv_normal_map_report;
+
+/* Encodes and measures `desc->image_path` in `desc->format`; `out` is filled on success. */
+bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_report *out);
+
+/* The format's name as the command line spells it ("rgb8", "rg8", "bc5", "bc5-driver", "oct8",
+ * "rgb16f", "none"), or NULL; and back (false for an unknown name). */
+const char *bv_normal_format_name(bv_normal_format format);
+bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format);
+
 #ifdef __cplusplus
 }
 #endif

@@ -6,5 +6,11 @@
 
 extern const char bvi_shader_bump_vert[];
 extern const char bvi_shader_bump_frag[];
+/* The normal-map decode shared by bump.frag and the decode check, compiled after a
+ * NORMAL_FORMAT_* #define (none for RGB8). */
+extern const char bvi_shader_normal_decode_glsl[];
+/* The decode check (normal_gpu_check.c). */
+extern const char bvi_shader_normal_check_vert[];
+extern const char bvi_shader_normal_check_frag[];
 
 #endif

@@ -1,0 +1,170 @@
+#include "encode_report.h"
+
+#include <stdint.h>
+
+static const char *name_of(bv_normal_format format)
+{
+    const char *name = bv_normal_format_name(format);
+    return name ? name : "?";
+}
+
+static void print_header_line(FILE *out, const char *image, const bv_normal_map_report *r)
+{
+    fprintf(out, "%s: %dx%d, %d channel%s, %d mip levels\n", image, r->width, r->height,
+            r->channels, r->channels == 1 ? "" : "s", r->level_count);
+}
+
+static void print_source(FILE *out, const bv_normal_map_source *s)
+{
+    fprintf(out, "source: %llu texels, %llu below the horizon, %llu far from unit length%s\n",
+            (unsigned long long)s->texels, (unsigned long long)s->below_horizon,
+            (unsigned long long)s->far_from_unit,
+            s->grey ? "; grey everywhere: a height map, not a normal map?" : "");
+}
+
+static void print_error(FILE *out, const bv_angle_error *e)
+{
+    fprintf(out, " %9.4f %9.4f %9.4f", e->mean_deg, e->p99_deg, e->max_deg);
+}
+
+void print_encode_table(FILE *out, const char *image, const encode_result *result)
+{
+    const bv_normal_map_report *r = &result->report;
+    print_header_line(out, image, r);
+    fprintf(out, "format %s", name_of(r->format));
+    if (result->output) {
+        fprintf(out, ", written to %s (%llu bytes)", result->output,
+                (unsigned long long)r->dds_bytes);
+    }
+    fprintf(out, "\n\nerror against the float chain, degrees\n");
+    fprintf(out, "level       size      mean       p99       max   GPU bytes\n");
+    for (int i = 0; i < r->level_count; i++) {
+        const bv_normal_map_level *level = &r->levels[i];
+        char size[32];
+        snprintf(size, sizeof size, "%dx%d", level->width, level->height);
+        fprintf(out, "%5d %10s", i, size);
+        print_error(out, &level->error);
+        fprintf(out, " %11llu\n", (unsigned long long)level->gpu_bytes);
+    }
+    fprintf(out, "chain %10s", "all");
+    print_error(out, &r->chain_error);
+    fprintf(out, " %11llu\n\n", (unsigned long long)r->gpu_bytes);
+    print_source(out, &r->source);
+    fprintf(out, "time (ms, %d threads): decode %.1f, chain %.1f, encode %.1f, measure %.1f", r->threads,
+            r->decode_ms, r->chain_ms, r->encode_ms, r->measure_ms);
+    if (r->gpu_measured) {
+        fprintf(out, ", upload %.1f, GPU check %.1f", r->upload_ms, r->gpu_check_ms);
+    }
+    if (result->output) {
+        fprintf(out, ", write %.1f", r->write_ms);
+    }
+    fprintf(out, "\n");
+    if (r->gpu_measured) {
+        fprintf(out, "GPU check: the GPU's decode is within %.3g degrees of the CPU's\n",
+                r->gpu_check_max_deg);
+    } else {
+        fprintf(out, "GPU check: not run (no OpenGL context)\n");
+    }
+}
+
+void print_formats_table(FILE *out, const char *image, const encode_result *results, int count)
+{
+    if (count < 1) {
+        return;
+    }
+    print_header_line(out, image, &results[0].report);
+    fprintf(out, "\nerror against the float chain, degrees; times in ms\n");
+    fprintf(out, "%-10s %10s   %-29s   %-29s %8s %8s %10s\n", "format", "GPU bytes",
+            "level 0: mean / p99 / max", "chain: mean / p99 / max", "encode", "upload",
+            "GPU-CPU");
+    for (int i = 0; i < count; i++) {
+        const bv_normal_map_report *r = &results[i].report;
+        fprintf(out, "%-10s %10llu  ", name_of(r->format), (unsigned long long)r->gpu_bytes);
+        print_error(out, &r->levels[0].error);
+        fprintf(out, "  ");
+        print_error(out, &r->chain_error);
+        if (r->gpu_measured) {
+            fprintf(out, " %8.1f %8.1f %10.3g\n", r->encode_ms, r->upload_ms, r->gpu_check_max_deg);
+        } else {
+            fprintf(out, " %8.1f %8s %10s\n", r->encode_ms, "-", "-");
+        }
+    }
+    fprintf(out, "\n");
+    print_source(out, &results[0].report.source);
+}
+
+static void json_string(FILE *out, const char *text)
+{
+    fputc('"', out);
+    for (const unsigned char *c = (const unsigned char *)text; *c; c++) {
+        if (*c == '"' || *c == '\\') {
+            fprintf(out, "\\%c", *c);
+        } else if (*c < 0x20) {
+            fprintf(out, "\\u%04x", *c);
+        } else {
+            fputc(*c, out);
+        }
+    }
+    fputc('"', out);
+}
+
+static void json_error(FILE *out, const bv_angle_error *e)
+{
+    fprintf(out, "\"mean_deg\": %.9g, \"p99_deg\": %.9g, \"max_deg\": %.9g", e->mean_deg,
+            e->p99_deg, e->max_deg);
+}
+
+static void json_format(FILE *out, const encode_result *result)
+{
+    const bv_normal_map_report *r = &result->report;
+    fprintf(out, "    {\"format\": \"%s\", \"output\": ", name_of(r->format));
+    if (result->output) {
+        json_string(out, result->output);
+    } else {
+        fprintf(out, "null");
+    }
+    fprintf(out, ", \"dds_bytes\": %llu, \"gpu_bytes\": %llu, \"threads\": %d,\n",
+            (unsigned long long)r->dds_bytes, (unsigned long long)r->gpu_bytes, r->threads);
+    fprintf(out, "     \"levels\": [\n");
+    for (int i = 0; i < r->level_count; i++) {
+        const bv_normal_map_level *level = &r->levels[i];
+        fprintf(out, "       {\"width\": %d, \"height\": %d, ", level->width, level->height);
+        json_error(out, &level->error);
+        fprintf(out, ", \"gpu_bytes\": %llu}%s\n", (unsigned long long)level->gpu_bytes,
+                i + 1 < r->level_count ? "," : "");
+    }
+    fprintf(out, "     ],\n     \"chain\": {");
+    json_error(out, &r->chain_error);
+    fprintf(out, "},\n     \"timings_ms\": {\"decode\": %.3f, \"chain\": %.3f, \"encode\": %.3f, "
+                 "\"measure\": %.3f, \"write\": %.3f",
+            r->decode_ms, r->chain_ms, r->encode_ms, r->measure_ms, r->write_ms);
+    if (r->gpu_measured) {
+        fprintf(out, ", \"upload\": %.3f, \"gpu_check\": %.3f}", r->upload_ms, r->gpu_check_ms);
+        fprintf(out, ",\n     \"gpu_check_max_deg\": %.9g}", r->gpu_check_max_deg);
+    } else {
+        fprintf(out, ", \"upload\": null, \"gpu_check\": null},\n     \"gpu_check_max_deg\": null}");
+    }
+}
+
+void print_encode_json(FILE *out, const char *image, const encode_result *results, int count)
+{
+    if (count < 1) {
+        return;
+    }
+    const bv_normal_map_report *first = &results[0].report;
+    const bv_normal_map_source *s = &first->source;
+    fprintf(out, "{\"image\": ");
+    json_string(out, image);
+    fprintf(out, ", \"width\": %d, \"height\": %d, \"channels\": %d,\n", first->width,
+            first->height, first->channels);
+    fprintf(out, " \"source\": {\"texels\": %llu, \"below_horizon\": %llu, \"far_from_unit\": %llu, "
+                 "\"grey\": %s},\n",
+            (unsigned long long)s->texels, (unsigned long long)s->below_horizon,
+            (unsigned long long)s->far_from_unit, s->grey ? "true" : "false");
+    fprintf(out, " \"formats\": [\n");
+    for (int i = 0; i < count; i++) {
+        json_format(out, &results[i]);
+        fprintf(out, "%s\n", i + 1 < count ? "," : "");
+    }
+    fprintf(out, " ]}\n");
+}
