@@ -58,7 +58,11 @@ extern "C" bv_result bvi_glue_image_write(const char *path, int width, int heigh
 
 static bv_result read_image(const char *path, bvi_image *out)
 {
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
+    // The pixels as stored: OpenImageIO would otherwise multiply colour by alpha (PNG's and TGA's
+    // alpha are unassociated), which turns a normal map with an alpha channel into garbage.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path, &config);
     if (!input) {
         return bvi_fail(BV_ERROR_INVALID_FILE, "%s: cannot read image: %s", path,
                         OIIO::geterror().c_str());
