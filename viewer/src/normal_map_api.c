@@ -1,5 +1,5 @@
 /* bv_normal_map_encode: the image read, the float chain, the encoding, the GPU round trip and
- * the measures, in that order, each timed; and the formats' names. */
+ * the measures, in that order, each timed; and a format from its name. */
 #include "bumpview.h"
 
 #include "context.h"
@@ -23,14 +23,6 @@ static double now_ms(void)
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
-
-const char *bv_normal_format_name(bv_normal_format format)
-{
-    if (format == BV_NORMAL_FORMAT_NONE) {
-        return "none";
-    }
-    return (unsigned)format < BV_NORMAL_FORMAT_COUNT ? bvi_normal_format_name(format) : NULL;
 }
 
 bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format)
