@@ -35,8 +35,9 @@ endif()
 
 # Shaders are embedded into the binary so that it runs from any directory.
 set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
-                ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl
-                ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag)
+               ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl ${CMAKE_SOURCE_DIR}/shaders/pbr.glsl
+               ${CMAKE_SOURCE_DIR}/shaders/surface_frame.glsl
+               ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
 string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
 add_custom_command(
@@ -55,6 +56,8 @@ add_library(bumpview_glue OBJECT
     third_party_glue/gltf_fs.cpp
     third_party_glue/gltf_load.cpp
     third_party_glue/gltf_precheck.cpp
+    third_party_glue/gltf_ranges.cpp
+    third_party_glue/gltf_rewrite.cpp
     third_party_glue/gltf_write.cpp
     third_party_glue/image_decode.cpp
     third_party_glue/image_io.cpp)
@@ -67,11 +70,11 @@ target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohman
 # The static core library: viewer/ + samples' built-in scene + the glue.
 add_library(bumpview_core STATIC
     viewer/src/angle_stats.c
+    viewer/src/bc5.c
     viewer/src/dds_write.c
     viewer/src/egl_context.c
     viewer/src/error.c
     viewer/src/flat_normals.c
-    viewer/src/bc5.c
     viewer/src/half_float.c
     viewer/src/image.c
     viewer/src/large_alloc.c

@@ -42,10 +42,20 @@ static const char help_text[] =
     "                              (the driver encodes), oct8 (hemi-octahedral), rgb16f (float\n"
     "                              reference) or none (normal mapping off)\n"
     "  --toksvig                   lower the specular exponent where minified normals spread\n"
+    "  --shading S                 pbr (glTF metallic-roughness, default) or phong (the\n"
+    "                              lecture's Blinn-Phong with the key light)\n"
+    "  --view V                    lit (default), normal, tangent, bitangent, uv0, normal-texel,\n"
+    "                              tangent-normal or error (angle to the float reference)\n"
+    "  --error-scale DEG           the error view's white point (default 2 degrees)\n"
+    "  --flip-green                flip the normal map's green channel (the other convention)\n"
+    "  --ignore-tangents           draw with a constant tangent instead of the vertex tangents\n"
+    "  --ortho                     orthographic orbit camera, framed on the scene\n"
+    "  --camera N                  the file's camera N (as placed in the drawn scene)\n"
+    "  --background R,G,B          clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25)\n"
     "  --tangents T                file: the file's TANGENT where present, else MikkTSpace\n"
     "                              (default); generate: MikkTSpace always; derivative: per\n"
     "                              pixel from screen-space derivatives (for comparison)\n"
-    "  --shininess S               Blinn-Phong exponent (default 16)\n"
+    "  --shininess S               Blinn-Phong exponent (default 16; phong shading)\n"
     "  --scene N                   draw scene N instead of the file's default scene\n"
     "  --allow-outside-uris        let URIs reach files outside the asset's folder (refused by\n"
     "                              default, symbolic links included)\n"
@@ -127,6 +137,7 @@ static void print_scene(const bv_scene *scene, const char *input)
         print_counts("primitives", &load->primitives);
         print_counts("accessors", &load->accessors);
         print_counts("images", &load->images);
+        print_counts("buffers", &load->buffers);
         fprintf(stderr,
                 "bumpview:   parse %.1f ms, convert %.1f ms (Draco %.1f ms, %u primitives), "
                 "image decode %.1f ms (%d threads), "

@@ -12,5 +12,7 @@ extern const char bvi_shader_normal_decode_glsl[];
 /* The decode check (normal_gpu_check.c). */
 extern const char bvi_shader_normal_check_vert[];
 extern const char bvi_shader_normal_check_frag[];
+extern const char bvi_shader_pbr_glsl[];
+extern const char bvi_shader_surface_frame_glsl[];
 
 #endif
