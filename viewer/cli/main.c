@@ -2,6 +2,7 @@
 #include "bumpview.h"
 #include "cli.h"
 #include "compare.h"
+#include "encode_command.h"
 #include "options.h"
 
 #include <stdio.h>
@@ -14,6 +15,7 @@ static const char usage_text[] =
     "                     [--diff DIFF.png]]\n"
     "       bumpview diff A.png B.png [--diff DIFF.png] [--threshold DB]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
+    "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
     "       bumpview --help | --version\n";
 
 static const char help_text[] =
@@ -25,6 +27,9 @@ static const char help_text[] =
     "  export FILE --output OUT.glb  write the drawn scene back as binary glTF with TANGENTs:\n"
     "                              the file's where present, MikkTSpace's elsewhere (all of them\n"
     "                              MikkTSpace's with --generate-tangents)\n"
+    "  encode IMAGE --format F     encode a normal map in a storage format, measure its error\n"
+    "                              against the float mip chain and its GPU cost; see\n"
+    "                              'bumpview encode --help'\n"
     "\n"
     "shot options:\n"
     "  -o, --output PATH           image to write; the format follows the extension (.png, .jpg,\n"
@@ -63,6 +68,10 @@ static const char help_text[] =
     "  --timings                   print the time of each phase and the peak memory (stderr)\n"
     "  -v, --verbose               print the EGL platform, OpenGL version, renderer, scene\n"
     "\n"
+    "";
+
+/* In two parts: C guarantees string literals of 4095 characters only. */
+static const char help_text_comparison[] =
     "comparison (shot --reference, diff):\n"
     "  --reference REF             compare the render with REF; exit 1 when it differs\n"
     "  --threshold DB              YIQ PSNR below which images differ (default 40)\n"
@@ -278,7 +287,7 @@ int main(int argc, char **argv)
     }
     const char *command = argv[1];
     if (strcmp(command, "--help") == 0 || strcmp(command, "-h") == 0 || strcmp(command, "help") == 0) {
-        printf("%s", help_text);
+        printf("%s%s", help_text, help_text_comparison);
         return EXIT_OK;
     }
     if (strcmp(command, "--version") == 0) {
@@ -293,6 +302,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(command, "export") == 0) {
         return run_export(argc - 2, argv + 2);
+    }
+    if (strcmp(command, "encode") == 0) {
+        return run_encode(argc - 2, argv + 2);
     }
     fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
     return EXIT_USAGE;
