@@ -114,8 +114,14 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
         return false;
     }
     OIIO::Filesystem::IOMemReader memory(bytes, size);
-    // No configuration spec: OpenImageIO 2.4 ignores the proxy when one is given.
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(format, nullptr, &memory);
+    // glTF's colours are not premultiplied, and OpenImageIO premultiplies PNG alpha unless told
+    // not to (an RGBA texel (200, 100, 50, 64) read back as (50, 25, 12)). With a configuration
+    // spec, OpenImageIO 2.4 takes the proxy only from the spec's "oiio:ioproxy" attribute.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    void *proxy = &memory;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(format, &config);
     if (!input) {
         error = source.name + ": cannot decode image: " + one_line(OIIO::geterror());
         return false;

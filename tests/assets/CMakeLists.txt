@@ -15,7 +15,8 @@ target_compile_definitions(test_assets PRIVATE _POSIX_C_SOURCE=200809L)
 target_include_directories(test_assets PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_assets PRIVATE bumpview_core bv_unused_scene m)
 
-set(BV_ASSET_GROUPS render_all draco_matches multiple_scenes sparse uri_spaces skip_unused)
+set(BV_ASSET_GROUPS render_all draco_matches multiple_scenes sparse uri_spaces skip_unused
+    unassociated_alpha)
 foreach(group IN LISTS BV_ASSET_GROUPS)
     add_test(NAME assets.${group}
              COMMAND test_assets ${group} ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -734,6 +734,61 @@ static void test_skip_unused(void)
 
 /* ---- main ------------------------------------------------------------------------------------- */
 
+/* ---- g. alpha stays unassociated ------------------------------------------------------------ */
+
+/* glTF colours are not premultiplied: a 2x1 RGBA PNG, texel 0 (200, 100, 50) at alpha 64, must
+ * decode as stored (OpenImageIO premultiplies PNG alpha unless told not to). */
+static void test_unassociated_alpha(void)
+{
+    static const unsigned char png[] = {
+        0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d,
+        0x49, 0x48, 0x44, 0x52, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x01,
+        0x08, 0x06, 0x00, 0x00, 0x00, 0xf4, 0x22, 0x7f, 0x8a, 0x00, 0x00, 0x00,
+        0x11, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x38, 0x91, 0x62, 0xe4,
+        0xc0, 0x25, 0x22, 0xf7, 0x1f, 0x00, 0x0d, 0x10, 0x02, 0xda, 0x5d, 0xf5,
+        0x68, 0xe4, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42,
+        0x60, 0x82,
+    };
+    static const char gltf[] =
+        "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+        "\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,"
+        "\"TEXCOORD_0\":1},\"material\":0}]}],\"materials\":[{\"pbrMetallicRoughness\":"
+        "{\"baseColorTexture\":{\"index\":0}},\"alphaMode\":\"BLEND\"}],"
+        "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"rgba.png\"}],"
+        "\"buffers\":[{\"byteLength\":60,\"uri\":\"data:application/octet-stream;base64,"
+        "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/\"}],"
+        "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":24}],"
+        "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
+        "\"min\":[0,0,0],\"max\":[1,1,0]},{\"bufferView\":1,\"componentType\":5126,\"count\":3,"
+        "\"type\":\"VEC2\"}]}";
+    char png_path[1024], gltf_path[1024];
+    snprintf(png_path, sizeof png_path, "%s/rgba.png", work_dir);
+    snprintf(gltf_path, sizeof gltf_path, "%s/alpha.gltf", work_dir);
+    FILE *f = fopen(png_path, "wb");
+    CHECK(f && fwrite(png, 1, sizeof png, f) == sizeof png, "cannot write %s", png_path);
+    if (f) {
+        fclose(f);
+    }
+    f = fopen(gltf_path, "wb");
+    CHECK(f && fwrite(gltf, 1, sizeof gltf - 1, f) == sizeof gltf - 1, "cannot write %s", gltf_path);
+    if (f) {
+        fclose(f);
+    }
+    bv_scene *scene = load(gltf_path);
+    if (!scene) {
+        return;
+    }
+    CHECK(scene->data.image_count == 1, "%u images", scene->data.image_count);
+    if (scene->data.image_count == 1) {
+        const bvi_image *image = &scene->data.images[0];
+        const uint8_t *t = image->pixels;
+        CHECK(image->channels == 4 && t[0] == 200 && t[1] == 100 && t[2] == 50 && t[3] == 64,
+              "texel 0 decoded as (%d, %d, %d, %d) with %d channels, stored (200, 100, 50, 64)",
+              t[0], t[1], t[2], t[3], image->channels);
+    }
+    bv_scene_destroy(scene);
+}
+
 static const struct group {
     const char *name;
     void (*run)(void);
@@ -742,6 +797,7 @@ static const struct group {
     {"render_all", test_render_all, true},       {"draco_matches", test_draco_matches, true},
     {"multiple_scenes", test_multiple_scenes, true}, {"sparse", test_sparse, true},
     {"uri_spaces", test_uri_spaces, true},       {"skip_unused", test_skip_unused, false},
+    {"unassociated_alpha", test_unassociated_alpha, false},
 };
 
 static bool is_directory(const char *path)
