@@ -51,6 +51,7 @@ add_custom_command(
 # The C++ glue: tinygltf (with Draco) and OpenImageIO behind extern "C" functions.
 add_library(bumpview_glue OBJECT
     third_party_glue/tinygltf_impl.cpp
+    third_party_glue/batch_jobs.cpp
     third_party_glue/gltf_accessor.cpp
     third_party_glue/gltf_draco.cpp
     third_party_glue/gltf_fs.cpp
@@ -70,6 +71,7 @@ target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohman
 # The static core library: viewer/ + samples' built-in scene + the glue.
 add_library(bumpview_core STATIC
     viewer/src/angle_stats.c
+    viewer/src/batch.c
     viewer/src/bc5.c
     viewer/src/dds_write.c
     viewer/src/egl_context.c

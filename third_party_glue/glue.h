@@ -34,6 +34,26 @@ bv_result bvi_glue_load_gltf(const bvi_load_options *options, bvi_scene_data *ou
  * generated are written only with `generated_tangents`. */
 bv_result bvi_glue_write_glb(const bvi_scene_data *data, bool generated_tangents, const char *path);
 
+/* One job of a batch file, with its lists expanded (batch_jobs.cpp). Paths are resolved against
+ * the jobs file's folder; strings are owned by the bvi_batch_file. */
+typedef struct bvi_batch_job {
+    char *name;      /* for the summary and the default output name */
+    char *asset;     /* NULL: the built-in sample */
+    char *output;    /* the PNG to write */
+    char *reference; /* NULL: none */
+    double threshold_db;
+    int width, height;
+    bv_view_desc view;
+} bvi_batch_job;
+
+typedef struct bvi_batch_file {
+    bvi_batch_job *jobs;
+    uint32_t job_count;
+} bvi_batch_file;
+
+bv_result bvi_glue_read_batch(const char *path, bvi_batch_file *out);
+void bvi_batch_file_free(bvi_batch_file *file);
+
 #ifdef __cplusplus
 }
 #endif

@@ -122,6 +122,34 @@ diff_command)
     run diff a.png b.png --threshold -3; expect_rc 2
     echo "not an image" > bad.png
     run diff a.png bad.png; expect_rc 3; expect_err "bad.png" ;;
+batch_run)
+    # Four jobs from one entry (2 shadings x 2 formats), references for a second run: the first
+    # run writes them, the second compares against them (all identical), and a job given
+    # another job's image as its reference is caught.
+    mkdir -p ref out
+    cat > jobs.json <<'JSON'
+{"output_dir": "ref", "defaults": {"size": "64x48"},
+ "jobs": [{"name": "s", "shading": ["pbr", "phong"], "normal_format": ["rgb8", "oct8"]}]}
+JSON
+    run batch jobs.json; expect_rc 0; expect_out "4 jobs, 4 ok"
+    [ "$(ls ref | wc -l)" -eq 4 ] || fail "expected 4 images in ref/: $(ls ref)"
+    cat > check.json <<'JSON'
+{"output_dir": "out", "defaults": {"size": "64x48", "reference": "ref/{name}-{shading}-{format}-{view}-{size}.png"},
+ "jobs": [{"name": "s", "shading": ["pbr", "phong"], "normal_format": ["rgb8", "oct8"]},
+          {"name": "wrong", "shading": "phong", "reference": "ref/s-pbr-rgb8-lit-64x48.png"}]}
+JSON
+    run batch check.json --summary summary.json; expect_rc 1; expect_out "5 jobs, 4 ok, 1 different"
+    expect_err "wrong-phong-rgb8-lit-64x48: different"
+    grep -q '"identical": true' summary.json || fail "summary lacks identical comparisons: $(cat summary.json)"
+    grep -q '"status": "different"' summary.json || fail "summary lacks the different job" ;;
+batch_bad_jobs)
+    echo '{"jobs": [{"shading": "toon"}]}' > bad.json
+    run batch bad.json; expect_rc 3; expect_err "bad.json: jobs\[0\]: \"shading\": \"toon\" is not a known name"
+    echo '{"jobs": [' > broken.json
+    run batch broken.json; expect_rc 3; expect_err "broken.json"
+    run batch missing.json; expect_rc 3; expect_err "missing.json: cannot read the jobs file"
+    echo '{"jobs": [{"asset": "nonexistent.glb", "size": "32x32"}]}' > noasset.json
+    run batch noasset.json; expect_rc 3; expect_err "nonexistent.glb" ;;
 *)
     fail "unknown case" ;;
 esac

@@ -14,6 +14,7 @@ static const char usage_text[] =
     "usage: bumpview shot [FILE] --output PATH [options] [--reference REF.png [--threshold DB]\n"
     "                     [--diff DIFF.png]]\n"
     "       bumpview diff A.png B.png [--diff DIFF.png] [--threshold DB]\n"
+    "       bumpview batch JOBS.json [--summary SUMMARY.json] [-v]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
     "       bumpview --help | --version\n";
@@ -279,6 +280,45 @@ static int run_export(int argc, char **argv)
     return result == BV_SUCCESS ? EXIT_OK : bvc_fail(result);
 }
 
+/* `bumpview batch JOBS.json [--summary OUT.json] [-v]`: exit 0 when every job passed, 1 when
+ * some differ from their references, 3 when some failed (or the jobs file is bad). */
+static int run_batch(int argc, char **argv)
+{
+    const char *jobs = NULL, *summary = NULL;
+    bool verbose = false;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--summary") == 0 && i + 1 < argc) {
+            summary = argv[++i];
+        } else if (strcmp(argv[i], "-v") == 0 || strcmp(argv[i], "--verbose") == 0) {
+            verbose = true;
+        } else if (argv[i][0] != '-' && !jobs) {
+            jobs = argv[i];
+        } else {
+            fprintf(stderr, "bumpview: batch: unexpected argument '%s'\n%s", argv[i], usage_text);
+            return EXIT_USAGE;
+        }
+    }
+    if (!jobs) {
+        fprintf(stderr, "bumpview: batch needs a jobs file\n%s", usage_text);
+        return EXIT_USAGE;
+    }
+    bv_context *context = NULL;
+    bv_result result = bv_context_create(&(bv_context_desc){.log = print_log, .log_user_data = &verbose}, &context);
+    bv_batch_report report = {0};
+    if (result == BV_SUCCESS) {
+        bv_batch_desc desc = {.jobs_path = jobs, .summary_path = summary, .context = context,
+                              .log = print_log, .log_user_data = &verbose};
+        result = bv_batch_run(&desc, &report);
+    }
+    bv_context_destroy(context);
+    if (result != BV_SUCCESS) {
+        return bvc_fail(result);
+    }
+    printf("batch %s: %u jobs, %u ok, %u different, %u failed, %.0f ms\n", jobs, report.jobs,
+           report.passed, report.different, report.failed, report.total_ms);
+    return report.failed ? EXIT_BAD_INPUT : report.different ? EXIT_DIFFERENT : EXIT_OK;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -293,6 +333,9 @@ int main(int argc, char **argv)
     if (strcmp(command, "--version") == 0) {
         printf("bumpview %s\n", BV_VERSION_STRING);
         return EXIT_OK;
+    }
+    if (strcmp(command, "batch") == 0) {
+        return run_batch(argc - 2, argv + 2);
     }
     if (strcmp(command, "diff") == 0) {
         return bvc_run_diff(argc - 2, argv + 2);

@@ -289,6 +289,27 @@ typedef struct bv_compare_report {
 bv_result bv_image_compare(const bv_image *a, const bv_image *b, bv_compare_report *out_report,
                            bv_image *out_diff);
 
+/* ---- batch ----------------------------------------------------------------------------------------- */
+
+/* Runs a jobs file (README, "Batch runs"): every job rendered in `context`, each asset loaded
+ * once, PNG encoding and comparison overlapped with the next render. BV_SUCCESS when the batch
+ * ran, whatever its jobs' outcomes (see the report); an error for an unreadable jobs file or
+ * summary. */
+typedef struct bv_batch_desc {
+    const char *jobs_path;
+    const char *summary_path; /* JSON summary of every job; NULL: none */
+    bv_context *context;
+    bv_log_fn log;            /* loading warnings and each job that is not ok */
+    void *log_user_data;
+} bv_batch_desc;
+
+typedef struct bv_batch_report {
+    uint32_t jobs, passed, different, failed; /* passed: written, and within any reference */
+    double total_ms;
+} bv_batch_report;
+
+bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report);
+
 /* ---- normal maps ------------------------------------------------------------------------------- */
 
 /* Encoding a normal map in one storage format and measuring what that costs: the float reference

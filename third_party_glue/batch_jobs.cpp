@@ -1,0 +1,252 @@
+// Reading a batch file (bumpview batch JOBS.json) into plain C jobs. Each entry of "jobs" may
+// give a list for shading, normal_format, view and size; the entry expands into every
+// combination (asset x view x normal format x shading x size), each a job of its own.
+#include "glue.h"
+
+#include "error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using json = nlohmann::json;
+
+struct bad_job : std::exception {
+    std::string message;
+    explicit bad_job(std::string text) : message(std::move(text)) {}
+    const char *what() const noexcept override { return message.c_str(); }
+};
+
+char *copy_string(const std::string &text)
+{
+    char *out = static_cast<char *>(std::malloc(text.size() + 1));
+    if (!out) {
+        throw std::bad_alloc();
+    }
+    std::memcpy(out, text.c_str(), text.size() + 1);
+    return out;
+}
+
+std::string folder_of(const std::string &path)
+{
+    size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+std::string resolve(const std::string &folder, const std::string &path)
+{
+    return (!path.empty() && path[0] == '/') ? path : folder + "/" + path;
+}
+
+// A value given as one item or a list of them, from the entry or else the defaults.
+std::vector<json> choices(const json &entry, const json &defaults, const char *key, const json &fallback)
+{
+    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    if (!value) {
+        return {fallback};
+    }
+    if (value->is_array()) {
+        if (value->empty()) {
+            throw bad_job(std::string("\"") + key + "\" is an empty list");
+        }
+        return std::vector<json>(value->begin(), value->end());
+    }
+    return {*value};
+}
+
+template <typename T>
+T named(const json &value, const char *key, const char *(*name_of)(T), int count)
+{
+    if (value.is_string()) {
+        for (int i = 0; i < count; i++) {
+            const char *name = name_of(static_cast<T>(i));
+            if (name && value.get<std::string>() == name) {
+                return static_cast<T>(i);
+            }
+        }
+    }
+    throw bad_job(std::string("\"") + key + "\": " + value.dump() + " is not a known name");
+}
+
+const char *shading_name(bv_shading shading)
+{
+    return shading == BV_SHADING_PBR ? "pbr" : shading == BV_SHADING_PHONG ? "phong" : nullptr;
+}
+
+void parse_size(const json &value, int &width, int &height)
+{
+    int used = 0;
+    std::string text = value.is_string() ? value.get<std::string>() : "";
+    if (std::sscanf(text.c_str(), "%dx%d%n", &width, &height, &used) != 2 || used != int(text.size()) ||
+        width < 1 || height < 1 || width > 16384 || height > 16384) {
+        throw bad_job("\"size\": " + value.dump() + " is not WIDTHxHEIGHT (1 to 16384)");
+    }
+}
+
+double number(const json &entry, const json &defaults, const char *key, double fallback)
+{
+    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    if (!value) {
+        return fallback;
+    }
+    if (!value->is_number()) {
+        throw bad_job(std::string("\"") + key + "\": " + value->dump() + " is not a number");
+    }
+    return value->get<double>();
+}
+
+std::string text(const json &entry, const json &defaults, const char *key, const std::string &fallback)
+{
+    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    if (!value) {
+        return fallback;
+    }
+    if (!value->is_string()) {
+        throw bad_job(std::string("\"") + key + "\": " + value->dump() + " is not a string");
+    }
+    return value->get<std::string>();
+}
+
+// {name}, {shading}, {format}, {view}, {size} in output and reference patterns.
+std::string expand(std::string pattern, const std::vector<std::pair<std::string, std::string>> &fields)
+{
+    for (const auto &field : fields) {
+        std::string key = "{" + field.first + "}";
+        for (size_t at; (at = pattern.find(key)) != std::string::npos;) {
+            pattern.replace(at, key.size(), field.second);
+        }
+    }
+    return pattern;
+}
+
+std::string base_name(const std::string &asset)
+{
+    size_t slash = asset.find_last_of('/');
+    std::string name = slash == std::string::npos ? asset : asset.substr(slash + 1);
+    size_t dot = name.find_last_of('.');
+    return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+void expand_entry(const json &entry, const json &defaults, const std::string &folder,
+                  const std::string &output_dir, std::vector<bvi_batch_job> &jobs)
+{
+    if (!entry.is_object()) {
+        throw bad_job("a job must be an object");
+    }
+    std::string asset = text(entry, json::object(), "asset", "");
+    std::string name = text(entry, json::object(), "name", asset.empty() ? "sample" : base_name(asset));
+    std::string output = text(entry, defaults, "output", "{name}-{shading}-{format}-{view}-{size}.png");
+    std::string reference = text(entry, defaults, "reference", "");
+    double threshold = number(entry, defaults, "threshold", BV_COMPARE_DEFAULT_THRESHOLD_DB);
+    if (!(threshold > 0.0)) {
+        throw bad_job("\"threshold\" must be positive (decibels)");
+    }
+    bv_view_desc base = {};
+    base.camera.yaw_deg = float(number(entry, defaults, "yaw", 0.0));
+    base.camera.pitch_deg = float(number(entry, defaults, "pitch", 0.0));
+    for (const json &shading : choices(entry, defaults, "shading", "pbr")) {
+        for (const json &format : choices(entry, defaults, "normal_format", "rgb8")) {
+            for (const json &view : choices(entry, defaults, "view", "lit")) {
+                for (const json &size : choices(entry, defaults, "size", "640x480")) {
+                    bvi_batch_job job = {};
+                    job.view = base;
+                    job.view.shading = named<bv_shading>(shading, "shading", shading_name, 2);
+                    job.view.normal_format = named<bv_normal_format>(format, "normal_format",
+                                                                     bv_normal_format_name, BV_NORMAL_FORMAT_COUNT);
+                    job.view.view = named<bv_debug_view>(view, "view", bv_debug_view_name, BV_VIEW_COUNT);
+                    parse_size(size, job.width, job.height);
+                    std::vector<std::pair<std::string, std::string>> fields = {
+                        {"name", name}, {"shading", shading.get<std::string>()},
+                        {"format", format.get<std::string>()}, {"view", view.get<std::string>()},
+                        {"size", size.get<std::string>()}};
+                    std::string job_name = expand("{name}-{shading}-{format}-{view}-{size}", fields);
+                    job.name = copy_string(job_name);
+                    job.asset = asset.empty() ? nullptr : copy_string(resolve(folder, asset));
+                    job.output = copy_string(resolve(output_dir, expand(output, fields)));
+                    job.reference = reference.empty() ? nullptr : copy_string(resolve(folder, expand(reference, fields)));
+                    job.threshold_db = threshold;
+                    jobs.push_back(job);
+                }
+            }
+        }
+    }
+}
+
+void free_jobs(std::vector<bvi_batch_job> &jobs)
+{
+    for (bvi_batch_job &job : jobs) {
+        std::free(job.name);
+        std::free(job.asset);
+        std::free(job.output);
+        std::free(job.reference);
+    }
+    jobs.clear();
+}
+
+} // namespace
+
+extern "C" bv_result bvi_glue_read_batch(const char *path, bvi_batch_file *out)
+{
+    *out = bvi_batch_file{};
+    std::vector<bvi_batch_job> jobs;
+    try {
+        std::ifstream file(path, std::ios::binary);
+        if (!file) {
+            return bvi_fail(BV_ERROR_INVALID_FILE, "%s: cannot read the jobs file", path);
+        }
+        std::stringstream text;
+        text << file.rdbuf();
+        json root = json::parse(text.str());
+        if (!root.is_object() || !root.contains("jobs") || !root["jobs"].is_array()) {
+            return bvi_fail(BV_ERROR_INVALID_FILE, "%s: expected an object with a \"jobs\" list", path);
+        }
+        json defaults = root.value("defaults", json::object());
+        std::string folder = folder_of(path);
+        std::string output_dir = resolve(folder, root.value("output_dir", std::string(".")));
+        size_t index = 0;
+        for (const json &entry : root["jobs"]) {
+            try {
+                expand_entry(entry, defaults, folder, output_dir, jobs);
+            } catch (const bad_job &problem) {
+                free_jobs(jobs);
+                return bvi_fail(BV_ERROR_INVALID_FILE, "%s: jobs[%zu]: %s", path, index, problem.what());
+            }
+            index++;
+        }
+        out->jobs = static_cast<bvi_batch_job *>(std::malloc((jobs.empty() ? 1 : jobs.size()) * sizeof(bvi_batch_job)));
+        if (!out->jobs) {
+            free_jobs(jobs);
+            return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
+        }
+        std::memcpy(out->jobs, jobs.data(), jobs.size() * sizeof(bvi_batch_job));
+        out->job_count = uint32_t(jobs.size());
+        return BV_SUCCESS;
+    } catch (const json::exception &error) {
+        free_jobs(jobs);
+        return bvi_fail(BV_ERROR_INVALID_FILE, "%s: %s", path, error.what());
+    } catch (const std::exception &error) {
+        free_jobs(jobs);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: %s", path, error.what());
+    }
+}
+
+extern "C" void bvi_batch_file_free(bvi_batch_file *file)
+{
+    for (uint32_t i = 0; i < file->job_count; i++) {
+        std::free(file->jobs[i].name);
+        std::free(file->jobs[i].asset);
+        std::free(file->jobs[i].output);
+        std::free(file->jobs[i].reference);
+    }
+    std::free(file->jobs);
+    *file = bvi_batch_file{};
+}
