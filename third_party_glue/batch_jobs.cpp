@@ -194,7 +194,8 @@ void free_jobs(std::vector<bvi_batch_job> &jobs)
 
 } // namespace
 
-extern "C" bv_result bvi_glue_read_batch(const char *path, bvi_batch_file *out)
+extern "C" bv_result bvi_glue_read_batch(const char *path, const char *output_dir_override,
+                                        bvi_batch_file *out)
 {
     *out = bvi_batch_file{};
     std::vector<bvi_batch_job> jobs;
@@ -211,7 +212,8 @@ extern "C" bv_result bvi_glue_read_batch(const char *path, bvi_batch_file *out)
         }
         json defaults = root.value("defaults", json::object());
         std::string folder = folder_of(path);
-        std::string output_dir = resolve(folder, root.value("output_dir", std::string(".")));
+        std::string output_dir = output_dir_override ? std::string(output_dir_override)
+                                                     : resolve(folder, root.value("output_dir", std::string(".")));
         size_t index = 0;
         for (const json &entry : root["jobs"]) {
             try {

@@ -51,7 +51,8 @@ typedef struct bvi_batch_file {
     uint32_t job_count;
 } bvi_batch_file;
 
-bv_result bvi_glue_read_batch(const char *path, bvi_batch_file *out);
+/* `output_dir`: NULL for the file's "output_dir" (relative to the file), else this folder. */
+bv_result bvi_glue_read_batch(const char *path, const char *output_dir, bvi_batch_file *out);
 void bvi_batch_file_free(bvi_batch_file *file);
 
 #ifdef __cplusplus

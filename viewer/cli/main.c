@@ -14,7 +14,7 @@ static const char usage_text[] =
     "usage: bumpview shot [FILE] --output PATH [options] [--reference REF.png [--threshold DB]\n"
     "                     [--diff DIFF.png]]\n"
     "       bumpview diff A.png B.png [--diff DIFF.png] [--threshold DB]\n"
-    "       bumpview batch JOBS.json [--summary SUMMARY.json] [-v]\n"
+    "       bumpview batch JOBS.json [--summary SUMMARY.json] [--output-dir DIR] [-v]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
     "       bumpview --help | --version\n";
@@ -284,11 +284,13 @@ static int run_export(int argc, char **argv)
  * some differ from their references, 3 when some failed (or the jobs file is bad). */
 static int run_batch(int argc, char **argv)
 {
-    const char *jobs = NULL, *summary = NULL;
+    const char *jobs = NULL, *summary = NULL, *output_dir = NULL;
     bool verbose = false;
     for (int i = 0; i < argc; i++) {
         if (strcmp(argv[i], "--summary") == 0 && i + 1 < argc) {
             summary = argv[++i];
+        } else if (strcmp(argv[i], "--output-dir") == 0 && i + 1 < argc) {
+            output_dir = argv[++i];
         } else if (strcmp(argv[i], "-v") == 0 || strcmp(argv[i], "--verbose") == 0) {
             verbose = true;
         } else if (argv[i][0] != '-' && !jobs) {
@@ -306,7 +308,8 @@ static int run_batch(int argc, char **argv)
     bv_result result = bv_context_create(&(bv_context_desc){.log = print_log, .log_user_data = &verbose}, &context);
     bv_batch_report report = {0};
     if (result == BV_SUCCESS) {
-        bv_batch_desc desc = {.jobs_path = jobs, .summary_path = summary, .context = context,
+        bv_batch_desc desc = {.jobs_path = jobs, .summary_path = summary, .output_dir = output_dir,
+                              .context = context,
                               .log = print_log, .log_user_data = &verbose};
         result = bv_batch_run(&desc, &report);
     }

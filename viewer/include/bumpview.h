@@ -298,6 +298,7 @@ bv_result bv_image_compare(const bv_image *a, const bv_image *b, bv_compare_repo
 typedef struct bv_batch_desc {
     const char *jobs_path;
     const char *summary_path; /* JSON summary of every job; NULL: none */
+    const char *output_dir;   /* where outputs go, instead of the jobs file's "output_dir" */
     bv_context *context;
     bv_log_fn log;            /* loading warnings and each job that is not ok */
     void *log_user_data;

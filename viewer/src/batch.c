@@ -293,7 +293,7 @@ bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report)
     }
     double started = now_ms();
     batch_state state = {.desc = desc};
-    bv_result result = bvi_glue_read_batch(desc->jobs_path, &state.file);
+    bv_result result = bvi_glue_read_batch(desc->jobs_path, desc->output_dir, &state.file);
     if (result != BV_SUCCESS) {
         return result;
     }
