@@ -23,7 +23,14 @@
  * reference neither underflows nor overflows, and stay defined where it would (coordinates from
  * 1e-30 to 1e30). Non-finite input only ever makes a triangle degenerate.
  * Corners left without a tangent get a fallback perpendicular to the normal and are counted.
- * glTF's handedness is the reference's negated: glTF's v runs down the image, the reference's up. */
+ * glTF's handedness is the reference's negated: glTF's v runs down the image, the reference's up.
+ *
+ * Layout of the work, for speed: everything from step 4 on depends only on the corners around one
+ * welded vertex (its "star"): the neighbours across its edges, its groups and their tangents.
+ * So each star is handled on its own, from a list of the corners at every vertex, on all cores;
+ * the only link between stars is the orientation a group-with-any triangle takes from the first
+ * group that reaches it, so the stars next to such triangles are handled afterwards, one group at
+ * a time in the reference's order. Nothing depends on the number of threads. */
 #include "mikk_tangents.h"
 
 #include "error.h"
@@ -32,11 +39,20 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 enum {
     FLAG_DEGENERATE = 1u << 0,
     FLAG_ORIENT_PRESERVING = 1u << 1, /* positive UV area */
     FLAG_GROUP_WITH_ANY = 1u << 2,    /* no UV direction: takes the orientation of a group */
+    FLAG_ASSIGNED = 1u << 3,          /* a group-with-any triangle a group has reached */
+};
+
+#define NONE UINT32_MAX
+#define MAX_WORKERS BVI_PARALLEL_MAX_THREADS
+
+const char *const bvi_mikk_phase_names[BVI_MIKK_PHASE_COUNT] = {
+    "weld", "triangles", "stars", "groups", "with-any", "degenerate",
 };
 
 /* ---- float vectors, as the reference computes them ------------------------------------------- */
@@ -115,44 +131,74 @@ static vec3 vec3_project(vec3 v, vec3 n)
     return vec3_normalize(vec3_sub(v, vec3_scale(vec3_dot(n, v), n)));
 }
 
-typedef struct triangle_info {
-    vec3 os, ot; /* unit tangent and bitangent, signed by orientation */
-    int32_t neighbor[3]; /* across edge i (corner i to corner i + 1), -1 when none */
-    int32_t group[3];    /* the group of corner i, -1 when none */
-    uint8_t flags;
-} triangle_info;
 
-typedef struct group {
-    uint32_t vertex;   /* the welded vertex the group is around */
-    uint32_t first;    /* its members in `group_members` */
-    uint32_t count;
-    bool orient_preserving;
-} group;
-
-typedef struct tspace {
-    vec3 os;
-    bool orient_preserving;
-    bool defined;
-} tspace;
+/* A triangle's unit tangent and bitangent, signed by its orientation. */
+typedef struct frame {
+    vec3 os, ot;
+} frame;
 
 typedef struct mikk {
     const bvi_mikk_input *in;
     uint32_t triangle_count;
-    uint32_t *welded;       /* 3 per triangle: the representative vertex of each corner */
-    triangle_info *info;
-    uint32_t *incident_start; /* vertex -> its first entry in incident (vertex_count + 1) */
-    uint32_t *incident;       /* triangle * 3 + corner, by welded vertex */
-    group *groups;
-    uint32_t group_count;
-    uint32_t *group_members;  /* triangle * 3 + corner, contiguous per group */
-    uint32_t member_count;
-    uint32_t group_capacity;
-    uint32_t *stack;          /* the flood fill's, as deep as the busiest vertex needs */
+    int threads;              /* for bvi_parallel_for */
+    uint32_t workers;         /* the slices it makes: one counter of each kind per slice */
+    const uint32_t *welded;   /* 3 per triangle: each corner's representative vertex */
+    uint32_t *own_welded;     /* welded, where some vertices merged (else the input's indices) */
     uint8_t *finite;          /* per vertex: all its attributes finite */
+    uint8_t *flags;           /* per triangle */
+    frame *frames;            /* per triangle, unset for degenerate ones */
+    uint32_t *star_start;     /* welded vertex -> its first entry in `star` (vertex_count + 1) */
+    uint32_t *star;           /* the corners of non-degenerate triangles by welded vertex, ascending */
+    uint32_t largest_star;
+    uint8_t *star_with_any;   /* per vertex: its star has a group-with-any triangle, left for later */
     float *out;               /* the caller's 4 floats per corner */
     uint8_t *defined;         /* per corner: got a MikkTSpace tangent */
-    int threads;              /* for the stages that split over threads */
+    uint32_t degenerate[MAX_WORKERS], with_any[MAX_WORKERS], fallbacks[MAX_WORKERS],
+        groups[MAX_WORKERS];
+    bool failed[MAX_WORKERS]; /* a slice could not get its scratch memory */
 } mikk;
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+static uint32_t sum_of(const uint32_t *per_worker, uint32_t workers)
+{
+    uint32_t sum = 0;
+    for (uint32_t w = 0; w < workers; w++) {
+        sum += per_worker[w];
+    }
+    return sum;
+}
+
+static bool any_failed(const mikk *m)
+{
+    for (uint32_t w = 0; w < m->workers; w++) {
+        if (m->failed[w]) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* [begin, end) of part `part` out of `parts` equal parts of [0, count). */
+static void part_span(uint32_t count, uint32_t parts, uint32_t part, uint32_t *begin, uint32_t *end)
+{
+    *begin = (uint32_t)((uint64_t)count * part / parts);
+    *end = (uint32_t)((uint64_t)count * (part + 1) / parts);
+}
+
+static void prefetch(const void *address)
+{
+#if defined(__GNUC__)
+    __builtin_prefetch(address);
+#else
+    (void)address;
+#endif
+}
 
 /* ---- 1. welding ------------------------------------------------------------------------------- */
 
@@ -174,6 +220,31 @@ static void vertex_key(const bvi_mikk_input *in, uint32_t v, uint32_t key[8])
     key[7] = canonical_bits(in->uvs[2 * v + 1]);
 }
 
+static bool same_key(const bvi_mikk_input *in, uint32_t a, uint32_t b)
+{
+    uint32_t key_a[8], key_b[8];
+    vertex_key(in, a, key_a);
+    vertex_key(in, b, key_b);
+    return memcmp(key_a, key_b, sizeof key_a) == 0;
+}
+
+/* Independent multiplies (short dependency chains) and a final avalanche, so that the low bits
+ * (the slot) and the high bits (the part) both depend on every word. */
+static uint32_t key_hash(const uint32_t key[8])
+{
+    uint64_t a = ((uint64_t)key[0] << 32 | key[1]) * 0x9e3779b97f4a7c15u;
+    uint64_t b = ((uint64_t)key[2] << 32 | key[3]) * 0xc2b2ae3d27d4eb4fu;
+    uint64_t c = ((uint64_t)key[4] << 32 | key[5]) * 0x165667b19e3779f9u;
+    uint64_t d = ((uint64_t)key[6] << 32 | key[7]) * 0xd6e8feb86659fd93u;
+    uint64_t h = a ^ (b << 21 | b >> 43) ^ (c << 42 | c >> 22) ^ (d << 11 | d >> 53);
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdu;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53u;
+    h ^= h >> 33;
+    return (uint32_t)h;
+}
+
 static bool vertex_is_finite(const bvi_mikk_input *in, uint32_t v)
 {
     for (int k = 0; k < 3; k++) {
@@ -184,60 +255,169 @@ static bool vertex_is_finite(const bvi_mikk_input *in, uint32_t v)
     return isfinite(in->uvs[2 * v]) && isfinite(in->uvs[2 * v + 1]);
 }
 
-/* representative[v]: the first vertex whose position, normal and uv equal v's. */
-static bool weld_vertices(const bvi_mikk_input *in, uint32_t *representative, uint8_t *finite)
+/* The vertices are split by the high bits of their hash into parts, one hash table each, so
+ * that the parts weld in parallel; within a part vertices go in by index, so a vertex's
+ * representative is the first one equal to it whatever the number of parts. */
+typedef struct weld_tables {
+    const bvi_mikk_input *in;
+    uint32_t parts;
+    uint32_t *hash;           /* per vertex (0 for non-finite ones, which are never welded) */
+    uint8_t *finite;
+    uint32_t *representative;
+    uint32_t part_vertices[MAX_WORKERS][MAX_WORKERS]; /* [worker][part] */
+    uint64_t *slots;          /* hash << 32 | (vertex + 1), 0 when empty */
+    size_t slot_first[MAX_WORKERS];
+    uint32_t slot_mask[MAX_WORKERS];
+    uint32_t merged[MAX_WORKERS];
+} weld_tables;
+
+static uint32_t part_of(uint32_t hash, uint32_t parts)
 {
-    uint32_t capacity = 1;
-    while (capacity < 2 * in->vertex_count + 1) {
-        capacity <<= 1;
+    return (uint32_t)(((uint64_t)hash * parts) >> 32);
+}
+
+static void hash_vertex_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    weld_tables *w = user;
+    for (uint32_t v = begin; v < end; v++) {
+        w->representative[v] = v;
+        w->finite[v] = vertex_is_finite(w->in, v);
+        w->hash[v] = 0;
+        if (w->finite[v]) { /* NaN equals nothing, not even itself */
+            uint32_t key[8];
+            vertex_key(w->in, v, key);
+            w->hash[v] = key_hash(key);
+            w->part_vertices[worker][part_of(w->hash[v], w->parts)]++;
+        }
     }
-    uint32_t *slots = malloc((size_t)capacity * sizeof *slots);
-    if (!slots) {
+}
+
+static void weld_part(weld_tables *w, uint32_t part)
+{
+    uint64_t *slots = w->slots + w->slot_first[part];
+    uint32_t mask = w->slot_mask[part], merged = 0, n = w->in->vertex_count;
+    const uint32_t *hash = w->hash;
+    for (uint32_t v = 0; v < n; v++) {
+        if (v + 16 < n) {
+            prefetch(&slots[hash[v + 16] & mask]); /* the table is far larger than the caches */
+        }
+        if (!w->finite[v] || part_of(hash[v], w->parts) != part) {
+            continue;
+        }
+        uint64_t entry = (uint64_t)hash[v] << 32 | (v + 1);
+        for (uint32_t slot = hash[v] & mask;; slot = (slot + 1) & mask) {
+            uint64_t held = slots[slot];
+            if (held == 0) {
+                slots[slot] = entry;
+                break;
+            }
+            uint32_t other = (uint32_t)held - 1;
+            if ((uint32_t)(held >> 32) == hash[v] && same_key(w->in, other, v)) {
+                w->representative[v] = other;
+                merged++;
+                break;
+            }
+        }
+    }
+    w->merged[part] = merged;
+}
+
+static void weld_part_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    for (uint32_t part = begin; part < end; part++) {
+        weld_part(user, part);
+    }
+}
+
+/* representative[v]: the first vertex whose position, normal and uv equal v's. Returns the
+ * number of vertices merged into an earlier one through *merged. */
+static bool weld_vertices(mikk *m, uint32_t *representative, uint32_t *merged)
+{
+    const bvi_mikk_input *in = m->in;
+    weld_tables w = {.in = in, .parts = m->workers, .finite = m->finite, .representative = representative};
+    w.hash = malloc((size_t)in->vertex_count * sizeof *w.hash + 1);
+    if (!w.hash) {
         return false;
     }
-    memset(slots, 0xff, (size_t)capacity * sizeof *slots);
-    for (uint32_t v = 0; v < in->vertex_count; v++) {
-        representative[v] = v;
-        finite[v] = vertex_is_finite(in, v);
-        if (!finite[v]) {
-            continue; /* NaN equals nothing, not even itself */
+    bvi_parallel_for(in->vertex_count, m->threads, hash_vertex_range, &w);
+    size_t slot_count = 0;
+    for (uint32_t part = 0; part < w.parts; part++) {
+        uint32_t vertices = 0;
+        for (uint32_t worker = 0; worker < m->workers; worker++) {
+            vertices += w.part_vertices[worker][part];
         }
-        uint32_t key[8];
-        vertex_key(in, v, key);
-        uint32_t hash = 2166136261u;
-        for (int k = 0; k < 8; k++) {
-            hash = (hash ^ key[k]) * 16777619u;
+        uint32_t capacity = 16; /* at most half full: short probe sequences */
+        while (capacity < 2 * (uint64_t)vertices + 1) {
+            capacity <<= 1;
         }
-        for (uint32_t slot = hash & (capacity - 1);; slot = (slot + 1) & (capacity - 1)) {
-            if (slots[slot] == UINT32_MAX) {
-                slots[slot] = v;
-                break;
-            }
-            uint32_t other[8];
-            vertex_key(in, slots[slot], other);
-            if (memcmp(key, other, sizeof key) == 0) {
-                representative[v] = slots[slot];
-                break;
-            }
-        }
+        w.slot_first[part] = slot_count;
+        w.slot_mask[part] = capacity - 1;
+        slot_count += capacity;
     }
-    free(slots);
+    w.slots = calloc(slot_count, sizeof *w.slots);
+    if (!w.slots) {
+        free(w.hash);
+        return false;
+    }
+    bvi_parallel_for(w.parts, (int)w.parts, weld_part_range, &w);
+    *merged = sum_of(w.merged, w.parts);
+    free(w.slots);
+    free(w.hash);
+    return true;
+}
+
+typedef struct weld_corners {
+    const uint32_t *representative, *indices;
+    uint32_t *welded;
+} weld_corners;
+
+static void weld_corner_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const weld_corners *w = user;
+    for (uint32_t k = begin; k < end; k++) {
+        w->welded[k] = w->representative[w->indices[k]];
+    }
+}
+
+/* m->welded: the input's indices themselves where no vertex merged (the common case of an
+ * indexed mesh), else each corner's representative. */
+static bool weld_mesh(mikk *m)
+{
+    const bvi_mikk_input *in = m->in;
+    uint32_t *representative = malloc((size_t)in->vertex_count * sizeof *representative + 1);
+    uint32_t merged = 0;
+    if (!representative || !weld_vertices(m, representative, &merged)) {
+        free(representative);
+        return false;
+    }
+    m->welded = in->indices;
+    if (merged > 0) {
+        m->own_welded = malloc((size_t)m->triangle_count * 3 * sizeof *m->own_welded);
+        if (!m->own_welded) {
+            free(representative);
+            return false;
+        }
+        weld_corners w = {representative, in->indices, m->own_welded};
+        bvi_parallel_for(m->triangle_count * 3, m->threads, weld_corner_range, &w);
+        m->welded = m->own_welded;
+    }
+    free(representative);
     return true;
 }
 
 /* ---- 2, 3. triangles ----------------------------------------------------------------------------- */
 
-static void init_triangle(mikk *m, uint32_t t)
+/* The triangle's flags; its frame where it is not degenerate. */
+static uint8_t init_triangle(const mikk *m, uint32_t t, frame *f)
 {
     const bvi_mikk_input *in = m->in;
-    triangle_info *info = &m->info[t];
     const uint32_t *w = &m->welded[3 * t];
-    *info = (triangle_info){.neighbor = {-1, -1, -1}, .group = {-1, -1, -1},
-                            .flags = FLAG_GROUP_WITH_ANY};
+    uint8_t flags = FLAG_GROUP_WITH_ANY;
     bool finite = m->finite[w[0]] && m->finite[w[1]] && m->finite[w[2]];
     if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2] || !finite) {
-        info->flags |= FLAG_DEGENERATE;
-        return;
+        return flags | FLAG_DEGENERATE;
     }
     vec3 p1 = vec3_load(&in->positions[3 * w[0]]), p2 = vec3_load(&in->positions[3 * w[1]]),
          p3 = vec3_load(&in->positions[3 * w[2]]);
@@ -249,249 +429,366 @@ static void init_triangle(mikk *m, uint32_t t)
     vec3 ot = vec3_add(vec3_scale(-t31x, d1), vec3_scale(t21x, d2)); /* eq. 19 */
     float signed_area = t21x * t31y - t21y * t31x;
     if (signed_area > 0.0f) {
-        info->flags |= FLAG_ORIENT_PRESERVING;
+        flags |= FLAG_ORIENT_PRESERVING;
     }
+    *f = (frame){{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}};
     if (!not_zero(signed_area)) {
-        return;
+        return flags;
     }
-    float sign = (info->flags & FLAG_ORIENT_PRESERVING) ? 1.0f : -1.0f;
-    info->os = vec3_scale(sign, vec3_normalize(os));
-    info->ot = vec3_scale(sign, vec3_normalize(ot));
+    float sign = (flags & FLAG_ORIENT_PRESERVING) ? 1.0f : -1.0f;
+    f->os = vec3_scale(sign, vec3_normalize(os));
+    f->ot = vec3_scale(sign, vec3_normalize(ot));
     /* |os| / area in double: the magnitudes only decide whether the triangle has a direction. */
     double area = fabs((double)signed_area);
     double mag_s = sqrt((double)os.x * os.x + (double)os.y * os.y + (double)os.z * os.z) / area;
     double mag_t = sqrt((double)ot.x * ot.x + (double)ot.y * ot.y + (double)ot.z * ot.z) / area;
     if (not_zero(mag_s) && not_zero(mag_t) && isfinite(mag_s) && isfinite(mag_t)) {
-        info->flags &= (uint8_t)~FLAG_GROUP_WITH_ANY;
+        flags &= (uint8_t)~FLAG_GROUP_WITH_ANY;
     }
+    return flags;
 }
 
 static void init_triangle_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    (void)worker;
+    mikk *m = user;
+    uint32_t degenerate = 0, with_any = 0;
     for (uint32_t t = begin; t < end; t++) {
-        init_triangle(user, t);
+        uint8_t flags = init_triangle(m, t, &m->frames[t]);
+        m->flags[t] = flags;
+        degenerate += (flags & FLAG_DEGENERATE) != 0;
+        with_any += (flags & (FLAG_DEGENERATE | FLAG_GROUP_WITH_ANY)) == FLAG_GROUP_WITH_ANY;
+    }
+    m->degenerate[worker] = degenerate;
+    m->with_any[worker] = with_any;
+}
+
+/* ---- the corners around each vertex ------------------------------------------------------------- */
+
+/* Each part of the vertices (one per worker) scans all corners for its own, so that the lists
+ * come out in ascending corner order, as the reference visits them, with no merging. */
+typedef struct star_lists {
+    mikk *m;
+    uint32_t parts;
+    uint32_t total[MAX_WORKERS];
+    uint32_t largest[MAX_WORKERS];
+    uint32_t base[MAX_WORKERS];
+} star_lists;
+
+/* star_start[v] = the end of v's entries counted from its part's first vertex. */
+static void count_star_part(star_lists *s, uint32_t part)
+{
+    const mikk *m = s->m;
+    uint32_t first, end;
+    part_span(m->in->vertex_count, s->parts, part, &first, &end);
+    uint32_t span = end - first, *count = m->star_start;
+    for (uint32_t v = first; v < end; v++) {
+        count[v] = 0;
+    }
+    for (uint32_t t = 0; t < m->triangle_count; t++) {
+        if (m->flags[t] & FLAG_DEGENERATE) {
+            continue;
+        }
+        for (int c = 0; c < 3; c++) {
+            uint32_t v = m->welded[3 * t + c];
+            if (v - first < span) {
+                count[v]++;
+            }
+        }
+    }
+    uint32_t running = 0, largest = 0;
+    for (uint32_t v = first; v < end; v++) {
+        largest = count[v] > largest ? count[v] : largest;
+        running += count[v];
+        count[v] = running;
+    }
+    s->total[part] = running;
+    s->largest[part] = largest;
+}
+
+/* Fills the part's lists from their ends, corners descending, so that each comes out ascending
+ * and star_start[v] ends at v's first entry. */
+static void fill_star_part(star_lists *s, uint32_t part)
+{
+    const mikk *m = s->m;
+    uint32_t first, end;
+    part_span(m->in->vertex_count, s->parts, part, &first, &end);
+    uint32_t span = end - first, *cursor = m->star_start;
+    for (uint32_t v = first; v < end; v++) {
+        cursor[v] += s->base[part];
+    }
+    for (uint32_t t = m->triangle_count; t-- > 0;) {
+        if (m->flags[t] & FLAG_DEGENERATE) {
+            continue;
+        }
+        for (uint32_t c = 3; c-- > 0;) {
+            uint32_t v = m->welded[3 * t + c];
+            if (v - first < span) {
+                m->star[--cursor[v]] = 3 * t + c;
+            }
+        }
     }
 }
 
-/* ---- 4. neighbours ----------------------------------------------------------------------------------- */
+static void count_star_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    for (uint32_t part = begin; part < end; part++) {
+        count_star_part(user, part);
+    }
+}
 
-static bool build_incidence(mikk *m)
+static void fill_star_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    for (uint32_t part = begin; part < end; part++) {
+        fill_star_part(user, part);
+    }
+}
+
+static bool build_stars(mikk *m)
 {
     uint32_t n = m->in->vertex_count;
-    m->incident_start = calloc((size_t)n + 1, sizeof *m->incident_start);
-    m->incident = malloc((size_t)m->triangle_count * 3 * sizeof *m->incident + 1);
-    if (!m->incident_start || !m->incident) {
+    m->star_start = malloc(((size_t)n + 1) * sizeof *m->star_start);
+    m->star = malloc((size_t)m->triangle_count * 3 * sizeof *m->star + 1);
+    m->star_with_any = calloc((size_t)n + 1, 1);
+    if (!m->star_start || !m->star || !m->star_with_any) {
         return false;
     }
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        if (!(m->info[t].flags & FLAG_DEGENERATE)) {
-            for (int c = 0; c < 3; c++) {
-                m->incident_start[m->welded[3 * t + c] + 1]++;
-            }
-        }
+    star_lists s = {.m = m, .parts = m->workers < n ? m->workers : 1};
+    bvi_parallel_for(s.parts, (int)s.parts, count_star_range, &s);
+    uint32_t total = 0;
+    for (uint32_t part = 0; part < s.parts; part++) {
+        s.base[part] = total;
+        total += s.total[part];
+        m->largest_star = s.largest[part] > m->largest_star ? s.largest[part] : m->largest_star;
     }
-    for (uint32_t v = 0; v < n; v++) {
-        m->incident_start[v + 1] += m->incident_start[v];
-    }
-    uint32_t *fill = malloc((size_t)n * sizeof *fill + 1);
-    if (!fill) {
-        return false;
-    }
-    memcpy(fill, m->incident_start, (size_t)n * sizeof *fill);
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        if (!(m->info[t].flags & FLAG_DEGENERATE)) {
-            for (uint32_t c = 0; c < 3; c++) {
-                m->incident[fill[m->welded[3 * t + c]]++] = 3 * t + c;
-            }
-        }
-    }
-    free(fill);
+    m->star_start[n] = total;
+    bvi_parallel_for(s.parts, (int)s.parts, fill_star_range, &s);
     return true;
 }
 
-/* Pairs each edge with the first free opposite edge (b -> a for a -> b) of another triangle. */
-static void find_neighbors(mikk *m)
+/* ---- 4. a star: the corners at one vertex and the neighbours between them ------------------------ */
+
+typedef struct projected {
+    vec3 os, ot; /* a corner's triangle's tangent and bitangent projected at the vertex */
+} projected;
+
+/* Scratch for one vertex's corners, indexed by their position in its (ascending) list. */
+typedef struct star {
+    uint32_t vertex, count;
+    uint32_t *corner;        /* triangle * 3 + corner */
+    uint32_t *next, *prev;   /* the welded vertices after and before it in its triangle */
+    uint32_t *left;          /* the corner across the edge to `next` (NONE: none) */
+    uint32_t *right;         /* the corner across the edge from `prev` */
+    uint8_t *grouped;
+    vec3 *edge;              /* the edge to `next`, projected on the normal and normalized */
+    float *angle;            /* the triangle's angle at the vertex, in the normal's plane */
+    projected *p;
+    uint32_t *members, *subset, *stack;
+    uint64_t *keys;          /* for sorting the edges of large stars */
+    vec3 normal;
+    bool normal_usable;
+    void *block;             /* all of the above */
+} star;
+
+static void free_star(star *s)
 {
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        triangle_info *info = &m->info[t];
-        if (info->flags & FLAG_DEGENERATE) {
-            continue;
-        }
-        for (int e = 0; e < 3; e++) {
-            if (info->neighbor[e] >= 0) {
-                continue;
+    free(s->block);
+}
+
+/* Carves the next `count` elements of `size` bytes from *cursor. */
+static void *carve(char **cursor, size_t count, size_t size)
+{
+    void *start = *cursor;
+    *cursor += count * size;
+    return start;
+}
+
+/* One block: the per-corner arrays for `entries` corners and the scratch of a group (members,
+ * subsets, the fill's stack, sort keys) for `largest`, widest elements first so that every
+ * array stays aligned. */
+static bool alloc_star(star *s, size_t entries, size_t largest)
+{
+    size_t n = entries + 1, g = largest + 1, stack = 2 * g + 4; /* a corner a fill adds pushes two */
+    size_t bytes = 2 * g * sizeof(uint64_t) + n * (sizeof(vec3) + sizeof(projected) + sizeof(float)) +
+                   (5 * n + 2 * g + stack) * sizeof(uint32_t) + n;
+    *s = (star){.block = malloc(bytes)};
+    if (!s->block) {
+        return false;
+    }
+    char *cursor = s->block;
+    s->keys = carve(&cursor, 2 * g, sizeof(uint64_t));
+    s->edge = carve(&cursor, n, sizeof(vec3));
+    s->p = carve(&cursor, n, sizeof(projected));
+    s->angle = carve(&cursor, n, sizeof(float));
+    uint32_t **arrays[] = {&s->corner, &s->next, &s->prev, &s->left, &s->right};
+    for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++) {
+        *arrays[a] = carve(&cursor, n, sizeof(uint32_t));
+    }
+    s->members = carve(&cursor, g, sizeof(uint32_t));
+    s->subset = carve(&cursor, g, sizeof(uint32_t));
+    s->stack = carve(&cursor, stack, sizeof(uint32_t));
+    s->grouped = carve(&cursor, n, 1);
+    return true;
+}
+
+/* A star whose per-corner arrays start at `offset` in `store`'s, with `scratch`'s scratch. */
+static star star_in_store(const star *store, const star *scratch, size_t offset)
+{
+    star s = *scratch;
+    s.corner = store->corner + offset, s.next = store->next + offset, s.prev = store->prev + offset;
+    s.left = store->left + offset, s.right = store->right + offset;
+    s.grouped = store->grouped + offset;
+    s.edge = store->edge + offset, s.angle = store->angle + offset, s.p = store->p + offset;
+    return s;
+}
+
+/* Gathers v's corners; returns whether any of their triangles groups with any. */
+static bool gather_star(const mikk *m, uint32_t v, star *s)
+{
+    uint32_t first = m->star_start[v];
+    s->vertex = v;
+    s->count = m->star_start[v + 1] - first;
+    uint8_t with_any = 0;
+    for (uint32_t i = 0; i < s->count; i++) {
+        uint32_t k = m->star[first + i], t = k / 3, c = k - 3 * t;
+        const uint32_t *w = &m->welded[3 * t];
+        s->corner[i] = k;
+        s->next[i] = w[c == 2 ? 0 : c + 1];
+        s->prev[i] = w[c == 0 ? 2 : c - 1];
+        with_any |= m->flags[t];
+    }
+    return (with_any & FLAG_GROUP_WITH_ANY) != 0;
+}
+
+/* The reference pairs each edge a -> b, in corner order, with the first still unpaired edge
+ * b -> a (in corner order) of another triangle. Both edges of a pair touch this vertex, and
+ * only the edges between the same two vertices compete, so the star alone decides its pairs,
+ * the same way as both its neighbours' stars do: corner i's edge to next[i] pairs with the
+ * edge from prev[j] = next[i] of some j, and its edge from prev[i] with the edge to next[j]. */
+static void link_small_star(star *s)
+{
+    uint32_t n = s->count;
+    for (uint32_t i = 0; i < n; i++) {
+        s->left[i] = s->right[i] = NONE;
+    }
+    for (uint32_t i = 0; i < n; i++) {
+        for (uint32_t j = 0; j < n && s->left[i] == NONE; j++) {
+            if (s->right[j] == NONE && s->prev[j] == s->next[i]) {
+                s->left[i] = j, s->right[j] = i;
             }
-            uint32_t a = m->welded[3 * t + e], b = m->welded[3 * t + (e + 1) % 3];
-            for (uint32_t k = m->incident_start[b]; k < m->incident_start[b + 1]; k++) {
-                uint32_t other = m->incident[k] / 3, corner = m->incident[k] % 3;
-                /* corner is b in `other`; its edge b -> next must end at a */
-                if (other == t || m->welded[3 * other + (corner + 1) % 3] != a ||
-                    m->info[other].neighbor[corner] >= 0) {
-                    continue;
-                }
-                info->neighbor[e] = (int32_t)other;
-                m->info[other].neighbor[corner] = (int32_t)t;
-                break;
+        }
+        for (uint32_t j = 0; j < n && s->right[i] == NONE; j++) {
+            if (s->left[j] == NONE && s->next[j] == s->prev[i]) {
+                s->right[i] = j, s->left[j] = i;
             }
         }
     }
 }
 
-/* Writes a tangent space into corner k's output (glTF's w is the reference's sign negated). */
-static void store_corner(mikk *m, uint32_t k, const tspace *ts)
+static int compare_keys(const void *a, const void *b)
 {
-    float *out = &m->out[4 * (size_t)k];
-    out[0] = ts->os.x, out[1] = ts->os.y, out[2] = ts->os.z;
-    out[3] = ts->orient_preserving ? -1.0f : 1.0f;
-    m->defined[k] = ts->defined;
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return (x > y) - (x < y);
+}
+
+static int compare_corners(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return (x > y) - (x < y);
+}
+
+static bool edge_paired(const star *s, uint32_t i, uint32_t incoming)
+{
+    return (incoming ? s->right[i] : s->left[i]) != NONE;
+}
+
+/* The same pairing for stars too large for the quadratic search (fans, non-manifold hubs): the
+ * edges sorted by far vertex, then by corner, each run paired in that order. */
+static void link_large_star(star *s)
+{
+    uint32_t n = s->count, edges = 2 * n;
+    for (uint32_t i = 0; i < n; i++) {
+        s->left[i] = s->right[i] = NONE;
+        s->keys[2 * i] = (uint64_t)s->next[i] << 32 | (uint64_t)i << 1;
+        s->keys[2 * i + 1] = (uint64_t)s->prev[i] << 32 | (uint64_t)i << 1 | 1;
+    }
+    qsort(s->keys, edges, sizeof *s->keys, compare_keys);
+    for (uint32_t run = 0; run < edges;) {
+        uint32_t end = run;
+        while (end < edges && s->keys[end] >> 32 == s->keys[run] >> 32) {
+            end++;
+        }
+        /* the first edge of each direction that may still be unpaired: pairs only ever form */
+        uint32_t cursor[2] = {run, run};
+        for (uint32_t e = run; e < end; e++) {
+            uint32_t i = (uint32_t)(s->keys[e] >> 1) & 0x7fffffffu, incoming = s->keys[e] & 1;
+            if (edge_paired(s, i, incoming)) {
+                continue;
+            }
+            uint32_t want = incoming ^ 1, *c = &cursor[want];
+            while (*c < end && ((s->keys[*c] & 1) != want ||
+                                edge_paired(s, (uint32_t)(s->keys[*c] >> 1) & 0x7fffffffu, want))) {
+                (*c)++;
+            }
+            if (*c < end) {
+                uint32_t j = (uint32_t)(s->keys[*c] >> 1) & 0x7fffffffu;
+                if (incoming) {
+                    s->right[i] = j, s->left[j] = i;
+                } else {
+                    s->left[i] = j, s->right[j] = i;
+                }
+            }
+        }
+        run = end;
+    }
+}
+
+static void link_star(star *s)
+{
+    if (s->count <= 24) {
+        link_small_star(s);
+    } else {
+        link_large_star(s);
+    }
 }
 
 /* ---- 5. groups ------------------------------------------------------------------------------------------ */
 
-static int corner_of(const mikk *m, uint32_t t, uint32_t vertex)
-{
-    const uint32_t *w = &m->welded[3 * t];
-    return w[0] == vertex ? 0 : w[1] == vertex ? 1 : w[2] == vertex ? 2 : -1;
-}
-
 /* The reference's recursive assignment, as an explicit stack visited in the same order (the
  * left neighbour's whole subtree before the right one), since the orientation a
- * group-with-any triangle takes depends on which group reaches it first. */
-static void flood_group(mikk *m, uint32_t g, uint32_t start_triangle, int start_corner)
+ * group-with-any triangle takes depends on which group reaches it first. Writes the members
+ * (star positions, in the order visited) and returns their count. */
+static uint32_t flood_group(mikk *m, star *s, uint32_t start, bool orient)
 {
-    group *grp = &m->groups[g];
-    uint32_t top = 0;
-    triangle_info *start = &m->info[start_triangle];
-    start->group[start_corner] = (int32_t)g;
-    m->group_members[m->member_count++] = 3 * start_triangle + (uint32_t)start_corner;
-    int32_t left = start->neighbor[start_corner], right = start->neighbor[(start_corner + 2) % 3];
-    if (right >= 0) m->stack[top++] = (uint32_t)right;
-    if (left >= 0) m->stack[top++] = (uint32_t)left;
+    uint32_t count = 0, top = 0;
+    uint8_t *grouped = s->grouped;
+    grouped[start] = 1;
+    s->members[count++] = start;
+    if (s->right[start] != NONE) s->stack[top++] = s->right[start];
+    if (s->left[start] != NONE) s->stack[top++] = s->left[start];
     while (top > 0) {
-        uint32_t t = m->stack[--top];
-        triangle_info *info = &m->info[t];
-        int c = corner_of(m, t, grp->vertex);
-        if (c < 0 || info->group[c] >= 0) {
+        uint32_t i = s->stack[--top];
+        if (grouped[i]) {
             continue;
         }
-        if ((info->flags & FLAG_GROUP_WITH_ANY) && info->group[0] < 0 && info->group[1] < 0 &&
-            info->group[2] < 0) {
-            info->flags = (uint8_t)((info->flags & ~FLAG_ORIENT_PRESERVING) |
-                                    (grp->orient_preserving ? FLAG_ORIENT_PRESERVING : 0));
+        uint8_t *flags = &m->flags[s->corner[i] / 3];
+        if ((*flags & (FLAG_GROUP_WITH_ANY | FLAG_ASSIGNED)) == FLAG_GROUP_WITH_ANY) {
+            *flags = (uint8_t)((*flags & ~FLAG_ORIENT_PRESERVING) | FLAG_ASSIGNED |
+                               (orient ? FLAG_ORIENT_PRESERVING : 0));
         }
-        if (((info->flags & FLAG_ORIENT_PRESERVING) != 0) != grp->orient_preserving) {
+        if (((*flags & FLAG_ORIENT_PRESERVING) != 0) != orient) {
             continue;
         }
-        info->group[c] = (int32_t)g;
-        m->group_members[m->member_count++] = 3 * t + (uint32_t)c;
-        left = info->neighbor[c];
-        right = info->neighbor[(c + 2) % 3];
-        if (right >= 0) m->stack[top++] = (uint32_t)right;
-        if (left >= 0) m->stack[top++] = (uint32_t)left;
+        grouped[i] = 1;
+        s->members[count++] = i;
+        if (s->right[i] != NONE) s->stack[top++] = s->right[i];
+        if (s->left[i] != NONE) s->stack[top++] = s->left[i];
     }
-    grp->count = m->member_count - grp->first;
-}
-
-static bool build_groups(mikk *m)
-{
-    uint32_t busiest = 0;
-    for (uint32_t v = 0; v < m->in->vertex_count; v++) {
-        uint32_t degree = m->incident_start[v + 1] - m->incident_start[v];
-        busiest = degree > busiest ? degree : busiest;
-    }
-    /* Every triangle a fill adds pushes at most two neighbours. */
-    m->stack = malloc(((size_t)busiest * 2 + 4) * sizeof *m->stack);
-    if (!m->stack) {
-        return false;
-    }
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        triangle_info *info = &m->info[t];
-        if (info->flags & (FLAG_DEGENERATE | FLAG_GROUP_WITH_ANY)) {
-            continue;
-        }
-        for (int c = 0; c < 3; c++) {
-            if (info->group[c] >= 0) {
-                continue;
-            }
-            if (m->group_count == m->group_capacity) {
-                uint32_t capacity = m->group_capacity ? 2 * m->group_capacity : 1024;
-                group *grown = realloc(m->groups, (size_t)capacity * sizeof *grown);
-                if (!grown) {
-                    return false;
-                }
-                m->groups = grown;
-                m->group_capacity = capacity;
-            }
-            uint32_t g = m->group_count++;
-            m->groups[g] = (group){.vertex = m->welded[3 * t + c],
-                                   .first = m->member_count,
-                                   .orient_preserving = (info->flags & FLAG_ORIENT_PRESERVING) != 0};
-            flood_group(m, g, t, c);
-        }
-    }
-    return true;
+    return count;
 }
 
 /* ---- 6. a group's tangent ----------------------------------------------------------------------------- */
-
-/* A group member's tangent and bitangent projected at the group's vertex. */
-typedef struct projected {
-    vec3 os, ot;
-} projected;
-
-/* The angle-weighted sum of the members' projected tangents (p[i], of members[i]) over those
- * that have a UV direction, at the group's vertex. `subset`, when not NULL, lists which members
- * take part (count of them), else all `count` do. */
-static tspace eval_tspace(const mikk *m, const uint32_t *members, const projected *p,
-                          const uint32_t *subset, uint32_t count, vec3 n, bool orient)
-{
-    const float *positions = m->in->positions;
-    vec3 sum = {0.0f, 0.0f, 0.0f};
-    for (uint32_t s = 0; s < count; s++) {
-        uint32_t i = subset ? subset[s] : s;
-        uint32_t t = members[i] / 3, c = members[i] % 3;
-        if (m->info[t].flags & FLAG_GROUP_WITH_ANY) {
-            continue;
-        }
-        vec3 p0 = vec3_load(&positions[3 * m->welded[3 * t + (c + 2) % 3]]);
-        vec3 p1 = vec3_load(&positions[3 * m->welded[3 * t + c]]);
-        vec3 p2 = vec3_load(&positions[3 * m->welded[3 * t + (c + 1) % 3]]);
-        vec3 v1 = vec3_project(vec3_sub(p0, p1), n), v2 = vec3_project(vec3_sub(p2, p1), n);
-        float cosine = fmaxf(-1.0f, fminf(1.0f, vec3_dot(v1, v2)));
-        float angle = acosf(cosine);
-        sum = vec3_add(sum, vec3_scale(angle, p[i].os));
-    }
-    tspace result = {.orient_preserving = orient};
-    result.defined = vec3_not_zero(sum);
-    result.os = vec3_normalize(sum);
-    return result;
-}
-
-/* With the reference's default threshold (180 degrees), two members split only when their
- * projected tangents or bitangents point exactly opposite and neither groups with any. */
-static bool members_compatible(const mikk *m, const uint32_t *members, const projected *p,
-                               uint32_t a, uint32_t b)
-{
-    uint32_t ta = members[a] / 3, tb = members[b] / 3;
-    if (ta == tb || ((m->info[ta].flags | m->info[tb].flags) & FLAG_GROUP_WITH_ANY)) {
-        return true;
-    }
-    return vec3_dot(p[a].os, p[b].os) > -1.0f && vec3_dot(p[a].ot, p[b].ot) > -1.0f;
-}
-
-static bool group_is_one_subgroup(const mikk *m, const group *g, const projected *p)
-{
-    const uint32_t *members = &m->group_members[g->first];
-    for (uint32_t i = 0; i < g->count; i++) {
-        for (uint32_t j = i + 1; j < g->count; j++) {
-            if (!members_compatible(m, members, p, i, j)) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
 
 /* The normal as given, not renormalized: the reference projects onto it as it is, and normals
  * stored a few 1e-5 off unit length would otherwise turn tangents by about 1e-3 degrees. Only a
@@ -509,111 +806,82 @@ static bool vertex_normal(const mikk *m, uint32_t v, vec3 *n)
     return true;
 }
 
-/* The rare case of opposite tangents in one group: each member's subgroup is the set of members
- * compatible with it. Members with equal sets get equal tangents, so each is evaluated alone. */
-static void eval_subgroups(mikk *m, const group *g, vec3 n, const projected *p, uint32_t *scratch)
+static bool with_any(const mikk *m, const star *s, uint32_t i)
 {
-    const uint32_t *members = &m->group_members[g->first];
-    for (uint32_t i = 0; i < g->count; i++) {
-        uint32_t count = 0;
-        for (uint32_t j = 0; j < g->count; j++) {
-            if (members_compatible(m, members, p, i, j)) {
-                scratch[count++] = j;
-            }
+    return (m->flags[s->corner[i] / 3] & FLAG_GROUP_WITH_ANY) != 0;
+}
+
+/* What does not depend on the groups: each corner's angle and projected tangent. The edge
+ * between two neighbouring corners is projected once, for both (the same floats, so the same
+ * result as projecting it for each). */
+static void prepare_star(const mikk *m, star *s)
+{
+    s->normal_usable = vertex_normal(m, s->vertex, &s->normal);
+    if (!s->normal_usable) {
+        return; /* a zero normal: no tangent plane; the corners get the fallback */
+    }
+    const float *positions = m->in->positions;
+    vec3 n = s->normal, p1 = vec3_load(&positions[3 * s->vertex]);
+    for (uint32_t i = 0; i < s->count; i++) {
+        s->edge[i] = vec3_project(vec3_sub(vec3_load(&positions[3 * s->next[i]]), p1), n);
+    }
+    for (uint32_t i = 0; i < s->count; i++) {
+        if (with_any(m, s, i)) {
+            continue; /* takes no part in sums */
         }
-        tspace ts = eval_tspace(m, members, p, scratch, count, n, g->orient_preserving);
-        store_corner(m, members[i], &ts);
+        vec3 v1 = s->right[i] != NONE
+                      ? s->edge[s->right[i]]
+                      : vec3_project(vec3_sub(vec3_load(&positions[3 * s->prev[i]]), p1), n);
+        float cosine = fmaxf(-1.0f, fminf(1.0f, vec3_dot(v1, s->edge[i])));
+        s->angle[i] = acosf(cosine);
+        s->p[i].os = vec3_project(m->frames[s->corner[i] / 3].os, n);
     }
 }
 
-typedef struct eval_work {
-    mikk *m;
-    uint32_t largest; /* members of the largest group */
-    bool failed;
-} eval_work;
+typedef struct tspace {
+    vec3 os;
+    bool orient_preserving;
+    bool defined;
+} tspace;
 
-/* Groups [begin, end): each writes only its own members' corners, so slices run in parallel. */
-static void eval_group_range(uint32_t begin, uint32_t end, int worker, void *user)
+/* The angle-weighted sum of the projected tangents of `list` (star positions) that have a UV
+ * direction, in the list's order, as the reference adds them. */
+static tspace sum_tspace(const mikk *m, const star *s, const uint32_t *list, uint32_t count, bool orient)
 {
-    (void)worker;
-    eval_work *work = user;
-    mikk *m = work->m;
-    uint32_t *scratch = malloc((size_t)work->largest * sizeof *scratch + 1);
-    projected *p = malloc((size_t)work->largest * sizeof *p + 1);
-    if (!scratch || !p) {
-        free(scratch);
-        free(p);
-        work->failed = true;
-        return;
-    }
-    for (uint32_t gi = begin; gi < end; gi++) {
-        const group *g = &m->groups[gi];
-        const uint32_t *members = &m->group_members[g->first];
-        vec3 n;
-        if (!vertex_normal(m, g->vertex, &n)) {
-            continue; /* a zero normal: no tangent plane; the corners get the fallback */
-        }
-        /* Bitangents matter only to split subgroups, which takes two members. */
-        for (uint32_t i = 0; i < g->count; i++) {
-            const triangle_info *info = &m->info[members[i] / 3];
-            p[i].os = vec3_project(info->os, n);
-            p[i].ot = g->count > 1 ? vec3_project(info->ot, n) : info->ot;
-        }
-        if (g->count > 1 && !group_is_one_subgroup(m, g, p)) {
-            eval_subgroups(m, g, n, p, scratch);
-            continue;
-        }
-        tspace ts = eval_tspace(m, members, p, NULL, g->count, n, g->orient_preserving);
-        for (uint32_t i = 0; i < g->count; i++) {
-            store_corner(m, members[i], &ts);
+    vec3 sum = {0.0f, 0.0f, 0.0f};
+    for (uint32_t k = 0; k < count; k++) {
+        uint32_t i = list[k];
+        if (!with_any(m, s, i)) {
+            sum = vec3_add(sum, vec3_scale(s->angle[i], s->p[i].os));
         }
     }
-    free(scratch);
-    free(p);
+    tspace result = {.orient_preserving = orient};
+    result.defined = vec3_not_zero(sum);
+    result.os = vec3_normalize(sum);
+    return result;
 }
 
-static bool eval_groups(mikk *m)
+/* With the reference's default threshold (180 degrees), two members split only when their
+ * projected tangents or bitangents point exactly opposite and neither groups with any. */
+static bool members_compatible(const mikk *m, const star *s, uint32_t a, uint32_t b)
 {
-    eval_work work = {.m = m};
-    for (uint32_t gi = 0; gi < m->group_count; gi++) {
-        work.largest = m->groups[gi].count > work.largest ? m->groups[gi].count : work.largest;
+    if (a == b || with_any(m, s, a) || with_any(m, s, b)) {
+        return true;
     }
-    bvi_parallel_for(m->group_count, m->threads, eval_group_range, &work);
-    return !work.failed;
+    return vec3_dot(s->p[a].os, s->p[b].os) > -1.0f && vec3_dot(s->p[a].ot, s->p[b].ot) > -1.0f;
 }
 
-/* ---- 7. degenerate triangles -------------------------------------------------------------------------- */
-
-static bool copy_to_degenerate(mikk *m)
+static bool group_is_one_subgroup(const mikk *m, const star *s, uint32_t count)
 {
-    uint32_t n = m->in->vertex_count;
-    uint32_t *first_good = malloc((size_t)n * sizeof *first_good + 1);
-    if (!first_good) {
-        return false;
-    }
-    memset(first_good, 0xff, (size_t)n * sizeof *first_good);
-    for (uint32_t k = 0; k < 3 * m->triangle_count; k++) {
-        if (!(m->info[k / 3].flags & FLAG_DEGENERATE) && first_good[m->welded[k]] == UINT32_MAX) {
-            first_good[m->welded[k]] = k;
-        }
-    }
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        if (!(m->info[t].flags & FLAG_DEGENERATE)) {
-            continue;
-        }
-        for (uint32_t c = 0; c < 3; c++) {
-            uint32_t source = first_good[m->welded[3 * t + c]];
-            if (source != UINT32_MAX) {
-                memcpy(&m->out[4 * (size_t)(3 * t + c)], &m->out[4 * (size_t)source], 4 * sizeof(float));
-                m->defined[3 * t + c] = m->defined[source];
+    for (uint32_t i = 0; i < count; i++) {
+        for (uint32_t j = i + 1; j < count; j++) {
+            if (!members_compatible(m, s, s->members[i], s->members[j])) {
+                return false;
             }
         }
     }
-    free(first_good);
     return true;
 }
-
-/* ---- output ------------------------------------------------------------------------------------------------ */
 
 /* A unit vector perpendicular to n (or to +Z when n is unusable), for corners without a tangent. */
 static vec3 fallback_tangent(const float *normal)
@@ -626,29 +894,259 @@ static vec3 fallback_tangent(const float *normal)
     return vec3_project(axis, n);
 }
 
-/* Corners without a tangent get the fallback, with w = +1. */
-static void fill_undefined(mikk *m, uint32_t *fallbacks)
+/* A corner without a tangent: the fallback, perpendicular to its own vertex's normal, w = +1. */
+static void store_fallback(mikk *m, uint32_t k, int worker)
 {
-    for (uint32_t k = 0; k < 3 * m->triangle_count; k++) {
-        if (!m->defined[k]) {
-            vec3 t = fallback_tangent(&m->in->normals[3 * m->in->indices[k]]);
-            float *out = &m->out[4 * (size_t)k];
-            out[0] = t.x, out[1] = t.y, out[2] = t.z, out[3] = 1.0f;
-            (*fallbacks)++;
+    vec3 t = fallback_tangent(&m->in->normals[3 * m->in->indices[k]]);
+    float *out = &m->out[4 * (size_t)k];
+    out[0] = t.x, out[1] = t.y, out[2] = t.z, out[3] = 1.0f;
+    m->defined[k] = 0;
+    m->fallbacks[worker]++;
+}
+
+/* Writes a tangent space into corner k's output (glTF's w is the reference's sign negated). */
+static void store_corner(mikk *m, uint32_t k, const tspace *ts, int worker)
+{
+    if (!ts->defined) {
+        store_fallback(m, k, worker);
+        return;
+    }
+    float *out = &m->out[4 * (size_t)k];
+    out[0] = ts->os.x, out[1] = ts->os.y, out[2] = ts->os.z;
+    out[3] = ts->orient_preserving ? -1.0f : 1.0f;
+    m->defined[k] = 1;
+}
+
+/* The rare case of opposite tangents in one group: each member's subgroup is the set of members
+ * compatible with it. Members with equal sets get equal tangents, so each is evaluated alone. */
+static void eval_subgroups(mikk *m, star *s, uint32_t count, bool orient, int worker)
+{
+    for (uint32_t a = 0; a < count; a++) {
+        uint32_t in_subgroup = 0;
+        for (uint32_t b = 0; b < count; b++) {
+            if (members_compatible(m, s, s->members[a], s->members[b])) {
+                s->subset[in_subgroup++] = s->members[b];
+            }
+        }
+        tspace ts = sum_tspace(m, s, s->subset, in_subgroup, orient);
+        store_corner(m, s->corner[s->members[a]], &ts, worker);
+    }
+}
+
+/* The tangent of the group in s->members, written to its corners. */
+static void eval_group(mikk *m, star *s, uint32_t count, bool orient, int worker)
+{
+    if (!s->normal_usable) {
+        for (uint32_t k = 0; k < count; k++) {
+            store_fallback(m, s->corner[s->members[k]], worker);
+        }
+        return;
+    }
+    /* Bitangents matter only to split subgroups, which takes two members. */
+    if (count > 1) {
+        for (uint32_t k = 0; k < count; k++) {
+            uint32_t i = s->members[k];
+            if (!with_any(m, s, i)) {
+                s->p[i].ot = vec3_project(m->frames[s->corner[i] / 3].ot, s->normal);
+            }
+        }
+        if (!group_is_one_subgroup(m, s, count)) {
+            eval_subgroups(m, s, count, orient, worker);
+            return;
+        }
+    }
+    tspace ts = sum_tspace(m, s, s->members, count, orient);
+    for (uint32_t k = 0; k < count; k++) {
+        store_corner(m, s->corner[s->members[k]], &ts, worker);
+    }
+}
+
+static bool orient_of(const mikk *m, uint32_t corner)
+{
+    return (m->flags[corner / 3] & FLAG_ORIENT_PRESERVING) != 0;
+}
+
+/* The stars without group-with-any triangles, [begin, end) of the vertices: their groups, in
+ * the order of their first corners, and the groups' tangents. */
+static void star_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    mikk *m = user;
+    star s;
+    if (!alloc_star(&s, m->largest_star, m->largest_star)) {
+        m->failed[worker] = true;
+        return;
+    }
+    uint32_t groups = 0;
+    for (uint32_t v = begin; v < end; v++) {
+        if (m->star_start[v] == m->star_start[v + 1]) {
+            continue;
+        }
+        if (gather_star(m, v, &s)) {
+            m->star_with_any[v] = 1;
+            continue;
+        }
+        link_star(&s);
+        prepare_star(m, &s);
+        memset(s.grouped, 0, s.count);
+        for (uint32_t i = 0; i < s.count; i++) {
+            if (!s.grouped[i]) {
+                bool orient = orient_of(m, s.corner[i]);
+                uint32_t count = flood_group(m, &s, i, orient);
+                eval_group(m, &s, count, orient, worker);
+                groups++;
+            }
+        }
+    }
+    m->groups[worker] += groups;
+    free_star(&s);
+}
+
+/* The corners at the stars left for later, where a group may start: those of triangles with a
+ * UV direction, ascending, which is the order the reference starts its groups in. */
+static uint32_t *with_any_starts(const mikk *m, uint32_t *count)
+{
+    uint32_t n = 0;
+    for (uint32_t v = 0; v < m->in->vertex_count; v++) {
+        if (m->star_with_any[v]) {
+            n += m->star_start[v + 1] - m->star_start[v];
+        }
+    }
+    uint32_t *starts = malloc((size_t)n * sizeof *starts + 1);
+    if (!starts) {
+        return NULL;
+    }
+    n = 0;
+    for (uint32_t v = 0; v < m->in->vertex_count; v++) {
+        if (m->star_with_any[v]) {
+            for (uint32_t e = m->star_start[v]; e < m->star_start[v + 1]; e++) {
+                if (!(m->flags[m->star[e] / 3] & FLAG_GROUP_WITH_ANY)) {
+                    starts[n++] = m->star[e];
+                }
+            }
+        }
+    }
+    qsort(starts, n, sizeof *starts, compare_corners);
+    *count = n;
+    return starts;
+}
+
+/* Corner k's position in its vertex's (ascending) list. */
+static uint32_t star_position(const mikk *m, uint32_t v, uint32_t k)
+{
+    uint32_t low = m->star_start[v], high = m->star_start[v + 1];
+    while (high - low > 1) {
+        uint32_t middle = low + (high - low) / 2;
+        if (m->star[middle] <= k) {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    return low - m->star_start[v];
+}
+
+/* The stars next to group-with-any triangles, one group at a time in the reference's order, so
+ * that each such triangle takes the orientation of the first group that reaches it. Their
+ * neighbours, angles and projected tangents do not change from group to group: each star is
+ * prepared once, into `store` at offset[v]. */
+static bool eval_with_any_stars(mikk *m)
+{
+    uint32_t n = m->in->vertex_count, start_count = 0;
+    uint32_t *offset = malloc((size_t)n * sizeof *offset + 1);
+    uint32_t *starts = with_any_starts(m, &start_count);
+    size_t entries = 0;
+    for (uint32_t v = 0; offset && v < n; v++) {
+        if (m->star_with_any[v]) {
+            offset[v] = (uint32_t)entries;
+            entries += m->star_start[v + 1] - m->star_start[v];
+        }
+    }
+    star store = {0}, scratch = {0};
+    bool ok = offset && starts && alloc_star(&store, entries, 0) &&
+              alloc_star(&scratch, 0, m->largest_star);
+    for (uint32_t v = 0; ok && v < n; v++) {
+        if (m->star_with_any[v]) {
+            star s = star_in_store(&store, &scratch, offset[v]);
+            gather_star(m, v, &s);
+            link_star(&s);
+            prepare_star(m, &s);
+            memset(s.grouped, 0, s.count);
+        }
+    }
+    for (uint32_t g = 0; ok && g < start_count; g++) {
+        uint32_t k = starts[g], v = m->welded[k];
+        star s = star_in_store(&store, &scratch, offset[v]);
+        s.vertex = v;
+        s.count = m->star_start[v + 1] - m->star_start[v];
+        uint32_t i = star_position(m, v, k);
+        if (s.grouped[i]) {
+            continue;
+        }
+        s.normal_usable = vertex_normal(m, v, &s.normal);
+        bool orient = orient_of(m, k);
+        uint32_t count = flood_group(m, &s, i, orient);
+        eval_group(m, &s, count, orient, 0);
+        m->groups[0]++;
+    }
+    for (uint32_t v = 0; ok && v < n; v++) {
+        if (!m->star_with_any[v]) {
+            continue;
+        }
+        star s = star_in_store(&store, &scratch, offset[v]);
+        for (uint32_t i = 0; i < m->star_start[v + 1] - m->star_start[v]; i++) {
+            if (!s.grouped[i]) {
+                store_fallback(m, s.corner[i], 0); /* a group-with-any corner no group reached */
+            }
+        }
+    }
+    free_star(&store);
+    free_star(&scratch);
+    free(starts);
+    free(offset);
+    return ok;
+}
+
+/* ---- 7. degenerate triangles -------------------------------------------------------------------------- */
+
+/* A degenerate triangle's corner takes the tangent of the first good corner at its vertex (the
+ * first of the vertex's list), or the fallback where that has none. */
+static void degenerate_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    mikk *m = user;
+    for (uint32_t t = begin; t < end; t++) {
+        if (!(m->flags[t] & FLAG_DEGENERATE)) {
+            continue;
+        }
+        for (uint32_t k = 3 * t; k < 3 * t + 3; k++) {
+            uint32_t v = m->welded[k], first = m->star_start[v];
+            if (first < m->star_start[v + 1] && m->defined[m->star[first]]) {
+                memcpy(&m->out[4 * (size_t)k], &m->out[4 * (size_t)m->star[first]], 4 * sizeof(float));
+                m->defined[k] = 1;
+            } else {
+                store_fallback(m, k, worker);
+            }
         }
     }
 }
 
+/* ---- output ------------------------------------------------------------------------------------------------ */
+
 static void free_mikk(mikk *m)
 {
-    free(m->welded);
-    free(m->info);
-    free(m->incident_start);
-    free(m->incident);
-    free(m->groups);
-    free(m->group_members);
-    free(m->stack);
+    free(m->own_welded);
     free(m->finite);
+    free(m->flags);
+    free(m->frames);
+    free(m->star_start);
+    free(m->star);
+    free(m->star_with_any);
+}
+
+static void end_phase(bvi_mikk_stats *stats, bvi_mikk_phase phase, double *clock)
+{
+    double now = now_ms();
+    stats->phase_ms[phase] = now - *clock;
+    *clock = now;
 }
 
 bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangents,
@@ -657,36 +1155,41 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     mikk m = {.in = in, .triangle_count = in->index_count / 3, .out = corner_tangents};
     /* Threads pay off only where starting them is small against the work. */
     m.threads = m.triangle_count < 20000 ? 1 : in->threads;
+    m.workers = (uint32_t)bvi_thread_count(m.threads);
     *stats = (bvi_mikk_stats){0};
+    if (m.triangle_count == 0) {
+        return BV_SUCCESS;
+    }
+    double clock = now_ms();
     size_t corners = (size_t)m.triangle_count * 3;
-    uint8_t *own_defined = corner_defined ? NULL : malloc(corners + 1);
+    uint8_t *own_defined = corner_defined ? NULL : malloc(corners);
     m.defined = corner_defined ? corner_defined : own_defined;
-    uint32_t *representative = malloc((size_t)in->vertex_count * sizeof *representative + 1);
     m.finite = malloc((size_t)in->vertex_count + 1);
-    m.welded = malloc(corners * sizeof *m.welded + 1);
-    m.info = malloc((size_t)m.triangle_count * sizeof *m.info + 1);
-    m.group_members = malloc(corners * sizeof *m.group_members + 1);
-    bool ok = m.defined && representative && m.finite && m.welded && m.info && m.group_members &&
-              weld_vertices(in, representative, m.finite);
+    m.flags = malloc(m.triangle_count);
+    m.frames = malloc((size_t)m.triangle_count * sizeof *m.frames);
+    bool ok = m.defined && m.finite && m.flags && m.frames && weld_mesh(&m);
+    end_phase(stats, BVI_MIKK_WELD, &clock);
     if (ok) {
-        memset(m.defined, 0, corners);
-        for (size_t k = 0; k < corners; k++) {
-            m.welded[k] = representative[in->indices[k]];
-        }
         bvi_parallel_for(m.triangle_count, m.threads, init_triangle_range, &m);
-        for (uint32_t t = 0; t < m.triangle_count; t++) {
-            stats->degenerate_triangles += (m.info[t].flags & FLAG_DEGENERATE) != 0;
-        }
-        ok = build_incidence(&m);
-    }
-    free(representative);
-    if (ok) {
-        find_neighbors(&m);
-        ok = build_groups(&m) && eval_groups(&m) && copy_to_degenerate(&m);
+        end_phase(stats, BVI_MIKK_TRIANGLES, &clock);
+        ok = build_stars(&m);
+        end_phase(stats, BVI_MIKK_STARS, &clock);
     }
     if (ok) {
-        fill_undefined(&m, &stats->fallback_corners);
-        stats->groups = m.group_count;
+        bvi_parallel_for(m.in->vertex_count, m.threads, star_range, &m);
+        ok = !any_failed(&m);
+        end_phase(stats, BVI_MIKK_GROUPS, &clock);
+    }
+    if (ok && sum_of(m.with_any, m.workers) > 0) {
+        ok = eval_with_any_stars(&m);
+    }
+    end_phase(stats, BVI_MIKK_WITH_ANY, &clock);
+    if (ok) {
+        bvi_parallel_for(m.triangle_count, m.threads, degenerate_range, &m);
+        end_phase(stats, BVI_MIKK_DEGENERATE, &clock);
+        stats->degenerate_triangles = sum_of(m.degenerate, m.workers);
+        stats->fallback_corners = sum_of(m.fallbacks, m.workers);
+        stats->groups = sum_of(m.groups, m.workers);
     }
     free_mikk(&m);
     free(own_defined);

@@ -3,7 +3,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
-#define MAX_THREADS 16
+#define MAX_THREADS BVI_PARALLEL_MAX_THREADS
 
 typedef struct slice {
     uint32_t begin, end;
@@ -25,9 +25,14 @@ int bvi_core_count(void)
     return cores < 1 ? 1 : cores > MAX_THREADS ? MAX_THREADS : (int)cores;
 }
 
+int bvi_thread_count(int threads)
+{
+    return threads > 0 ? (threads > MAX_THREADS ? MAX_THREADS : threads) : bvi_core_count();
+}
+
 bool bvi_parallel_for(uint32_t count, int threads, bvi_range_fn body, void *user)
 {
-    int n = threads > 0 ? (threads > MAX_THREADS ? MAX_THREADS : threads) : bvi_core_count();
+    int n = bvi_thread_count(threads);
     if ((uint32_t)n > count) {
         n = count ? (int)count : 1;
     }

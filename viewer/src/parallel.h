@@ -8,9 +8,14 @@
 /* Runs body(begin, end, worker, user) over [0, count) in up to `threads` contiguous slices, one
  * per thread (0: one per core), the calling thread taking the first. Returns false when a thread
  * could not be started (the work is then done on the calling thread, so it is never lost). */
+#define BVI_PARALLEL_MAX_THREADS 16
+
 typedef void (*bvi_range_fn)(uint32_t begin, uint32_t end, int worker, void *user);
 bool bvi_parallel_for(uint32_t count, int threads, bvi_range_fn body, void *user);
 /* The number of threads bvi_parallel_for uses for threads = 0. */
 int bvi_core_count(void);
+/* The number of slices bvi_parallel_for makes of a loop at least that long for `threads`
+ * (0: one per core), so that callers can keep one result per slice (worker < this). */
+int bvi_thread_count(int threads);
 
 #endif
