@@ -31,6 +31,9 @@
  * the only link between stars is the orientation a group-with-any triangle takes from the first
  * group that reaches it, so the stars next to such triangles are handled afterwards, one group at
  * a time in the reference's order. Nothing depends on the number of threads. */
+#if defined(__linux__) && !defined(_DEFAULT_SOURCE)
+#define _DEFAULT_SOURCE /* MAP_ANONYMOUS and MADV_HUGEPAGE, for the arena */
+#endif
 #include "mikk_tangents.h"
 
 #include "error.h"
@@ -40,6 +43,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 enum {
     FLAG_DEGENERATE = 1u << 0,
@@ -61,38 +70,38 @@ typedef struct vec3 {
     float x, y, z;
 } vec3;
 
-static vec3 vec3_load(const float *p)
+static inline vec3 vec3_load(const float *p)
 {
     return (vec3){p[0], p[1], p[2]};
 }
 
-static vec3 vec3_sub(vec3 a, vec3 b)
+static inline vec3 vec3_sub(vec3 a, vec3 b)
 {
     return (vec3){a.x - b.x, a.y - b.y, a.z - b.z};
 }
 
-static vec3 vec3_add(vec3 a, vec3 b)
+static inline vec3 vec3_add(vec3 a, vec3 b)
 {
     return (vec3){a.x + b.x, a.y + b.y, a.z + b.z};
 }
 
-static vec3 vec3_scale(float s, vec3 v)
+static inline vec3 vec3_scale(float s, vec3 v)
 {
     return (vec3){s * v.x, s * v.y, s * v.z};
 }
 
-static float vec3_dot(vec3 a, vec3 b)
+static inline float vec3_dot(vec3 a, vec3 b)
 {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
 /* The reference's NotZero: |x| > FLT_MIN, so that denormal-sized values count as zero. */
-static bool not_zero(double x)
+static inline bool not_zero(double x)
 {
     return fabs(x) > 1.17549435e-38;
 }
 
-static bool vec3_not_zero(vec3 v)
+static inline bool vec3_not_zero(vec3 v)
 {
     return not_zero(v.x) || not_zero(v.y) || not_zero(v.z);
 }
@@ -112,7 +121,7 @@ static vec3 vec3_unit_scale(vec3 v)
 
 /* The reference's Normalize (v times 1 / |v|); zero stays zero. Only where |v|^2 would leave
  * float's normal range is v scaled first, so everywhere else nothing differs, not even the cost. */
-static vec3 vec3_normalize(vec3 v)
+static inline vec3 vec3_normalize(vec3 v)
 {
     if (!vec3_not_zero(v)) {
         return v;
@@ -126,7 +135,7 @@ static vec3 vec3_normalize(vec3 v)
 }
 
 /* v minus its component along n, normalized when not zero. */
-static vec3 vec3_project(vec3 v, vec3 n)
+static inline vec3 vec3_project(vec3 v, vec3 n)
 {
     return vec3_normalize(vec3_sub(v, vec3_scale(vec3_dot(n, v), n)));
 }
@@ -151,17 +160,25 @@ typedef struct mikk {
     uint32_t *star;           /* the corners of non-degenerate triangles by welded vertex, ascending */
     uint32_t largest_star;
     uint8_t *star_with_any;   /* per vertex: its star has a group-with-any triangle, left for later */
+    uint8_t *first_defined;   /* per vertex: the first corner of its star got a MikkTSpace tangent */
     float *out;               /* the caller's 4 floats per corner */
-    uint8_t *defined;         /* per corner: got a MikkTSpace tangent */
+    uint8_t *defined;         /* the caller's, per corner: got a MikkTSpace tangent; or NULL */
+    /* the weld's arrays, then the stars', in the same memory (`shared`) */
+    uint32_t *hash, *representative;
+    uint64_t *slots;
     uint32_t degenerate[MAX_WORKERS], with_any[MAX_WORKERS], fallbacks[MAX_WORKERS],
         groups[MAX_WORKERS];
     bool failed[MAX_WORKERS]; /* a slice could not get its scratch memory */
 } mikk;
 
+#ifndef BVI_MIKK_CLOCK
+#define BVI_MIKK_CLOCK CLOCK_MONOTONIC /* a benchmark may build with CLOCK_PROCESS_CPUTIME_ID */
+#endif
+
 static double now_ms(void)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(BVI_MIKK_CLOCK, &t);
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
 }
 
@@ -198,6 +215,70 @@ static void prefetch(const void *address)
 #else
     (void)address;
 #endif
+}
+
+/* ---- memory ------------------------------------------------------------------------------------ */
+
+/* All large working arrays come from one block. On fresh memory every page costs a fault that
+ * can cost more than the work done on it (tens of microseconds each on some virtual machines),
+ * so large blocks are mapped with transparent huge pages where the system offers them: 512
+ * times fewer faults. The block starts zeroed. */
+typedef struct arena {
+    char *next, *end;
+    void *block;
+    size_t mapped; /* bytes mapped, 0 when the block came from calloc */
+} arena;
+
+enum { ARENA_ALIGN = 64, HUGE_PAGE = 2u << 20, ARENA_MAP_AT_LEAST = 8u << 20 };
+
+static size_t aligned_size(size_t bytes)
+{
+    return (bytes + ARENA_ALIGN - 1) & ~(size_t)(ARENA_ALIGN - 1);
+}
+
+static bool arena_open(arena *a, size_t bytes)
+{
+    *a = (arena){0};
+#if defined(__linux__) && defined(MAP_ANONYMOUS)
+    if (bytes >= ARENA_MAP_AT_LEAST) {
+        size_t mapped = bytes + HUGE_PAGE;
+        void *block = mmap(NULL, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (block != MAP_FAILED) {
+            char *start = (char *)(((uintptr_t)block + HUGE_PAGE - 1) & ~(uintptr_t)(HUGE_PAGE - 1));
+#if defined(MADV_HUGEPAGE)
+            madvise(start, bytes, MADV_HUGEPAGE); /* a hint: without it, ordinary pages */
+#endif
+            *a = (arena){start, start + bytes, block, mapped};
+            return true;
+        }
+    }
+#endif
+    a->block = calloc(bytes + ARENA_ALIGN, 1);
+    if (!a->block) {
+        return false;
+    }
+    a->next = (char *)(((uintptr_t)a->block + ARENA_ALIGN - 1) & ~(uintptr_t)(ARENA_ALIGN - 1));
+    a->end = a->next + bytes;
+    return true;
+}
+
+/* `bytes` (zeroed where not used before) from the arena; it was sized for all takes. */
+static void *arena_take(arena *a, size_t bytes)
+{
+    void *start = a->next;
+    a->next += aligned_size(bytes);
+    return start;
+}
+
+static void arena_close(arena *a)
+{
+#if defined(__linux__) && defined(MAP_ANONYMOUS)
+    if (a->mapped) {
+        munmap(a->block, a->mapped);
+        return;
+    }
+#endif
+    free(a->block);
 }
 
 /* ---- 1. welding ------------------------------------------------------------------------------- */
@@ -330,16 +411,19 @@ static void weld_part_range(uint32_t begin, uint32_t end, int worker, void *user
     }
 }
 
+/* The slots all parts' tables may need: each at most half full, a power of two of at least 16. */
+static size_t slot_bound(uint32_t vertices, uint32_t parts)
+{
+    return 4 * (size_t)vertices + 18 * (size_t)parts;
+}
+
 /* representative[v]: the first vertex whose position, normal and uv equal v's. Returns the
- * number of vertices merged into an earlier one through *merged. */
-static bool weld_vertices(mikk *m, uint32_t *representative, uint32_t *merged)
+ * number of vertices merged into an earlier one. */
+static uint32_t weld_vertices(mikk *m)
 {
     const bvi_mikk_input *in = m->in;
-    weld_tables w = {.in = in, .parts = m->workers, .finite = m->finite, .representative = representative};
-    w.hash = malloc((size_t)in->vertex_count * sizeof *w.hash + 1);
-    if (!w.hash) {
-        return false;
-    }
+    weld_tables w = {.in = in, .parts = m->workers, .finite = m->finite,
+                     .representative = m->representative, .hash = m->hash, .slots = m->slots};
     bvi_parallel_for(in->vertex_count, m->threads, hash_vertex_range, &w);
     size_t slot_count = 0;
     for (uint32_t part = 0; part < w.parts; part++) {
@@ -347,7 +431,7 @@ static bool weld_vertices(mikk *m, uint32_t *representative, uint32_t *merged)
         for (uint32_t worker = 0; worker < m->workers; worker++) {
             vertices += w.part_vertices[worker][part];
         }
-        uint32_t capacity = 16; /* at most half full: short probe sequences */
+        uint32_t capacity = 16; /* at most half full: short probe sequences (see slot_bound) */
         while (capacity < 2 * (uint64_t)vertices + 1) {
             capacity <<= 1;
         }
@@ -355,16 +439,9 @@ static bool weld_vertices(mikk *m, uint32_t *representative, uint32_t *merged)
         w.slot_mask[part] = capacity - 1;
         slot_count += capacity;
     }
-    w.slots = calloc(slot_count, sizeof *w.slots);
-    if (!w.slots) {
-        free(w.hash);
-        return false;
-    }
+    (void)slot_count; /* within slot_bound, and zero: the arena's memory is fresh */
     bvi_parallel_for(w.parts, (int)w.parts, weld_part_range, &w);
-    *merged = sum_of(w.merged, w.parts);
-    free(w.slots);
-    free(w.hash);
-    return true;
+    return sum_of(w.merged, w.parts);
 }
 
 typedef struct weld_corners {
@@ -382,29 +459,15 @@ static void weld_corner_range(uint32_t begin, uint32_t end, int worker, void *us
 }
 
 /* m->welded: the input's indices themselves where no vertex merged (the common case of an
- * indexed mesh), else each corner's representative. */
-static bool weld_mesh(mikk *m)
+ * indexed mesh), else each corner's representative in m->own_welded. */
+static void weld_mesh(mikk *m)
 {
-    const bvi_mikk_input *in = m->in;
-    uint32_t *representative = malloc((size_t)in->vertex_count * sizeof *representative + 1);
-    uint32_t merged = 0;
-    if (!representative || !weld_vertices(m, representative, &merged)) {
-        free(representative);
-        return false;
-    }
-    m->welded = in->indices;
-    if (merged > 0) {
-        m->own_welded = malloc((size_t)m->triangle_count * 3 * sizeof *m->own_welded);
-        if (!m->own_welded) {
-            free(representative);
-            return false;
-        }
-        weld_corners w = {representative, in->indices, m->own_welded};
+    m->welded = m->in->indices;
+    if (weld_vertices(m) > 0) {
+        weld_corners w = {m->representative, m->in->indices, m->own_welded};
         bvi_parallel_for(m->triangle_count * 3, m->threads, weld_corner_range, &w);
         m->welded = m->own_welded;
     }
-    free(representative);
-    return true;
 }
 
 /* ---- 2, 3. triangles ----------------------------------------------------------------------------- */
@@ -545,15 +608,9 @@ static void fill_star_range(uint32_t begin, uint32_t end, int worker, void *user
     }
 }
 
-static bool build_stars(mikk *m)
+static void build_stars(mikk *m)
 {
     uint32_t n = m->in->vertex_count;
-    m->star_start = malloc(((size_t)n + 1) * sizeof *m->star_start);
-    m->star = malloc((size_t)m->triangle_count * 3 * sizeof *m->star + 1);
-    m->star_with_any = calloc((size_t)n + 1, 1);
-    if (!m->star_start || !m->star || !m->star_with_any) {
-        return false;
-    }
     star_lists s = {.m = m, .parts = m->workers < n ? m->workers : 1};
     bvi_parallel_for(s.parts, (int)s.parts, count_star_range, &s);
     uint32_t total = 0;
@@ -564,14 +621,9 @@ static bool build_stars(mikk *m)
     }
     m->star_start[n] = total;
     bvi_parallel_for(s.parts, (int)s.parts, fill_star_range, &s);
-    return true;
 }
 
 /* ---- 4. a star: the corners at one vertex and the neighbours between them ------------------------ */
-
-typedef struct projected {
-    vec3 os, ot; /* a corner's triangle's tangent and bitangent projected at the vertex */
-} projected;
 
 /* Scratch for one vertex's corners, indexed by their position in its (ascending) list. */
 typedef struct star {
@@ -583,7 +635,7 @@ typedef struct star {
     uint8_t *grouped;
     vec3 *edge;              /* the edge to `next`, projected on the normal and normalized */
     float *angle;            /* the triangle's angle at the vertex, in the normal's plane */
-    projected *p;
+    vec3 *os, *ot;           /* the corner's triangle's tangent and bitangent, projected likewise */
     uint32_t *members, *subset, *stack;
     uint64_t *keys;          /* for sorting the edges of large stars */
     vec3 normal;
@@ -610,7 +662,7 @@ static void *carve(char **cursor, size_t count, size_t size)
 static bool alloc_star(star *s, size_t entries, size_t largest)
 {
     size_t n = entries + 1, g = largest + 1, stack = 2 * g + 4; /* a corner a fill adds pushes two */
-    size_t bytes = 2 * g * sizeof(uint64_t) + n * (sizeof(vec3) + sizeof(projected) + sizeof(float)) +
+    size_t bytes = 2 * g * sizeof(uint64_t) + n * (3 * sizeof(vec3) + sizeof(float)) +
                    (5 * n + 2 * g + stack) * sizeof(uint32_t) + n;
     *s = (star){.block = malloc(bytes)};
     if (!s->block) {
@@ -619,7 +671,8 @@ static bool alloc_star(star *s, size_t entries, size_t largest)
     char *cursor = s->block;
     s->keys = carve(&cursor, 2 * g, sizeof(uint64_t));
     s->edge = carve(&cursor, n, sizeof(vec3));
-    s->p = carve(&cursor, n, sizeof(projected));
+    s->os = carve(&cursor, n, sizeof(vec3));
+    s->ot = carve(&cursor, n, sizeof(vec3));
     s->angle = carve(&cursor, n, sizeof(float));
     uint32_t **arrays[] = {&s->corner, &s->next, &s->prev, &s->left, &s->right};
     for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++) {
@@ -639,7 +692,8 @@ static star star_in_store(const star *store, const star *scratch, size_t offset)
     s.corner = store->corner + offset, s.next = store->next + offset, s.prev = store->prev + offset;
     s.left = store->left + offset, s.right = store->right + offset;
     s.grouped = store->grouped + offset;
-    s.edge = store->edge + offset, s.angle = store->angle + offset, s.p = store->p + offset;
+    s.edge = store->edge + offset, s.angle = store->angle + offset, s.os = store->os + offset;
+    s.ot = store->ot + offset;
     return s;
 }
 
@@ -811,7 +865,63 @@ static bool with_any(const mikk *m, const star *s, uint32_t i)
     return (m->flags[s->corner[i] / 3] & FLAG_GROUP_WITH_ANY) != 0;
 }
 
-/* What does not depend on the groups: each corner's angle and projected tangent. The edge
+/* v[i] = vec3_project(v[i], n) for i < count: four at a time where SSE2 is there, which rounds
+ * each lane exactly as the scalar code does (products, sums, square root and quotient all
+ * correctly rounded, in the same order); a lane that needs the scalar code's special cases (a
+ * zero vector, a length that would underflow or overflow) takes the scalar code. */
+static void project_all(vec3 *v, uint32_t count, vec3 n)
+{
+    uint32_t i = 0;
+#if defined(__SSE2__)
+    const __m128 nx = _mm_set1_ps(n.x), ny = _mm_set1_ps(n.y), nz = _mm_set1_ps(n.z);
+    const __m128 sign = _mm_set1_ps(-0.0f), smallest = _mm_set1_ps(1.17549435e-38f);
+    const __m128 low = _mm_set1_ps(1e-30f), high = _mm_set1_ps(1e30f), one = _mm_set1_ps(1.0f);
+    for (; i + 4 <= count; i += 4) {
+        vec3 *q = &v[i];
+        __m128 x = _mm_setr_ps(q[0].x, q[1].x, q[2].x, q[3].x);
+        __m128 y = _mm_setr_ps(q[0].y, q[1].y, q[2].y, q[3].y);
+        __m128 z = _mm_setr_ps(q[0].z, q[1].z, q[2].z, q[3].z);
+        __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, x), _mm_mul_ps(ny, y)), _mm_mul_ps(nz, z));
+        x = _mm_sub_ps(x, _mm_mul_ps(d, nx));
+        y = _mm_sub_ps(y, _mm_mul_ps(d, ny));
+        z = _mm_sub_ps(z, _mm_mul_ps(d, nz));
+        __m128 length_sq = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z));
+        __m128 nonzero = _mm_or_ps(_mm_or_ps(_mm_cmpge_ps(_mm_andnot_ps(sign, x), smallest),
+                                             _mm_cmpge_ps(_mm_andnot_ps(sign, y), smallest)),
+                                   _mm_cmpge_ps(_mm_andnot_ps(sign, z), smallest));
+        __m128 plain = _mm_and_ps(nonzero, _mm_and_ps(_mm_cmpgt_ps(length_sq, low),
+                                                      _mm_cmplt_ps(length_sq, high)));
+        __m128 scale = _mm_div_ps(one, _mm_sqrt_ps(length_sq));
+        float rx[4], ry[4], rz[4], ux[4], uy[4], uz[4];
+        _mm_storeu_ps(rx, _mm_mul_ps(scale, x));
+        _mm_storeu_ps(ry, _mm_mul_ps(scale, y));
+        _mm_storeu_ps(rz, _mm_mul_ps(scale, z));
+        int lanes = _mm_movemask_ps(plain);
+        if (lanes != 0xf) {
+            _mm_storeu_ps(ux, x);
+            _mm_storeu_ps(uy, y);
+            _mm_storeu_ps(uz, z);
+        }
+        for (int l = 0; l < 4; l++) {
+            q[l] = (lanes >> l & 1) ? (vec3){rx[l], ry[l], rz[l]}
+                                    : vec3_normalize((vec3){ux[l], uy[l], uz[l]});
+        }
+    }
+#endif
+    for (; i < count; i++) {
+        v[i] = vec3_project(v[i], n);
+    }
+}
+
+/* fmaxf(-1, fminf(1, c)), NaN going to 1 as there, without the library calls. */
+static float clamp_cosine(float c)
+{
+    c = c < 1.0f ? c : 1.0f;
+    return c > -1.0f ? c : -1.0f;
+}
+
+/* What does not depend on the groups: each corner's angle and projected tangent and bitangent
+ * (the bitangent matters only in groups of two or more, but is cheaper in batches). The edge
  * between two neighbouring corners is projected once, for both (the same floats, so the same
  * result as projecting it for each). */
 static void prepare_star(const mikk *m, star *s)
@@ -823,8 +933,14 @@ static void prepare_star(const mikk *m, star *s)
     const float *positions = m->in->positions;
     vec3 n = s->normal, p1 = vec3_load(&positions[3 * s->vertex]);
     for (uint32_t i = 0; i < s->count; i++) {
-        s->edge[i] = vec3_project(vec3_sub(vec3_load(&positions[3 * s->next[i]]), p1), n);
+        const frame *f = &m->frames[s->corner[i] / 3];
+        s->edge[i] = vec3_sub(vec3_load(&positions[3 * s->next[i]]), p1);
+        s->os[i] = f->os;
+        s->ot[i] = f->ot;
     }
+    project_all(s->edge, s->count, n);
+    project_all(s->os, s->count, n);
+    project_all(s->ot, s->count, n);
     for (uint32_t i = 0; i < s->count; i++) {
         if (with_any(m, s, i)) {
             continue; /* takes no part in sums */
@@ -832,9 +948,7 @@ static void prepare_star(const mikk *m, star *s)
         vec3 v1 = s->right[i] != NONE
                       ? s->edge[s->right[i]]
                       : vec3_project(vec3_sub(vec3_load(&positions[3 * s->prev[i]]), p1), n);
-        float cosine = fmaxf(-1.0f, fminf(1.0f, vec3_dot(v1, s->edge[i])));
-        s->angle[i] = acosf(cosine);
-        s->p[i].os = vec3_project(m->frames[s->corner[i] / 3].os, n);
+        s->angle[i] = acosf(clamp_cosine(vec3_dot(v1, s->edge[i])));
     }
 }
 
@@ -852,7 +966,7 @@ static tspace sum_tspace(const mikk *m, const star *s, const uint32_t *list, uin
     for (uint32_t k = 0; k < count; k++) {
         uint32_t i = list[k];
         if (!with_any(m, s, i)) {
-            sum = vec3_add(sum, vec3_scale(s->angle[i], s->p[i].os));
+            sum = vec3_add(sum, vec3_scale(s->angle[i], s->os[i]));
         }
     }
     tspace result = {.orient_preserving = orient};
@@ -868,7 +982,7 @@ static bool members_compatible(const mikk *m, const star *s, uint32_t a, uint32_
     if (a == b || with_any(m, s, a) || with_any(m, s, b)) {
         return true;
     }
-    return vec3_dot(s->p[a].os, s->p[b].os) > -1.0f && vec3_dot(s->p[a].ot, s->p[b].ot) > -1.0f;
+    return vec3_dot(s->os[a], s->os[b]) > -1.0f && vec3_dot(s->ot[a], s->ot[b]) > -1.0f;
 }
 
 static bool group_is_one_subgroup(const mikk *m, const star *s, uint32_t count)
@@ -900,13 +1014,20 @@ static void store_fallback(mikk *m, uint32_t k, int worker)
     vec3 t = fallback_tangent(&m->in->normals[3 * m->in->indices[k]]);
     float *out = &m->out[4 * (size_t)k];
     out[0] = t.x, out[1] = t.y, out[2] = t.z, out[3] = 1.0f;
-    m->defined[k] = 0;
+    if (m->defined) {
+        m->defined[k] = 0;
+    }
     m->fallbacks[worker]++;
 }
 
-/* Writes a tangent space into corner k's output (glTF's w is the reference's sign negated). */
-static void store_corner(mikk *m, uint32_t k, const tspace *ts, int worker)
+/* Writes a tangent space into the output of the star's corner i (glTF's w is the reference's
+ * sign negated), or the fallback where it has none. */
+static void store_corner(mikk *m, const star *s, uint32_t i, const tspace *ts, int worker)
 {
+    uint32_t k = s->corner[i];
+    if (i == 0) {
+        m->first_defined[s->vertex] = ts->defined; /* what degenerate triangles there copy */
+    }
     if (!ts->defined) {
         store_fallback(m, k, worker);
         return;
@@ -914,7 +1035,9 @@ static void store_corner(mikk *m, uint32_t k, const tspace *ts, int worker)
     float *out = &m->out[4 * (size_t)k];
     out[0] = ts->os.x, out[1] = ts->os.y, out[2] = ts->os.z;
     out[3] = ts->orient_preserving ? -1.0f : 1.0f;
-    m->defined[k] = 1;
+    if (m->defined) {
+        m->defined[k] = 1;
+    }
 }
 
 /* The rare case of opposite tangents in one group: each member's subgroup is the set of members
@@ -929,7 +1052,7 @@ static void eval_subgroups(mikk *m, star *s, uint32_t count, bool orient, int wo
             }
         }
         tspace ts = sum_tspace(m, s, s->subset, in_subgroup, orient);
-        store_corner(m, s->corner[s->members[a]], &ts, worker);
+        store_corner(m, s, s->members[a], &ts, worker);
     }
 }
 
@@ -937,19 +1060,14 @@ static void eval_subgroups(mikk *m, star *s, uint32_t count, bool orient, int wo
 static void eval_group(mikk *m, star *s, uint32_t count, bool orient, int worker)
 {
     if (!s->normal_usable) {
+        tspace none = {.defined = false};
         for (uint32_t k = 0; k < count; k++) {
-            store_fallback(m, s->corner[s->members[k]], worker);
+            store_corner(m, s, s->members[k], &none, worker);
         }
         return;
     }
     /* Bitangents matter only to split subgroups, which takes two members. */
     if (count > 1) {
-        for (uint32_t k = 0; k < count; k++) {
-            uint32_t i = s->members[k];
-            if (!with_any(m, s, i)) {
-                s->p[i].ot = vec3_project(m->frames[s->corner[i] / 3].ot, s->normal);
-            }
-        }
         if (!group_is_one_subgroup(m, s, count)) {
             eval_subgroups(m, s, count, orient, worker);
             return;
@@ -957,7 +1075,7 @@ static void eval_group(mikk *m, star *s, uint32_t count, bool orient, int worker
     }
     tspace ts = sum_tspace(m, s, s->members, count, orient);
     for (uint32_t k = 0; k < count; k++) {
-        store_corner(m, s->corner[s->members[k]], &ts, worker);
+        store_corner(m, s, s->members[k], &ts, worker);
     }
 }
 
@@ -1093,9 +1211,11 @@ static bool eval_with_any_stars(mikk *m)
             continue;
         }
         star s = star_in_store(&store, &scratch, offset[v]);
+        s.vertex = v;
+        tspace none = {.defined = false};
         for (uint32_t i = 0; i < m->star_start[v + 1] - m->star_start[v]; i++) {
             if (!s.grouped[i]) {
-                store_fallback(m, s.corner[i], 0); /* a group-with-any corner no group reached */
+                store_corner(m, &s, i, &none, 0); /* a group-with-any corner no group reached */
             }
         }
     }
@@ -1119,9 +1239,11 @@ static void degenerate_range(uint32_t begin, uint32_t end, int worker, void *use
         }
         for (uint32_t k = 3 * t; k < 3 * t + 3; k++) {
             uint32_t v = m->welded[k], first = m->star_start[v];
-            if (first < m->star_start[v + 1] && m->defined[m->star[first]]) {
+            if (first < m->star_start[v + 1] && m->first_defined[v]) {
                 memcpy(&m->out[4 * (size_t)k], &m->out[4 * (size_t)m->star[first]], 4 * sizeof(float));
-                m->defined[k] = 1;
+                if (m->defined) {
+                    m->defined[k] = 1;
+                }
             } else {
                 store_fallback(m, k, worker);
             }
@@ -1131,17 +1253,6 @@ static void degenerate_range(uint32_t begin, uint32_t end, int worker, void *use
 
 /* ---- output ------------------------------------------------------------------------------------------------ */
 
-static void free_mikk(mikk *m)
-{
-    free(m->own_welded);
-    free(m->finite);
-    free(m->flags);
-    free(m->frames);
-    free(m->star_start);
-    free(m->star);
-    free(m->star_with_any);
-}
-
 static void end_phase(bvi_mikk_stats *stats, bvi_mikk_phase phase, double *clock)
 {
     double now = now_ms();
@@ -1149,10 +1260,40 @@ static void end_phase(bvi_mikk_stats *stats, bvi_mikk_phase phase, double *clock
     *clock = now;
 }
 
+/* Carves the working arrays out of one arena; the weld's arrays share their memory with the
+ * stars', which are built after them, so that fewer fresh pages are touched. */
+static bool alloc_mikk(mikk *m, arena *a)
+{
+    size_t n = m->in->vertex_count, t = m->triangle_count;
+    size_t weld_bytes = 2 * aligned_size(n * sizeof(uint32_t)) +
+                        aligned_size(slot_bound(m->in->vertex_count, m->workers) * sizeof(uint64_t));
+    size_t star_bytes = aligned_size((n + 1) * sizeof(uint32_t)) + aligned_size(3 * t * sizeof(uint32_t));
+    size_t shared = weld_bytes > star_bytes ? weld_bytes : star_bytes;
+    size_t bytes = aligned_size(shared) + 3 * aligned_size(n) + aligned_size(t) +
+                   aligned_size(t * sizeof(frame)) + aligned_size(3 * t * sizeof(uint32_t));
+    if (!arena_open(a, bytes)) {
+        return false;
+    }
+    char *common = arena_take(a, shared);
+    m->hash = (uint32_t *)(void *)common;
+    m->representative = (uint32_t *)(void *)(common + aligned_size(n * sizeof(uint32_t)));
+    m->slots = (uint64_t *)(void *)(common + 2 * aligned_size(n * sizeof(uint32_t)));
+    m->star_start = (uint32_t *)(void *)common;
+    m->star = (uint32_t *)(void *)(common + aligned_size((n + 1) * sizeof(uint32_t)));
+    m->finite = arena_take(a, n);
+    m->star_with_any = arena_take(a, n);
+    m->first_defined = arena_take(a, n);
+    m->flags = arena_take(a, t);
+    m->frames = arena_take(a, t * sizeof(frame));
+    m->own_welded = arena_take(a, 3 * t * sizeof(uint32_t)); /* touched only where vertices merge */
+    return true;
+}
+
 bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangents,
                                  uint8_t *corner_defined, bvi_mikk_stats *stats)
 {
-    mikk m = {.in = in, .triangle_count = in->index_count / 3, .out = corner_tangents};
+    mikk m = {.in = in, .triangle_count = in->index_count / 3, .out = corner_tangents,
+              .defined = corner_defined};
     /* Threads pay off only where starting them is small against the work. */
     m.threads = m.triangle_count < 20000 ? 1 : in->threads;
     m.workers = (uint32_t)bvi_thread_count(m.threads);
@@ -1161,25 +1302,19 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
         return BV_SUCCESS;
     }
     double clock = now_ms();
-    size_t corners = (size_t)m.triangle_count * 3;
-    uint8_t *own_defined = corner_defined ? NULL : malloc(corners);
-    m.defined = corner_defined ? corner_defined : own_defined;
-    m.finite = malloc((size_t)in->vertex_count + 1);
-    m.flags = malloc(m.triangle_count);
-    m.frames = malloc((size_t)m.triangle_count * sizeof *m.frames);
-    bool ok = m.defined && m.finite && m.flags && m.frames && weld_mesh(&m);
+    arena a;
+    if (!alloc_mikk(&m, &a)) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
+    }
+    weld_mesh(&m);
     end_phase(stats, BVI_MIKK_WELD, &clock);
-    if (ok) {
-        bvi_parallel_for(m.triangle_count, m.threads, init_triangle_range, &m);
-        end_phase(stats, BVI_MIKK_TRIANGLES, &clock);
-        ok = build_stars(&m);
-        end_phase(stats, BVI_MIKK_STARS, &clock);
-    }
-    if (ok) {
-        bvi_parallel_for(m.in->vertex_count, m.threads, star_range, &m);
-        ok = !any_failed(&m);
-        end_phase(stats, BVI_MIKK_GROUPS, &clock);
-    }
+    bvi_parallel_for(m.triangle_count, m.threads, init_triangle_range, &m);
+    end_phase(stats, BVI_MIKK_TRIANGLES, &clock);
+    build_stars(&m);
+    end_phase(stats, BVI_MIKK_STARS, &clock);
+    bvi_parallel_for(m.in->vertex_count, m.threads, star_range, &m);
+    bool ok = !any_failed(&m);
+    end_phase(stats, BVI_MIKK_GROUPS, &clock);
     if (ok && sum_of(m.with_any, m.workers) > 0) {
         ok = eval_with_any_stars(&m);
     }
@@ -1191,7 +1326,6 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
         stats->fallback_corners = sum_of(m.fallbacks, m.workers);
         stats->groups = sum_of(m.groups, m.workers);
     }
-    free_mikk(&m);
-    free(own_defined);
+    arena_close(&a);
     return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
 }
