@@ -633,9 +633,12 @@ typedef struct star {
     uint32_t *left;          /* the corner across the edge to `next` (NONE: none) */
     uint32_t *right;         /* the corner across the edge from `prev` */
     uint8_t *grouped;
-    vec3 *edge;              /* the edge to `next`, projected on the normal and normalized */
+    uint8_t *with_any;       /* its triangle groups with any (which never changes) */
+    /* Projected on the normal and normalized, as x, y and z arrays (so that four at a time are
+     * plain loads): at [0, count) the edge to `next`, at [count, 2 count) the triangle's tangent,
+     * at [2 count, 3 count) its bitangent. */
+    float *x, *y, *z;
     float *angle;            /* the triangle's angle at the vertex, in the normal's plane */
-    vec3 *os, *ot;           /* the corner's triangle's tangent and bitangent, projected likewise */
     uint32_t *members, *subset, *stack;
     uint64_t *keys;          /* for sorting the edges of large stars */
     vec3 normal;
@@ -662,17 +665,17 @@ static void *carve(char **cursor, size_t count, size_t size)
 static bool alloc_star(star *s, size_t entries, size_t largest)
 {
     size_t n = entries + 1, g = largest + 1, stack = 2 * g + 4; /* a corner a fill adds pushes two */
-    size_t bytes = 2 * g * sizeof(uint64_t) + n * (3 * sizeof(vec3) + sizeof(float)) +
-                   (5 * n + 2 * g + stack) * sizeof(uint32_t) + n;
+    size_t bytes = 2 * g * sizeof(uint64_t) + n * 10 * sizeof(float) +
+                   (5 * n + 2 * g + stack) * sizeof(uint32_t) + 2 * n;
     *s = (star){.block = malloc(bytes)};
     if (!s->block) {
         return false;
     }
     char *cursor = s->block;
     s->keys = carve(&cursor, 2 * g, sizeof(uint64_t));
-    s->edge = carve(&cursor, n, sizeof(vec3));
-    s->os = carve(&cursor, n, sizeof(vec3));
-    s->ot = carve(&cursor, n, sizeof(vec3));
+    s->x = carve(&cursor, 3 * n, sizeof(float));
+    s->y = carve(&cursor, 3 * n, sizeof(float));
+    s->z = carve(&cursor, 3 * n, sizeof(float));
     s->angle = carve(&cursor, n, sizeof(float));
     uint32_t **arrays[] = {&s->corner, &s->next, &s->prev, &s->left, &s->right};
     for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++) {
@@ -682,18 +685,49 @@ static bool alloc_star(star *s, size_t entries, size_t largest)
     s->subset = carve(&cursor, g, sizeof(uint32_t));
     s->stack = carve(&cursor, stack, sizeof(uint32_t));
     s->grouped = carve(&cursor, n, 1);
+    s->with_any = carve(&cursor, n, 1);
     return true;
 }
 
-/* A star whose per-corner arrays start at `offset` in `store`'s, with `scratch`'s scratch. */
-static star star_in_store(const star *store, const star *scratch, size_t offset)
+/* Vector j of the star's x, y, z arrays. */
+static inline vec3 star_vector(const star *s, size_t j)
+{
+    return (vec3){s->x[j], s->y[j], s->z[j]};
+}
+
+static inline void set_star_vector(star *s, size_t j, vec3 v)
+{
+    s->x[j] = v.x, s->y[j] = v.y, s->z[j] = v.z;
+}
+
+/* Corner i's edge to its next vertex, its triangle's tangent and bitangent, all projected. */
+static inline vec3 edge_of(const star *s, uint32_t i)
+{
+    return star_vector(s, i);
+}
+
+static inline vec3 tangent_of(const star *s, uint32_t i)
+{
+    return star_vector(s, (size_t)s->count + i);
+}
+
+static inline vec3 bitangent_of(const star *s, uint32_t i)
+{
+    return star_vector(s, 2 * (size_t)s->count + i);
+}
+
+/* Vertex v's star, with its per-corner arrays at `offset` in `store`'s and `scratch`'s scratch. */
+static star star_in_store(const mikk *m, const star *store, const star *scratch, uint32_t v, size_t offset)
 {
     star s = *scratch;
+    s.vertex = v;
+    s.count = m->star_start[v + 1] - m->star_start[v];
+    s.x = store->x + 3 * offset, s.y = store->y + 3 * offset, s.z = store->z + 3 * offset;
     s.corner = store->corner + offset, s.next = store->next + offset, s.prev = store->prev + offset;
     s.left = store->left + offset, s.right = store->right + offset;
     s.grouped = store->grouped + offset;
-    s.edge = store->edge + offset, s.angle = store->angle + offset, s.os = store->os + offset;
-    s.ot = store->ot + offset;
+    s.with_any = store->with_any + offset;
+    s.angle = store->angle + offset;
     return s;
 }
 
@@ -710,9 +744,10 @@ static bool gather_star(const mikk *m, uint32_t v, star *s)
         s->corner[i] = k;
         s->next[i] = w[c == 2 ? 0 : c + 1];
         s->prev[i] = w[c == 0 ? 2 : c - 1];
-        with_any |= m->flags[t];
+        s->with_any[i] = (m->flags[t] & FLAG_GROUP_WITH_ANY) != 0;
+        with_any |= s->with_any[i];
     }
-    return (with_any & FLAG_GROUP_WITH_ANY) != 0;
+    return with_any != 0;
 }
 
 /* The reference pairs each edge a -> b, in corner order, with the first still unpaired edge
@@ -860,56 +895,75 @@ static bool vertex_normal(const mikk *m, uint32_t v, vec3 *n)
     return true;
 }
 
-static bool with_any(const mikk *m, const star *s, uint32_t i)
-{
-    return (m->flags[s->corner[i] / 3] & FLAG_GROUP_WITH_ANY) != 0;
-}
-
-/* v[i] = vec3_project(v[i], n) for i < count: four at a time where SSE2 is there, which rounds
- * each lane exactly as the scalar code does (products, sums, square root and quotient all
- * correctly rounded, in the same order); a lane that needs the scalar code's special cases (a
- * zero vector, a length that would underflow or overflow) takes the scalar code. */
-static void project_all(vec3 *v, uint32_t count, vec3 n)
-{
-    uint32_t i = 0;
 #if defined(__SSE2__)
+/* (x, y, z)[l] = vec3_project((x, y, z)[l], n) for four vectors at once, rounding each lane
+ * exactly as the scalar code does (products, sums, square root and quotient are all correctly
+ * rounded, taken in the same order); a lane that needs the scalar code's special cases (a zero
+ * vector, a length that would underflow or overflow) takes the scalar code. */
+static void project_four(float *x, float *y, float *z, vec3 n)
+{
     const __m128 nx = _mm_set1_ps(n.x), ny = _mm_set1_ps(n.y), nz = _mm_set1_ps(n.z);
     const __m128 sign = _mm_set1_ps(-0.0f), smallest = _mm_set1_ps(1.17549435e-38f);
     const __m128 low = _mm_set1_ps(1e-30f), high = _mm_set1_ps(1e30f), one = _mm_set1_ps(1.0f);
-    for (; i + 4 <= count; i += 4) {
-        vec3 *q = &v[i];
-        __m128 x = _mm_setr_ps(q[0].x, q[1].x, q[2].x, q[3].x);
-        __m128 y = _mm_setr_ps(q[0].y, q[1].y, q[2].y, q[3].y);
-        __m128 z = _mm_setr_ps(q[0].z, q[1].z, q[2].z, q[3].z);
-        __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, x), _mm_mul_ps(ny, y)), _mm_mul_ps(nz, z));
-        x = _mm_sub_ps(x, _mm_mul_ps(d, nx));
-        y = _mm_sub_ps(y, _mm_mul_ps(d, ny));
-        z = _mm_sub_ps(z, _mm_mul_ps(d, nz));
-        __m128 length_sq = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z));
-        __m128 nonzero = _mm_or_ps(_mm_or_ps(_mm_cmpge_ps(_mm_andnot_ps(sign, x), smallest),
-                                             _mm_cmpge_ps(_mm_andnot_ps(sign, y), smallest)),
-                                   _mm_cmpge_ps(_mm_andnot_ps(sign, z), smallest));
-        __m128 plain = _mm_and_ps(nonzero, _mm_and_ps(_mm_cmpgt_ps(length_sq, low),
-                                                      _mm_cmplt_ps(length_sq, high)));
-        __m128 scale = _mm_div_ps(one, _mm_sqrt_ps(length_sq));
-        float rx[4], ry[4], rz[4], ux[4], uy[4], uz[4];
-        _mm_storeu_ps(rx, _mm_mul_ps(scale, x));
-        _mm_storeu_ps(ry, _mm_mul_ps(scale, y));
-        _mm_storeu_ps(rz, _mm_mul_ps(scale, z));
-        int lanes = _mm_movemask_ps(plain);
-        if (lanes != 0xf) {
-            _mm_storeu_ps(ux, x);
-            _mm_storeu_ps(uy, y);
-            _mm_storeu_ps(uz, z);
-        }
+    __m128 vx = _mm_loadu_ps(x), vy = _mm_loadu_ps(y), vz = _mm_loadu_ps(z);
+    __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)), _mm_mul_ps(nz, vz));
+    vx = _mm_sub_ps(vx, _mm_mul_ps(d, nx));
+    vy = _mm_sub_ps(vy, _mm_mul_ps(d, ny));
+    vz = _mm_sub_ps(vz, _mm_mul_ps(d, nz));
+    __m128 length_sq = _mm_add_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy)), _mm_mul_ps(vz, vz));
+    __m128 nonzero = _mm_or_ps(_mm_or_ps(_mm_cmpge_ps(_mm_andnot_ps(sign, vx), smallest),
+                                         _mm_cmpge_ps(_mm_andnot_ps(sign, vy), smallest)),
+                               _mm_cmpge_ps(_mm_andnot_ps(sign, vz), smallest));
+    __m128 plain = _mm_and_ps(nonzero, _mm_and_ps(_mm_cmpgt_ps(length_sq, low),
+                                                  _mm_cmplt_ps(length_sq, high)));
+    __m128 scale = _mm_div_ps(one, _mm_sqrt_ps(length_sq));
+    int lanes = _mm_movemask_ps(plain);
+    if (lanes != 0xf) {
+        float ux[4], uy[4], uz[4];
+        _mm_storeu_ps(ux, vx);
+        _mm_storeu_ps(uy, vy);
+        _mm_storeu_ps(uz, vz);
+        _mm_storeu_ps(x, _mm_mul_ps(scale, vx));
+        _mm_storeu_ps(y, _mm_mul_ps(scale, vy));
+        _mm_storeu_ps(z, _mm_mul_ps(scale, vz));
         for (int l = 0; l < 4; l++) {
-            q[l] = (lanes >> l & 1) ? (vec3){rx[l], ry[l], rz[l]}
-                                    : vec3_normalize((vec3){ux[l], uy[l], uz[l]});
+            if (!(lanes >> l & 1)) {
+                vec3 r = vec3_normalize((vec3){ux[l], uy[l], uz[l]});
+                x[l] = r.x, y[l] = r.y, z[l] = r.z;
+            }
         }
+        return;
+    }
+    _mm_storeu_ps(x, _mm_mul_ps(scale, vx));
+    _mm_storeu_ps(y, _mm_mul_ps(scale, vy));
+    _mm_storeu_ps(z, _mm_mul_ps(scale, vz));
+}
+#endif
+
+/* (x, y, z)[i] = vec3_project((x, y, z)[i], n) for i < count, four at a time where SSE2 is. */
+static void project_all(float *x, float *y, float *z, uint32_t count, vec3 n)
+{
+    uint32_t i = 0;
+#if defined(__SSE2__)
+    for (; i + 4 <= count; i += 4) {
+        project_four(x + i, y + i, z + i, n);
+    }
+    if (i < count) { /* the last few, padded with copies of the last one */
+        float px[4], py[4], pz[4];
+        for (uint32_t l = 0; l < 4; l++) {
+            uint32_t j = i + l < count ? i + l : count - 1;
+            px[l] = x[j], py[l] = y[j], pz[l] = z[j];
+        }
+        project_four(px, py, pz, n);
+        for (uint32_t l = 0; i + l < count; l++) {
+            x[i + l] = px[l], y[i + l] = py[l], z[i + l] = pz[l];
+        }
+        i = count;
     }
 #endif
     for (; i < count; i++) {
-        v[i] = vec3_project(v[i], n);
+        vec3 r = vec3_project((vec3){x[i], y[i], z[i]}, n);
+        x[i] = r.x, y[i] = r.y, z[i] = r.z;
     }
 }
 
@@ -932,23 +986,22 @@ static void prepare_star(const mikk *m, star *s)
     }
     const float *positions = m->in->positions;
     vec3 n = s->normal, p1 = vec3_load(&positions[3 * s->vertex]);
-    for (uint32_t i = 0; i < s->count; i++) {
+    uint32_t count = s->count;
+    for (uint32_t i = 0; i < count; i++) {
         const frame *f = &m->frames[s->corner[i] / 3];
-        s->edge[i] = vec3_sub(vec3_load(&positions[3 * s->next[i]]), p1);
-        s->os[i] = f->os;
-        s->ot[i] = f->ot;
+        set_star_vector(s, i, vec3_sub(vec3_load(&positions[3 * s->next[i]]), p1));
+        set_star_vector(s, count + i, f->os);
+        set_star_vector(s, 2 * (size_t)count + i, f->ot);
     }
-    project_all(s->edge, s->count, n);
-    project_all(s->os, s->count, n);
-    project_all(s->ot, s->count, n);
-    for (uint32_t i = 0; i < s->count; i++) {
-        if (with_any(m, s, i)) {
+    project_all(s->x, s->y, s->z, 3 * count, n);
+    for (uint32_t i = 0; i < count; i++) {
+        if (s->with_any[i]) {
             continue; /* takes no part in sums */
         }
         vec3 v1 = s->right[i] != NONE
-                      ? s->edge[s->right[i]]
+                      ? edge_of(s, s->right[i])
                       : vec3_project(vec3_sub(vec3_load(&positions[3 * s->prev[i]]), p1), n);
-        s->angle[i] = acosf(clamp_cosine(vec3_dot(v1, s->edge[i])));
+        s->angle[i] = acosf(clamp_cosine(vec3_dot(v1, edge_of(s, i))));
     }
 }
 
@@ -960,13 +1013,13 @@ typedef struct tspace {
 
 /* The angle-weighted sum of the projected tangents of `list` (star positions) that have a UV
  * direction, in the list's order, as the reference adds them. */
-static tspace sum_tspace(const mikk *m, const star *s, const uint32_t *list, uint32_t count, bool orient)
+static tspace sum_tspace(const star *s, const uint32_t *list, uint32_t count, bool orient)
 {
     vec3 sum = {0.0f, 0.0f, 0.0f};
     for (uint32_t k = 0; k < count; k++) {
         uint32_t i = list[k];
-        if (!with_any(m, s, i)) {
-            sum = vec3_add(sum, vec3_scale(s->angle[i], s->os[i]));
+        if (!s->with_any[i]) {
+            sum = vec3_add(sum, vec3_scale(s->angle[i], tangent_of(s, i)));
         }
     }
     tspace result = {.orient_preserving = orient};
@@ -977,19 +1030,20 @@ static tspace sum_tspace(const mikk *m, const star *s, const uint32_t *list, uin
 
 /* With the reference's default threshold (180 degrees), two members split only when their
  * projected tangents or bitangents point exactly opposite and neither groups with any. */
-static bool members_compatible(const mikk *m, const star *s, uint32_t a, uint32_t b)
+static bool members_compatible(const star *s, uint32_t a, uint32_t b)
 {
-    if (a == b || with_any(m, s, a) || with_any(m, s, b)) {
+    if (a == b || s->with_any[a] || s->with_any[b]) {
         return true;
     }
-    return vec3_dot(s->os[a], s->os[b]) > -1.0f && vec3_dot(s->ot[a], s->ot[b]) > -1.0f;
+    return vec3_dot(tangent_of(s, a), tangent_of(s, b)) > -1.0f &&
+           vec3_dot(bitangent_of(s, a), bitangent_of(s, b)) > -1.0f;
 }
 
-static bool group_is_one_subgroup(const mikk *m, const star *s, uint32_t count)
+static bool group_is_one_subgroup(const star *s, uint32_t count)
 {
     for (uint32_t i = 0; i < count; i++) {
         for (uint32_t j = i + 1; j < count; j++) {
-            if (!members_compatible(m, s, s->members[i], s->members[j])) {
+            if (!members_compatible(s, s->members[i], s->members[j])) {
                 return false;
             }
         }
@@ -1047,11 +1101,11 @@ static void eval_subgroups(mikk *m, star *s, uint32_t count, bool orient, int wo
     for (uint32_t a = 0; a < count; a++) {
         uint32_t in_subgroup = 0;
         for (uint32_t b = 0; b < count; b++) {
-            if (members_compatible(m, s, s->members[a], s->members[b])) {
+            if (members_compatible(s, s->members[a], s->members[b])) {
                 s->subset[in_subgroup++] = s->members[b];
             }
         }
-        tspace ts = sum_tspace(m, s, s->subset, in_subgroup, orient);
+        tspace ts = sum_tspace(s, s->subset, in_subgroup, orient);
         store_corner(m, s, s->members[a], &ts, worker);
     }
 }
@@ -1068,12 +1122,12 @@ static void eval_group(mikk *m, star *s, uint32_t count, bool orient, int worker
     }
     /* Bitangents matter only to split subgroups, which takes two members. */
     if (count > 1) {
-        if (!group_is_one_subgroup(m, s, count)) {
+        if (!group_is_one_subgroup(s, count)) {
             eval_subgroups(m, s, count, orient, worker);
             return;
         }
     }
-    tspace ts = sum_tspace(m, s, s->members, count, orient);
+    tspace ts = sum_tspace(s, s->members, count, orient);
     for (uint32_t k = 0; k < count; k++) {
         store_corner(m, s, s->members[k], &ts, worker);
     }
@@ -1184,7 +1238,7 @@ static bool eval_with_any_stars(mikk *m)
               alloc_star(&scratch, 0, m->largest_star);
     for (uint32_t v = 0; ok && v < n; v++) {
         if (m->star_with_any[v]) {
-            star s = star_in_store(&store, &scratch, offset[v]);
+            star s = star_in_store(m, &store, &scratch, v, offset[v]);
             gather_star(m, v, &s);
             link_star(&s);
             prepare_star(m, &s);
@@ -1193,9 +1247,7 @@ static bool eval_with_any_stars(mikk *m)
     }
     for (uint32_t g = 0; ok && g < start_count; g++) {
         uint32_t k = starts[g], v = m->welded[k];
-        star s = star_in_store(&store, &scratch, offset[v]);
-        s.vertex = v;
-        s.count = m->star_start[v + 1] - m->star_start[v];
+        star s = star_in_store(m, &store, &scratch, v, offset[v]);
         uint32_t i = star_position(m, v, k);
         if (s.grouped[i]) {
             continue;
@@ -1210,8 +1262,7 @@ static bool eval_with_any_stars(mikk *m)
         if (!m->star_with_any[v]) {
             continue;
         }
-        star s = star_in_store(&store, &scratch, offset[v]);
-        s.vertex = v;
+        star s = star_in_store(m, &store, &scratch, v, offset[v]);
         tspace none = {.defined = false};
         for (uint32_t i = 0; i < m->star_start[v + 1] - m->star_start[v]; i++) {
             if (!s.grouped[i]) {
