@@ -633,7 +633,8 @@ typedef struct star {
     uint32_t *left;          /* the corner across the edge to `next` (NONE: none) */
     uint32_t *right;         /* the corner across the edge from `prev` */
     uint8_t *grouped;
-    uint8_t *with_any;       /* its triangle groups with any (which never changes) */
+    uint8_t *flags;          /* its triangle's, as gathered (only a group-with-any triangle's
+                              * orientation changes afterwards, in m->flags) */
     /* Projected on the normal and normalized, as x, y and z arrays (so that four at a time are
      * plain loads): at [0, count) the edge to `next`, at [count, 2 count) the triangle's tangent,
      * at [2 count, 3 count) its bitangent. */
@@ -685,7 +686,7 @@ static bool alloc_star(star *s, size_t entries, size_t largest)
     s->subset = carve(&cursor, g, sizeof(uint32_t));
     s->stack = carve(&cursor, stack, sizeof(uint32_t));
     s->grouped = carve(&cursor, n, 1);
-    s->with_any = carve(&cursor, n, 1);
+    s->flags = carve(&cursor, n, 1);
     return true;
 }
 
@@ -726,7 +727,7 @@ static star star_in_store(const mikk *m, const star *store, const star *scratch,
     s.corner = store->corner + offset, s.next = store->next + offset, s.prev = store->prev + offset;
     s.left = store->left + offset, s.right = store->right + offset;
     s.grouped = store->grouped + offset;
-    s.with_any = store->with_any + offset;
+    s.flags = store->flags + offset;
     s.angle = store->angle + offset;
     return s;
 }
@@ -744,10 +745,48 @@ static bool gather_star(const mikk *m, uint32_t v, star *s)
         s->corner[i] = k;
         s->next[i] = w[c == 2 ? 0 : c + 1];
         s->prev[i] = w[c == 0 ? 2 : c - 1];
-        s->with_any[i] = (m->flags[t] & FLAG_GROUP_WITH_ANY) != 0;
-        with_any |= s->with_any[i];
+        s->flags[i] = m->flags[t];
+        with_any |= s->flags[i];
     }
-    return with_any != 0;
+    return (with_any & FLAG_GROUP_WITH_ANY) != 0;
+}
+
+static uint32_t lowest_bit(uint32_t mask)
+{
+#if defined(__GNUC__)
+    return (uint32_t)__builtin_ctz(mask);
+#else
+    uint32_t bit = 0;
+    while (!(mask >> bit & 1)) {
+        bit++;
+    }
+    return bit;
+#endif
+}
+
+/* The first j < n with key[j] == value and paired[j] == NONE, or NONE; four at a time where
+ * SSE2 is there. */
+static uint32_t first_unpaired(const uint32_t *key, const uint32_t *paired, uint32_t n, uint32_t value)
+{
+    uint32_t j = 0;
+#if defined(__SSE2__)
+    const __m128i wanted = _mm_set1_epi32((int)value), none = _mm_set1_epi32(-1);
+    for (; j + 4 <= n; j += 4) {
+        __m128i keys = _mm_loadu_si128((const __m128i *)(const void *)(key + j));
+        __m128i pairs = _mm_loadu_si128((const __m128i *)(const void *)(paired + j));
+        __m128i hit = _mm_and_si128(_mm_cmpeq_epi32(keys, wanted), _mm_cmpeq_epi32(pairs, none));
+        int mask = _mm_movemask_ps(_mm_castsi128_ps(hit));
+        if (mask) {
+            return j + lowest_bit((uint32_t)mask);
+        }
+    }
+#endif
+    for (; j < n; j++) {
+        if (key[j] == value && paired[j] == NONE) {
+            return j;
+        }
+    }
+    return NONE;
 }
 
 /* The reference pairs each edge a -> b, in corner order, with the first still unpaired edge
@@ -762,13 +801,15 @@ static void link_small_star(star *s)
         s->left[i] = s->right[i] = NONE;
     }
     for (uint32_t i = 0; i < n; i++) {
-        for (uint32_t j = 0; j < n && s->left[i] == NONE; j++) {
-            if (s->right[j] == NONE && s->prev[j] == s->next[i]) {
+        if (s->left[i] == NONE) {
+            uint32_t j = first_unpaired(s->prev, s->right, n, s->next[i]);
+            if (j != NONE) {
                 s->left[i] = j, s->right[j] = i;
             }
         }
-        for (uint32_t j = 0; j < n && s->right[i] == NONE; j++) {
-            if (s->left[j] == NONE && s->next[j] == s->prev[i]) {
+        if (s->right[i] == NONE) {
+            uint32_t j = first_unpaired(s->next, s->left, n, s->prev[i]);
+            if (j != NONE) {
                 s->right[i] = j, s->left[j] = i;
             }
         }
@@ -835,7 +876,7 @@ static void link_large_star(star *s)
 
 static void link_star(star *s)
 {
-    if (s->count <= 24) {
+    if (s->count <= 32) {
         link_small_star(s);
     } else {
         link_large_star(s);
@@ -843,6 +884,18 @@ static void link_star(star *s)
 }
 
 /* ---- 5. groups ------------------------------------------------------------------------------------------ */
+
+/* A group of orientation `orient` reaches group-with-any triangle t: the first to do so gives
+ * it its orientation. Returns the triangle's flags. */
+static uint8_t reach_with_any(mikk *m, uint32_t t, bool orient)
+{
+    uint8_t *flags = &m->flags[t];
+    if (!(*flags & FLAG_ASSIGNED)) {
+        *flags = (uint8_t)((*flags & ~FLAG_ORIENT_PRESERVING) | FLAG_ASSIGNED |
+                           (orient ? FLAG_ORIENT_PRESERVING : 0));
+    }
+    return *flags;
+}
 
 /* The reference's recursive assignment, as an explicit stack visited in the same order (the
  * left neighbour's whole subtree before the right one), since the orientation a
@@ -861,12 +914,11 @@ static uint32_t flood_group(mikk *m, star *s, uint32_t start, bool orient)
         if (grouped[i]) {
             continue;
         }
-        uint8_t *flags = &m->flags[s->corner[i] / 3];
-        if ((*flags & (FLAG_GROUP_WITH_ANY | FLAG_ASSIGNED)) == FLAG_GROUP_WITH_ANY) {
-            *flags = (uint8_t)((*flags & ~FLAG_ORIENT_PRESERVING) | FLAG_ASSIGNED |
-                               (orient ? FLAG_ORIENT_PRESERVING : 0));
+        uint8_t flags = s->flags[i];
+        if (flags & FLAG_GROUP_WITH_ANY) {
+            flags = reach_with_any(m, s->corner[i] / 3, orient);
         }
-        if (((*flags & FLAG_ORIENT_PRESERVING) != 0) != orient) {
+        if (((flags & FLAG_ORIENT_PRESERVING) != 0) != orient) {
             continue;
         }
         grouped[i] = 1;
@@ -995,7 +1047,7 @@ static void prepare_star(const mikk *m, star *s)
     }
     project_all(s->x, s->y, s->z, 3 * count, n);
     for (uint32_t i = 0; i < count; i++) {
-        if (s->with_any[i]) {
+        if ((s->flags[i] & FLAG_GROUP_WITH_ANY)) {
             continue; /* takes no part in sums */
         }
         vec3 v1 = s->right[i] != NONE
@@ -1018,7 +1070,7 @@ static tspace sum_tspace(const star *s, const uint32_t *list, uint32_t count, bo
     vec3 sum = {0.0f, 0.0f, 0.0f};
     for (uint32_t k = 0; k < count; k++) {
         uint32_t i = list[k];
-        if (!s->with_any[i]) {
+        if (!(s->flags[i] & FLAG_GROUP_WITH_ANY)) {
             sum = vec3_add(sum, vec3_scale(s->angle[i], tangent_of(s, i)));
         }
     }
@@ -1032,15 +1084,44 @@ static tspace sum_tspace(const star *s, const uint32_t *list, uint32_t count, bo
  * projected tangents or bitangents point exactly opposite and neither groups with any. */
 static bool members_compatible(const star *s, uint32_t a, uint32_t b)
 {
-    if (a == b || s->with_any[a] || s->with_any[b]) {
+    if (a == b || ((s->flags[a] | s->flags[b]) & FLAG_GROUP_WITH_ANY)) {
         return true;
     }
     return vec3_dot(tangent_of(s, a), tangent_of(s, b)) > -1.0f &&
            vec3_dot(bitangent_of(s, a), bitangent_of(s, b)) > -1.0f;
 }
 
+/* A sufficient condition for group_is_one_subgroup, linear instead of quadratic: all tangents
+ * within 84 degrees of one member's, and all bitangents of its bitangent. Then no two can point
+ * opposite: for unit vectors a, b with a.h >= d and b.h >= d, a.b >= 2 d^2 - 1 = -0.98 (d = 0.1),
+ * far from the -1 that splits, whatever the roundings (about 1e-7); a zero or non-finite vector
+ * fails the test and leaves the question to the full one. */
+static bool group_is_coherent(const star *s, uint32_t count)
+{
+    uint32_t k = 0;
+    while (k < count && (s->flags[s->members[k]] & FLAG_GROUP_WITH_ANY)) {
+        k++;
+    }
+    if (k == count) {
+        return true;
+    }
+    uint32_t h = s->members[k];
+    vec3 th = tangent_of(s, h), bh = bitangent_of(s, h);
+    for (; k < count; k++) {
+        uint32_t i = s->members[k];
+        if (!(s->flags[i] & FLAG_GROUP_WITH_ANY) &&
+            !(vec3_dot(th, tangent_of(s, i)) >= 0.1f && vec3_dot(bh, bitangent_of(s, i)) >= 0.1f)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 static bool group_is_one_subgroup(const star *s, uint32_t count)
 {
+    if (group_is_coherent(s, count)) {
+        return true;
+    }
     for (uint32_t i = 0; i < count; i++) {
         for (uint32_t j = i + 1; j < count; j++) {
             if (!members_compatible(s, s->members[i], s->members[j])) {
@@ -1162,7 +1243,7 @@ static void star_range(uint32_t begin, uint32_t end, int worker, void *user)
         memset(s.grouped, 0, s.count);
         for (uint32_t i = 0; i < s.count; i++) {
             if (!s.grouped[i]) {
-                bool orient = orient_of(m, s.corner[i]);
+                bool orient = (s.flags[i] & FLAG_ORIENT_PRESERVING) != 0;
                 uint32_t count = flood_group(m, &s, i, orient);
                 eval_group(m, &s, count, orient, worker);
                 groups++;
