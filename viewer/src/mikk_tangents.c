@@ -281,6 +281,21 @@ static void arena_close(arena *a)
     free(a->block);
 }
 
+float *bvi_mikk_corner_buffer(size_t corners)
+{
+    size_t bytes = corners * 4 * sizeof(float) + 16;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (bytes >= ARENA_MAP_AT_LEAST) {
+        void *buffer = NULL;
+        if (posix_memalign(&buffer, HUGE_PAGE, bytes) == 0) {
+            madvise(buffer, bytes & ~(size_t)(HUGE_PAGE - 1), MADV_HUGEPAGE); /* a hint */
+            return buffer;
+        }
+    }
+#endif
+    return malloc(bytes);
+}
+
 /* ---- 1. welding ------------------------------------------------------------------------------- */
 
 static uint32_t canonical_bits(float value)

@@ -40,4 +40,9 @@ typedef struct bvi_mikk_stats {
 bv_result bvi_mikktspace_corners(const bvi_mikk_input *input, float *corner_tangents,
                                  uint8_t *corner_defined, bvi_mikk_stats *stats);
 
+/* A buffer for 4 floats per corner, for bvi_mikktspace_corners: where large, aligned to and
+ * advised for transparent huge pages, since faulting in fresh ordinary pages can cost more than
+ * generating the tangents. Free it with free(). */
+float *bvi_mikk_corner_buffer(size_t corners);
+
 #endif

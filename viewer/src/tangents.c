@@ -50,7 +50,7 @@ static bv_result reindex(bvi_primitive *p, const float *corner_tangents, uint32_
     uint32_t n = p->vertex_count, corners = p->index_count;
     /* Each corner can split off at most one vertex: n + corners bounds the result. */
     size_t capacity = (size_t)n + corners;
-    float *tangents = malloc(capacity * 4 * sizeof(float));
+    float *tangents = bvi_mikk_corner_buffer(capacity); /* 4 floats per vertex, like a corner's */
     uint32_t *next_split = malloc(capacity * sizeof(uint32_t)); /* chain of a vertex's splits */
     uint32_t *origin = malloc(((size_t)corners + 1) * sizeof(uint32_t)); /* split -> its vertex */
     uint8_t *claimed = calloc(n + 1, 1);
@@ -139,7 +139,7 @@ bv_result bvi_tangents_generate(bvi_primitive *p, const float *uvs, bvi_tangent_
     if (!p->normals || !uvs || p->index_count == 0) {
         return BV_SUCCESS; /* nothing to derive them from; the renderer leaves the map off */
     }
-    float *corner_tangents = malloc((size_t)p->index_count * 4 * sizeof(float));
+    float *corner_tangents = bvi_mikk_corner_buffer(p->index_count);
     if (!corner_tangents) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
     }
