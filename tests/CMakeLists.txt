@@ -35,3 +35,10 @@ add_subdirectory(tangents)
 add_subdirectory(normals)
 add_subdirectory(encode)
 add_subdirectory(bench)
+
+# Golden images of the shared assets and the sample, both shading models, several formats: one
+# batch (scripts/update-goldens regenerates them after an intentional change).
+add_test(NAME golden.batch
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh $<TARGET_FILE:bumpview>
+                 ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-work)
+set_tests_properties(golden.batch PROPERTIES SKIP_RETURN_CODE 77)

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 static double now_ms(void)
@@ -154,6 +155,27 @@ static bv_target *target_for(batch_state *state, int width, int height, char *er
     return t->target;
 }
 
+/* The folders of an output path, made where missing (mkdir -p), so that a batch can be pointed
+ * at a fresh output folder. Failures surface when the image is written. */
+static void make_parent_folders(const char *path)
+{
+    char folder[4096];
+    snprintf(folder, sizeof folder, "%s", path);
+    char *slash = strrchr(folder, '/');
+    if (!slash) {
+        return;
+    }
+    *slash = '\0';
+    for (char *at = folder + 1; *at; at++) {
+        if (*at == '/') {
+            *at = '\0';
+            mkdir(folder, 0777);
+            *at = '/';
+        }
+    }
+    mkdir(folder, 0777);
+}
+
 /* ---- running ---------------------------------------------------------------------------------------- */
 
 /* Renders one job and reads it back into work->image; false (with the result failed) on error. */
@@ -177,6 +199,7 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
         result->status = JOB_FAILED;
         return false;
     }
+    make_parent_folders(job->output);
     double started = now_ms();
     bv_result r = bv_render(target, loaded->scene, &job->view);
     result->render_ms = now_ms() - started;
