@@ -1,0 +1,21 @@
+# Renders of the Khronos test models checked as numbers (render.*): normal-mapped cells against
+# their geometry, arrows against their targets, texture coordinates and transforms, and a loose
+# structural look at the reference screenshots. Each exits 77 (skipped) when the assets are
+# absent. Images of each case are written to the build folder for a look when one fails.
+
+add_library(bv_render_util STATIC render_util.c)
+target_compile_options(bv_render_util PRIVATE ${BV_WARNINGS})
+target_compile_definitions(bv_render_util PRIVATE _POSIX_C_SOURCE=200809L)
+target_include_directories(bv_render_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(bv_render_util PUBLIC bumpview_core m)
+
+set(BV_RENDER_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${BV_RENDER_OUT})
+
+add_executable(test_normal_cells test_normal_cells.c)
+target_compile_options(test_normal_cells PRIVATE ${BV_WARNINGS})
+target_link_libraries(test_normal_cells PRIVATE bv_render_util)
+foreach(case normal_tangent normal_tangent_mirror)
+    add_test(NAME render.${case} COMMAND test_normal_cells ${case} ${BV_ASSETS_DIR} ${BV_RENDER_OUT})
+    set_tests_properties(render.${case} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
