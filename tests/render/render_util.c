@@ -130,8 +130,21 @@ double rt_luma(const bv_image *image, int x, int y)
     return 0.2126 * texel(image, x, y, 0) + 0.7152 * texel(image, x, y, 1) + 0.0722 * texel(image, x, y, 2);
 }
 
-/* Mean luma of side x side cells over the centred crop of `image` with aspect `aspect`. */
-static void reduce_luma(const bv_image *image, double aspect, int side, bool mirrored, double *cells)
+/* What a pixel contributes to its cell: luma, or 255 for a saturated colour (chroma over 60% of
+ * the brightest channel, which at least 70) and 0 for anything else. */
+static double feature_of(const bv_image *image, int x, int y, rt_feature feature)
+{
+    if (feature == RT_FEATURE_LUMA || image->channels < 3) {
+        return rt_luma(image, x, y);
+    }
+    double r = texel(image, x, y, 0), g = texel(image, x, y, 1), b = texel(image, x, y, 2);
+    double max = fmax(r, fmax(g, b)), min = fmin(r, fmin(g, b));
+    return max >= 70 && max - min > 0.6 * max ? 255.0 : 0.0;
+}
+
+/* Mean feature of side x side cells over the centred crop of `image` with aspect `aspect`. */
+static void reduce(const bv_image *image, double aspect, int side, rt_feature feature, bool mirrored,
+                   double *cells)
 {
     double crop_w = image->width, crop_h = image->height;
     if (crop_w / crop_h > aspect) {
@@ -150,7 +163,7 @@ static void reduce_luma(const bv_image *image, double aspect, int side, bool mir
             if (mirrored) {
                 cx = side - 1 - cx;
             }
-            sum[cy * side + cx] += rt_luma(image, x, y);
+            sum[cy * side + cx] += feature_of(image, x, y, feature);
             count[cy * side + cx]++;
         }
     }
@@ -159,18 +172,6 @@ static void reduce_luma(const bv_image *image, double aspect, int side, bool mir
     }
     free(sum);
     free(count);
-}
-
-/* Central-difference gradient magnitude of the reduced image (inner cells only). */
-static void gradient_magnitude(const double *cells, int side, double *out)
-{
-    for (int y = 1; y + 1 < side; y++) {
-        for (int x = 1; x + 1 < side; x++) {
-            double gx = cells[y * side + x + 1] - cells[y * side + x - 1];
-            double gy = cells[(y + 1) * side + x] - cells[(y - 1) * side + x];
-            out[(y - 1) * (side - 2) + (x - 1)] = sqrt(gx * gx + gy * gy);
-        }
-    }
 }
 
 static double pearson(const double *a, const double *b, int n)
@@ -191,34 +192,19 @@ static double pearson(const double *a, const double *b, int n)
     return saa > 0 && sbb > 0 ? sab / sqrt(saa * sbb) : 0.0;
 }
 
-static double structure_similarity(const bv_image *a, const bv_image *b, int side, bool mirror_b)
+double rt_structure_similarity(const bv_image *a, const bv_image *b, int side, rt_feature feature,
+                               bool mirror_b)
 {
     /* Both are cropped to the narrower aspect, so that the same part of the scene is compared. */
     double aspect_a = (double)a->width / a->height, aspect_b = (double)b->width / b->height;
     double aspect = aspect_a < aspect_b ? aspect_a : aspect_b;
-    int n = (side - 2) * (side - 2);
     double *cells_a = malloc(sizeof(double) * side * side), *cells_b = malloc(sizeof(double) * side * side);
-    double *grad_a = malloc(sizeof(double) * n), *grad_b = malloc(sizeof(double) * n);
-    reduce_luma(a, aspect, side, false, cells_a);
-    reduce_luma(b, aspect, side, mirror_b, cells_b);
-    gradient_magnitude(cells_a, side, grad_a);
-    gradient_magnitude(cells_b, side, grad_b);
-    double r = pearson(grad_a, grad_b, n);
+    reduce(a, aspect, side, feature, false, cells_a);
+    reduce(b, aspect, side, feature, mirror_b, cells_b);
+    double r = pearson(cells_a, cells_b, side * side);
     free(cells_a);
     free(cells_b);
-    free(grad_a);
-    free(grad_b);
     return r;
-}
-
-double rt_structure_similarity(const bv_image *a, const bv_image *b, int side)
-{
-    return structure_similarity(a, b, side, false);
-}
-
-double rt_structure_similarity_mirrored(const bv_image *a, const bv_image *b, int side)
-{
-    return structure_similarity(a, b, side, true);
 }
 
 void rt_save(const bv_image *image, const char *dir, const char *name)

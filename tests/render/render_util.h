@@ -53,14 +53,17 @@ double rt_luma(const bv_image *image, int x, int y);
 /* True when the key colour (within tolerance) is at integer pixel x, y. */
 bool rt_is_key(const bv_image *image, int x, int y, const uint8_t key[3], int tolerance);
 
-/* Structural similarity with a reference screenshot: both images are reduced to side x side
- * cells of mean luma (area averages, after cropping the one with the wider aspect to the other's),
- * then their gradient magnitudes are correlated (Pearson, -1 to 1). Gradients of a coarse luma
- * image keep where edges and shapes are and lose most of the lighting and colour, which differ
- * between our renderer and the one that made the references. */
-double rt_structure_similarity(const bv_image *a, const bv_image *b, int side);
-/* Same, with b mirrored left to right: a negative control that shares all of b's statistics. */
-double rt_structure_similarity_mirrored(const bv_image *a, const bv_image *b, int side);
+/* Structural similarity with a reference screenshot: both images (the one with the wider aspect
+ * cropped to the other's) are reduced to side x side cells of a feature's mean, and the cells
+ * are correlated (Pearson, -1 to 1). Coarse cells keep where shapes are and lose the detail in
+ * which another renderer's lighting, tone mapping and JPEG differ. mirror_b mirrors b left to
+ * right: a negative control that keeps all of b's statistics. */
+typedef enum rt_feature {
+    RT_FEATURE_LUMA,      /* Rec. 709 luma */
+    RT_FEATURE_SATURATED, /* share of strongly saturated pixels (coloured objects on grey) */
+} rt_feature;
+double rt_structure_similarity(const bv_image *a, const bv_image *b, int side, rt_feature feature,
+                               bool mirror_b);
 
 /* Writes the image under dir (for a look when a test fails); failures are only reported. */
 void rt_save(const bv_image *image, const char *dir, const char *name);
