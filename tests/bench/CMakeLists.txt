@@ -40,3 +40,10 @@ target_compile_definitions(bc5_bench PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SO
 target_include_directories(bc5_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${PROJECT_SOURCE_DIR}/third_party_glue
                            ${BV_SQUISH_INCLUDE_DIR} ${BV_STB_INCLUDE_DIR})
 target_link_libraries(bc5_bench PRIVATE bumpview_core ${BV_SQUISH_LIBRARY} m)
+
+# Frame time of the renderer per model, shading model, normal-map format and debug view
+# (tests/bench/frame_bench.sh).
+add_executable(frame_bench frame_bench.c)
+target_compile_options(frame_bench PRIVATE ${BV_WARNINGS})
+target_compile_definitions(frame_bench PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(frame_bench PRIVATE bumpview_core)
