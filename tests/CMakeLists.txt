@@ -34,6 +34,7 @@ add_subdirectory(formats)
 add_subdirectory(tangents)
 add_subdirectory(normals)
 add_subdirectory(encode)
+add_subdirectory(render)
 add_subdirectory(bench)
 
 # Golden images of the shared assets and the sample, both shading models, several formats: one

@@ -246,7 +246,9 @@ typedef struct bv_view_desc {
 /* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */
 bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc);
 /* The GPU time of the last bv_render's draws (a GL_TIME_ELAPSED query: uploads and shader
- * compilation outside the draws are not in it), in milliseconds. */
+ * compilation outside the draws are not in it), in milliseconds. On llvmpipe the query sees only
+ * the binning (it rasterizes at the glFinish, even one inside the query: measured 4 ms against
+ * 56 ms of wall time), so there the wall time of bv_render is the measure to use. */
 bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms);
 
 /* ---- images ------------------------------------------------------------------------------------ */
