@@ -111,7 +111,7 @@ target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNIN
 target_link_libraries(bumpview_core
     PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
 
-add_executable(bumpview viewer/cli/main.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c
+add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c
     viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})

@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include "arg_parser.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -9,68 +11,17 @@
 
 #define DEG_TO_RAD 0.017453292519943295
 
-typedef struct parser {
-    int argc;
-    char **argv;
-    int next;
-    char *error;
-    size_t error_size;
-} parser;
 
-static bool usage_error(parser *p, const char *format, ...)
-{
-    va_list args;
-    va_start(args, format);
-    vsnprintf(p->error, p->error_size, format, args);
-    va_end(args);
-    return false;
-}
 
-/* The value of `--name value` or `--name=value`; `arg` is the option as given. */
-static bool take_value(parser *p, const char *arg, const char *name, const char **value)
-{
-    size_t length = strlen(name);
-    if (arg[length] == '=') {
-        *value = arg + length + 1;
-        return true;
-    }
-    if (p->next >= p->argc) {
-        return usage_error(p, "%s needs a value", name);
-    }
-    *value = p->argv[p->next++];
-    return true;
-}
 
-static bool parse_float(parser *p, const char *name, const char *text, float *out)
-{
-    char *end = NULL;
-    errno = 0;
-    double value = strtod(text, &end);
-    if (end == text || *end != '\0' || errno != 0 || !isfinite(value)) {
-        return usage_error(p, "%s: '%s' is not a number", name, text);
-    }
-    *out = (float)value;
-    return true;
-}
 
-static bool parse_int(parser *p, const char *name, const char *text, int min, int max, int *out)
-{
-    char *end = NULL;
-    errno = 0;
-    long value = strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno != 0 || value < min || value > max) {
-        return usage_error(p, "%s: '%s' is not a whole number from %d to %d", name, text, min, max);
-    }
-    *out = (int)value;
-    return true;
-}
 
-static bool parse_size(parser *p, const char *text, bv_target_desc *target)
+static bool parse_size(bvc_parser *p, const char *text, bv_target_desc *target)
 {
     int width = 0, height = 0, used = 0;
     if (sscanf(text, "%dx%d%n", &width, &height, &used) != 2 || text[used] != '\0' || width < 1 ||
         height < 1 || width > 16384 || height > 16384) {
-        return usage_error(p, "--size: '%s' is not WIDTHxHEIGHT with sides from 1 to 16384", text);
+        return bvc_usage_error(p, "--size: '%s' is not WIDTHxHEIGHT with sides from 1 to 16384", text);
     }
     target->width = width;
     target->height = height;
@@ -78,13 +29,13 @@ static bool parse_size(parser *p, const char *text, bv_target_desc *target)
 }
 
 /* --light AZ,EL in degrees: azimuth about +Y from +Z toward +X, elevation above the horizon. */
-static bool parse_light(parser *p, const char *text, float direction[3])
+static bool parse_light(bvc_parser *p, const char *text, float direction[3])
 {
     double azimuth = 0.0, elevation = 0.0;
     int used = 0;
     if (sscanf(text, "%lf,%lf%n", &azimuth, &elevation, &used) != 2 || text[used] != '\0' ||
         !isfinite(azimuth) || !(elevation >= -90.0 && elevation <= 90.0)) {
-        return usage_error(p, "--light: '%s' is not AZIMUTH,ELEVATION in degrees "
+        return bvc_usage_error(p, "--light: '%s' is not AZIMUTH,ELEVATION in degrees "
                               "(elevation from -90 to 90)", text);
     }
     double az = azimuth * DEG_TO_RAD, el = elevation * DEG_TO_RAD;
@@ -94,7 +45,7 @@ static bool parse_light(parser *p, const char *text, float direction[3])
     return true;
 }
 
-static bool parse_normal_format(parser *p, const char *text, bv_normal_format *out)
+static bool parse_normal_format(bvc_parser *p, const char *text, bv_normal_format *out)
 {
     for (int f = 0; f < BV_NORMAL_FORMAT_COUNT; f++) {
         if (strcmp(text, bv_normal_format_name((bv_normal_format)f)) == 0) {
@@ -102,18 +53,18 @@ static bool parse_normal_format(parser *p, const char *text, bv_normal_format *o
             return true;
         }
     }
-    return usage_error(p, "--normal-format: '%s' is not one of rgb8, rg8, bc5, bc5-driver, oct8, "
+    return bvc_usage_error(p, "--normal-format: '%s' is not one of rgb8, rg8, bc5, bc5-driver, oct8, "
                           "rgb16f, none", text);
 }
 
 /* --background R,G,B: sRGB channels from 0 to 1. */
-static bool parse_background(parser *p, const char *text, bv_view_desc *view)
+static bool parse_background(bvc_parser *p, const char *text, bv_view_desc *view)
 {
     double c[3];
     int used = 0;
     if (sscanf(text, "%lf,%lf,%lf%n", &c[0], &c[1], &c[2], &used) != 3 || text[used] != '\0' ||
         !(c[0] >= 0.0 && c[0] <= 1.0 && c[1] >= 0.0 && c[1] <= 1.0 && c[2] >= 0.0 && c[2] <= 1.0)) {
-        return usage_error(p, "--background: '%s' is not R,G,B with each from 0 to 1", text);
+        return bvc_usage_error(p, "--background: '%s' is not R,G,B with each from 0 to 1", text);
     }
     view->custom_background = true;
     for (int i = 0; i < 3; i++) {
@@ -122,7 +73,7 @@ static bool parse_background(parser *p, const char *text, bv_view_desc *view)
     return true;
 }
 
-static bool parse_view(parser *p, const char *text, bv_debug_view *out)
+static bool parse_view(bvc_parser *p, const char *text, bv_debug_view *out)
 {
     for (int v = 0; v < BV_VIEW_COUNT; v++) {
         if (strcmp(text, bv_debug_view_name((bv_debug_view)v)) == 0) {
@@ -130,31 +81,13 @@ static bool parse_view(parser *p, const char *text, bv_debug_view *out)
             return true;
         }
     }
-    return usage_error(p, "--view: '%s' is not one of lit, normal, tangent, bitangent, uv0, "
+    return bvc_usage_error(p, "--view: '%s' is not one of lit, normal, tangent, bitangent, uv0, "
                           "normal-texel, tangent-normal, error", text);
 }
 
-static bool parse_platform(parser *p, const char *text, bv_platform *out)
-{
-    if (strcmp(text, "auto") == 0) {
-        *out = BV_PLATFORM_AUTO;
-    } else if (strcmp(text, "device") == 0) {
-        *out = BV_PLATFORM_DEVICE;
-    } else if (strcmp(text, "surfaceless") == 0) {
-        *out = BV_PLATFORM_SURFACELESS;
-    } else {
-        return usage_error(p, "--egl-platform: '%s' is not one of auto, device, surfaceless", text);
-    }
-    return true;
-}
 
-static bool is_option(const char *arg, const char *name)
-{
-    size_t length = strlen(name);
-    return strncmp(arg, name, length) == 0 && (arg[length] == '\0' || arg[length] == '=');
-}
 
-static bool parse_one(parser *p, const char *arg, shot_options *out)
+static bool parse_one(bvc_parser *p, const char *arg, shot_options *out)
 {
     const char *value = NULL;
     bv_camera *camera = &out->view.camera;
@@ -166,101 +99,101 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         out->timings = true;
         return true;
     }
-    if (is_option(arg, "--output") || strcmp(arg, "-o") == 0) {
-        return take_value(p, arg, arg[1] == 'o' ? "-o" : "--output", &out->output);
+    if (bvc_is_option(arg, "--output") || strcmp(arg, "-o") == 0) {
+        return bvc_take_value(p, arg, arg[1] == 'o' ? "-o" : "--output", &out->output);
     }
-    if (is_option(arg, "--size")) {
-        return take_value(p, arg, "--size", &value) && parse_size(p, value, &out->target);
+    if (bvc_is_option(arg, "--size")) {
+        return bvc_take_value(p, arg, "--size", &value) && parse_size(p, value, &out->target);
     }
-    if (is_option(arg, "--samples")) {
-        return take_value(p, arg, "--samples", &value) &&
-               parse_int(p, "--samples", value, 1, 64, &out->target.samples);
+    if (bvc_is_option(arg, "--samples")) {
+        return bvc_take_value(p, arg, "--samples", &value) &&
+               bvc_parse_int(p, "--samples", value, 1, 64, &out->target.samples);
     }
-    if (is_option(arg, "--light")) {
-        return take_value(p, arg, "--light", &value) && parse_light(p, value, out->view.light_direction);
+    if (bvc_is_option(arg, "--light")) {
+        return bvc_take_value(p, arg, "--light", &value) && parse_light(p, value, out->view.light_direction);
     }
-    if (is_option(arg, "--yaw")) {
-        return take_value(p, arg, "--yaw", &value) && parse_float(p, "--yaw", value, &camera->yaw_deg);
+    if (bvc_is_option(arg, "--yaw")) {
+        return bvc_take_value(p, arg, "--yaw", &value) && bvc_parse_float(p, "--yaw", value, &camera->yaw_deg);
     }
-    if (is_option(arg, "--pitch")) {
-        return take_value(p, arg, "--pitch", &value) &&
-               parse_float(p, "--pitch", value, &camera->pitch_deg);
+    if (bvc_is_option(arg, "--pitch")) {
+        return bvc_take_value(p, arg, "--pitch", &value) &&
+               bvc_parse_float(p, "--pitch", value, &camera->pitch_deg);
     }
-    if (is_option(arg, "--distance")) {
-        return take_value(p, arg, "--distance", &value) &&
-               parse_float(p, "--distance", value, &camera->distance) &&
-               (camera->distance > 0.0f || usage_error(p, "--distance: must be positive"));
+    if (bvc_is_option(arg, "--distance")) {
+        return bvc_take_value(p, arg, "--distance", &value) &&
+               bvc_parse_float(p, "--distance", value, &camera->distance) &&
+               (camera->distance > 0.0f || bvc_usage_error(p, "--distance: must be positive"));
     }
-    if (is_option(arg, "--fov")) {
-        return take_value(p, arg, "--fov", &value) && parse_float(p, "--fov", value, &camera->fov_deg) &&
+    if (bvc_is_option(arg, "--fov")) {
+        return bvc_take_value(p, arg, "--fov", &value) && bvc_parse_float(p, "--fov", value, &camera->fov_deg) &&
                ((camera->fov_deg > 0.0f && camera->fov_deg < 180.0f) ||
-                usage_error(p, "--fov: must be between 0 and 180 degrees"));
+                bvc_usage_error(p, "--fov: must be between 0 and 180 degrees"));
     }
-    if (is_option(arg, "--shininess")) {
-        return take_value(p, arg, "--shininess", &value) &&
-               parse_float(p, "--shininess", value, &out->view.shininess) &&
-               (out->view.shininess > 0.0f || usage_error(p, "--shininess: must be positive"));
+    if (bvc_is_option(arg, "--shininess")) {
+        return bvc_take_value(p, arg, "--shininess", &value) &&
+               bvc_parse_float(p, "--shininess", value, &out->view.shininess) &&
+               (out->view.shininess > 0.0f || bvc_usage_error(p, "--shininess: must be positive"));
     }
-    if (is_option(arg, "--normal-format")) {
-        return take_value(p, arg, "--normal-format", &value) &&
+    if (bvc_is_option(arg, "--normal-format")) {
+        return bvc_take_value(p, arg, "--normal-format", &value) &&
                parse_normal_format(p, value, &out->view.normal_format);
     }
-    if (is_option(arg, "--scene")) {
+    if (bvc_is_option(arg, "--scene")) {
         out->scene.override_scene = true;
-        return take_value(p, arg, "--scene", &value) &&
-               parse_int(p, "--scene", value, 0, 1 << 30, &out->scene.scene);
+        return bvc_take_value(p, arg, "--scene", &value) &&
+               bvc_parse_int(p, "--scene", value, 0, 1 << 30, &out->scene.scene);
     }
-    if (is_option(arg, "--tangents")) {
-        if (!take_value(p, arg, "--tangents", &value)) {
+    if (bvc_is_option(arg, "--tangents")) {
+        if (!bvc_take_value(p, arg, "--tangents", &value)) {
             return false;
         }
         out->scene.generate_tangents = strcmp(value, "generate") == 0;
         out->view.derivative_tangents = strcmp(value, "derivative") == 0;
         return strcmp(value, "file") == 0 || out->scene.generate_tangents ||
                out->view.derivative_tangents ||
-               usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
+               bvc_usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
     }
-    if (is_option(arg, "--shading")) {
-        if (!take_value(p, arg, "--shading", &value)) {
+    if (bvc_is_option(arg, "--shading")) {
+        if (!bvc_take_value(p, arg, "--shading", &value)) {
             return false;
         }
         out->view.shading = strcmp(value, "phong") == 0 ? BV_SHADING_PHONG : BV_SHADING_PBR;
         return strcmp(value, "pbr") == 0 || strcmp(value, "phong") == 0 ||
-               usage_error(p, "--shading: '%s' is not one of pbr, phong", value);
+               bvc_usage_error(p, "--shading: '%s' is not one of pbr, phong", value);
     }
-    if (is_option(arg, "--view")) {
-        return take_value(p, arg, "--view", &value) && parse_view(p, value, &out->view.view);
+    if (bvc_is_option(arg, "--view")) {
+        return bvc_take_value(p, arg, "--view", &value) && parse_view(p, value, &out->view.view);
     }
-    if (is_option(arg, "--error-scale")) {
-        return take_value(p, arg, "--error-scale", &value) &&
-               parse_float(p, "--error-scale", value, &out->view.error_scale_deg) &&
-               (out->view.error_scale_deg > 0.0f || usage_error(p, "--error-scale: must be positive"));
+    if (bvc_is_option(arg, "--error-scale")) {
+        return bvc_take_value(p, arg, "--error-scale", &value) &&
+               bvc_parse_float(p, "--error-scale", value, &out->view.error_scale_deg) &&
+               (out->view.error_scale_deg > 0.0f || bvc_usage_error(p, "--error-scale: must be positive"));
     }
-    if (is_option(arg, "--background")) {
-        return take_value(p, arg, "--background", &value) && parse_background(p, value, &out->view);
+    if (bvc_is_option(arg, "--background")) {
+        return bvc_take_value(p, arg, "--background", &value) && parse_background(p, value, &out->view);
     }
-    if (is_option(arg, "--camera")) {
-        if (!take_value(p, arg, "--camera", &value) ||
-            !parse_int(p, "--camera", value, 0, 1 << 20, &out->view.camera.file_camera)) {
+    if (bvc_is_option(arg, "--camera")) {
+        if (!bvc_take_value(p, arg, "--camera", &value) ||
+            !bvc_parse_int(p, "--camera", value, 0, 1 << 20, &out->view.camera.file_camera)) {
             return false;
         }
         out->view.camera.file_camera++; /* the API counts from 1; 0 is the orbit */
         return true;
     }
-    if (is_option(arg, "--reference")) {
-        return take_value(p, arg, "--reference", &out->compare.reference);
+    if (bvc_is_option(arg, "--reference")) {
+        return bvc_take_value(p, arg, "--reference", &out->compare.reference);
     }
-    if (is_option(arg, "--diff")) {
-        return take_value(p, arg, "--diff", &out->compare.diff_output);
+    if (bvc_is_option(arg, "--diff")) {
+        return bvc_take_value(p, arg, "--diff", &out->compare.diff_output);
     }
-    if (is_option(arg, "--threshold")) {
+    if (bvc_is_option(arg, "--threshold")) {
         float threshold = 0.0f;
-        if (!take_value(p, arg, "--threshold", &value) ||
-            !parse_float(p, "--threshold", value, &threshold)) {
+        if (!bvc_take_value(p, arg, "--threshold", &value) ||
+            !bvc_parse_float(p, "--threshold", value, &threshold)) {
             return false;
         }
         out->compare.threshold_db = threshold;
-        return threshold > 0.0f || usage_error(p, "--threshold: must be positive (decibels)");
+        return threshold > 0.0f || bvc_usage_error(p, "--threshold: must be positive (decibels)");
     }
     if (strcmp(arg, "--flip-green") == 0) {
         out->view.flip_green = true;
@@ -286,28 +219,28 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
         out->scene.allow_outside_uris = true;
         return true;
     }
-    if (is_option(arg, "--max-buffer-size")) {
+    if (bvc_is_option(arg, "--max-buffer-size")) {
         int mib = 0;
-        bool ok = take_value(p, arg, "--max-buffer-size", &value) &&
-                  parse_int(p, "--max-buffer-size", value, 1, 1 << 20, &mib);
+        bool ok = bvc_take_value(p, arg, "--max-buffer-size", &value) &&
+                  bvc_parse_int(p, "--max-buffer-size", value, 1, 1 << 20, &mib);
         out->scene.max_buffer_bytes = (uint64_t)mib << 20;
         return ok;
     }
-    if (is_option(arg, "--max-image-size")) {
+    if (bvc_is_option(arg, "--max-image-size")) {
         int side = 0;
-        bool ok = take_value(p, arg, "--max-image-size", &value) &&
-                  parse_int(p, "--max-image-size", value, 1, 1 << 20, &side);
+        bool ok = bvc_take_value(p, arg, "--max-image-size", &value) &&
+                  bvc_parse_int(p, "--max-image-size", value, 1, 1 << 20, &side);
         out->scene.max_image_side = (uint32_t)side;
         return ok;
     }
-    if (is_option(arg, "--egl-platform")) {
-        return take_value(p, arg, "--egl-platform", &value) && parse_platform(p, value, &out->platform);
+    if (bvc_is_option(arg, "--egl-platform")) {
+        return bvc_take_value(p, arg, "--egl-platform", &value) && bvc_parse_platform(p, value, &out->platform);
     }
     if (arg[0] == '-' && arg[1] != '\0') {
-        return usage_error(p, "unknown option '%s'", arg);
+        return bvc_usage_error(p, "unknown option '%s'", arg);
     }
     if (out->input) {
-        return usage_error(p, "more than one input file ('%s' and '%s')", out->input, arg);
+        return bvc_usage_error(p, "more than one input file ('%s' and '%s')", out->input, arg);
     }
     out->input = arg;
     return true;
@@ -315,7 +248,7 @@ static bool parse_one(parser *p, const char *arg, shot_options *out)
 
 bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, size_t error_size)
 {
-    parser p = {.argc = argc, .argv = argv, .error = error, .error_size = error_size};
+    bvc_parser p = {.argc = argc, .argv = argv, .error = error, .error_size = error_size};
     *out = (shot_options){0};
     while (p.next < argc) {
         const char *arg = argv[p.next++];
@@ -324,10 +257,10 @@ bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, s
         }
     }
     if (!out->output) {
-        return usage_error(&p, "--output PATH is required");
+        return bvc_usage_error(&p, "--output PATH is required");
     }
     if (!*out->output) {
-        return usage_error(&p, "--output: the path is empty");
+        return bvc_usage_error(&p, "--output: the path is empty");
     }
     return true;
 }
