@@ -21,22 +21,6 @@ static const char *format_define(bv_normal_format format)
     }
 }
 
-static GLuint compile(GLenum stage, const char *const *parts, GLsizei count, const char *name)
-{
-    GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, count, parts, NULL);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = "";
-        glGetShaderInfoLog(shader, sizeof log, NULL, log);
-        bvi_fail(BV_ERROR_GL, "shader %s does not compile: %s", name, log);
-        glDeleteShader(shader);
-        return 0;
-    }
-    return shader;
-}
 
 /* Compiled for each check rather than cached in the context: a check is a measurement, run once
  * per map, and the renderer's cache is keyed on its own features. */
@@ -45,28 +29,20 @@ static bv_result build_program(const bv_context *context, bv_normal_format forma
     const char *vertex_parts[] = {context->glsl_version_line, bvi_shader_normal_check_vert};
     const char *fragment_parts[] = {context->glsl_version_line, format_define(format),
                                     bvi_shader_normal_decode_glsl, bvi_shader_normal_check_frag};
-    GLuint vertex = compile(GL_VERTEX_SHADER, vertex_parts, 2, "normal_check.vert");
+    GLuint vertex = bvi_shader_compile(GL_VERTEX_SHADER, vertex_parts, 2, "normal_check.vert");
     if (!vertex) {
         return BV_ERROR_GL;
     }
-    GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_parts, 4, "normal_check.frag");
+    GLuint fragment = bvi_shader_compile(GL_FRAGMENT_SHADER, fragment_parts, 4, "normal_check.frag");
     if (!fragment) {
         glDeleteShader(vertex);
         return BV_ERROR_GL;
     }
-    GLuint program = glCreateProgram();
-    glAttachShader(program, vertex);
-    glAttachShader(program, fragment);
-    glLinkProgram(program);
+    GLuint program = bvi_program_link(vertex, fragment);
     glDeleteShader(vertex);
     glDeleteShader(fragment);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = "";
-        glGetProgramInfoLog(program, sizeof log, NULL, log);
-        glDeleteProgram(program);
-        return bvi_fail(BV_ERROR_GL, "the normal-map decode check does not link: %s", log);
+    if (!program) {
+        return BV_ERROR_GL; /* bvi_program_link said why */
     }
     *out = program;
     return BV_SUCCESS;

@@ -74,6 +74,13 @@ static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t fe
         parts[count++] = *sources;
     }
 
+    char label[128];
+    snprintf(label, sizeof label, "%s (features 0x%x)", name, (unsigned)features);
+    return bvi_shader_compile(stage, parts, count, label);
+}
+
+GLuint bvi_shader_compile(GLenum stage, const char *const *parts, GLsizei count, const char *name)
+{
     GLuint shader = glCreateShader(stage);
     glShaderSource(shader, count, parts, NULL);
     glCompileShader(shader);
@@ -82,15 +89,14 @@ static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t fe
     if (!ok) {
         char log[2048] = "";
         glGetShaderInfoLog(shader, sizeof log, NULL, log);
-        bvi_fail(BV_ERROR_GL, "shader %s (features 0x%x) does not compile: %s", name,
-                 (unsigned)features, log);
+        bvi_fail(BV_ERROR_GL, "shader %s does not compile: %s", name, log);
         glDeleteShader(shader);
         return 0;
     }
     return shader;
 }
 
-static GLuint link_program(GLuint vertex, GLuint fragment)
+GLuint bvi_program_link(GLuint vertex, GLuint fragment)
 {
     GLuint program = glCreateProgram();
     glAttachShader(program, vertex);
@@ -195,7 +201,7 @@ static bv_result build_program(bv_context *context, uint32_t features, bvi_progr
         glDeleteShader(vertex);
         return BV_ERROR_GL;
     }
-    GLuint program = link_program(vertex, fragment);
+    GLuint program = bvi_program_link(vertex, fragment);
     glDeleteShader(vertex);
     glDeleteShader(fragment);
     if (!program) {

@@ -74,6 +74,11 @@ typedef struct bvi_program {
     GLint u_light_range, u_light_cone;
 } bvi_program;
 
+/* One shader stage from its source parts (the #version line first), or 0 with the log in
+ * bv_last_error; and two stages linked into a program (0 on failure, the shaders kept). */
+GLuint bvi_shader_compile(GLenum stage, const char *const *parts, GLsizei count, const char *name);
+GLuint bvi_program_link(GLuint vertex, GLuint fragment);
+
 /* The program for `features`, compiled and cached on first use. */
 bv_result bvi_program_get(bv_context *context, uint32_t features, const bvi_program **out_program);
 void bvi_programs_destroy(bv_context *context);
