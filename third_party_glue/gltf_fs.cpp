@@ -1,5 +1,6 @@
 #include "gltf_fs.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -228,6 +229,23 @@ bool bvi_sandbox_read_parts(const bvi_sandbox &sandbox, const std::string &path,
     }
     if (ok && !read_parts(real, whole_size, parts, out, problem)) {
         ok = false;
+    }
+    if (!ok) {
+        error = path + ": " + problem;
+    }
+    return ok;
+}
+
+bool bvi_sandbox_read_head(const bvi_sandbox &sandbox, const std::string &path, size_t length,
+                           std::vector<unsigned char> &out, uint64_t &file_size, std::string &error)
+{
+    std::string real, problem;
+    struct stat info;
+    bool ok = admit_capped(sandbox, path, real, info, problem);
+    if (ok) {
+        file_size = uint64_t(info.st_size);
+        out.assign(size_t(std::min<uint64_t>(length, file_size)), 0);
+        ok = read_parts(real, file_size, {{0, out.size(), 0}}, out, problem);
     }
     if (!ok) {
         error = path + ": " + problem;

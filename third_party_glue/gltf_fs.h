@@ -34,6 +34,11 @@ struct bvi_file_part {
 bool bvi_sandbox_read_parts(const bvi_sandbox &sandbox, const std::string &path, uint64_t whole_size,
                             const std::vector<bvi_file_part> &parts, std::vector<unsigned char> &out,
                             std::string &error);
+// Reads the first `length` bytes of a file (all of it when it is shorter) under the same rules as
+// bvi_sandbox_read (the size cap applies to the whole file), and gives the file's size, for
+// reading more of it with bvi_sandbox_read_parts: a GLB is read in parts (see gltf_load.cpp).
+bool bvi_sandbox_read_head(const bvi_sandbox &sandbox, const std::string &path, size_t length,
+                           std::vector<unsigned char> &out, uint64_t &file_size, std::string &error);
 // Callbacks for tinygltf::TinyGLTF::SetFsCallbacks; user_data is the bvi_sandbox.
 tinygltf::FsCallbacks bvi_sandbox_callbacks(bvi_sandbox *sandbox);
 

@@ -201,6 +201,7 @@ struct logged_fs {
 struct json_buffer {
     std::string uri; // a file's (not a data: URI's: it may be large and is checked already)
     bool file;
+    bool read; // through the file callbacks: a file, or a BIN chunk read in ranges (gltf_ranges.h)
     uint64_t byte_length;
 };
 
@@ -273,13 +274,23 @@ private:
         sandbox_.allow_outside = options_.allow_outside_uris;
         sandbox_.max_bytes = options_.max_buffer_bytes;
 
+        // A GLB is read in parts: here its header, JSON chunk and BIN chunk header, which the
+        // checks need; its BIN chunk once the buffers are planned, only in the needed ranges when
+        // much of it is not needed (check_before_parsing). Anything else is read whole: JSON text
+        // is all needed, and a file without the magic is told apart (is_binary) and refused with
+        // the same message as always from all of its bytes.
         std::vector<unsigned char> bytes;
         std::string error;
-        if (!bvi_sandbox_read(sandbox_, real_path, bytes, error)) {
+        real_path_ = real_path;
+        if (!bvi_sandbox_read_head(sandbox_, real_path, 20, bytes, file_size_, error)) {
             return invalid("", error);
         }
-        if (bytes.size() > UINT_MAX) { // tinygltf takes the size as an unsigned int
+        if (file_size_ > UINT_MAX) { // tinygltf takes the size as an unsigned int
             return invalid("", "file too large");
+        }
+        bool magic = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+        if (!read_to(magic ? bvi_glb_head_size(bytes, file_size_) : file_size_, bytes, error)) {
+            return invalid("", error);
         }
         // The phase is all that turns the file's bytes into model_: checks and tinygltf. Draco
         // data is decoded later, mesh by mesh, only for the meshes the drawn scene reaches.
@@ -328,6 +339,17 @@ private:
         return BV_SUCCESS;
     }
 
+    // Reads the file on from the end of `bytes` up to byte `end`.
+    bool read_to(uint64_t end, std::vector<unsigned char> &bytes, std::string &error) const
+    {
+        uint64_t from = bytes.size();
+        if (end <= from) {
+            return true;
+        }
+        bytes.resize(size_t(end));
+        return bvi_sandbox_read_parts(sandbox_, real_path_, file_size_, {{from, end - from, from}}, bytes, error);
+    }
+
     // A GLB by its magic; also by its name when the magic is wrong, to say so rather than
     // "invalid JSON", unless the file is JSON text after all (as other loaders take it).
     bool is_binary(const std::vector<unsigned char> &bytes) const
@@ -345,13 +367,15 @@ private:
     // See gltf_precheck.h. Kept from the JSON for later: the buffers (to name one that tinygltf
     // cannot load), the plan of the buffers cut down to what the drawn scene needs (see
     // gltf_ranges.h) and the Draco primitives; either of the last two leaves `bytes` with a JSON
-    // rewritten for tinygltf (see gltf_draco.h).
+    // rewritten for tinygltf (see gltf_draco.h). A GLB's `bytes` come in through its BIN chunk's
+    // header and leave as the whole file, or without the BIN chunk when the plan has read it.
     bv_result check_before_parsing(std::vector<unsigned char> &bytes, bool binary)
     {
         bvi_problem found;
         size_t json_size = 0;
+        uint64_t bin_size = 0;
         json doc;
-        if (!bvi_precheck_gltf(bytes, binary, doc, json_size, found)) {
+        if (!bvi_precheck_gltf(bytes, file_size_, binary, doc, json_size, bin_size, found)) {
             return invalid(found.where, found.what);
         }
         if (doc.contains("buffers")) {
@@ -359,11 +383,21 @@ private:
             for (const json &buffer : doc["buffers"]) {
                 const std::string &uri = buffer.contains("uri") ? buffer["uri"].get_ref<const std::string &>() : no_uri;
                 bool external = !uri.empty() && uri.compare(0, 5, "data:") != 0;
-                json_buffers_.push_back({external ? uri : "", external, buffer["byteLength"].get<uint64_t>()});
+                json_buffers_.push_back({external ? uri : "", external, external, buffer["byteLength"].get<uint64_t>()});
             }
         }
         // The plan first: it follows the Draco extensions to their bufferViews.
-        bool rewrite = bvi_plan_buffers(doc, options_.scene, binary, json_size, bytes, sandbox_, buffer_plan_);
+        bvi_glb_bin bin{real_path_, file_size_, 28 + uint64_t(json_size)};
+        bool rewrite = bvi_plan_buffers(doc, options_.scene, binary && bin_size ? &bin : nullptr, sandbox_, buffer_plan_);
+        std::string error;
+        if (buffer_plan_.bin_chunk_read) {
+            bytes.resize(20 + json_size); // tinygltf reads the chunk's buffer as a file (gltf_ranges.h)
+            for (const bvi_buffer_plan::compacted &buffer : buffer_plan_.buffers) {
+                json_buffers_[buffer.buffer].read |= buffer.uri.empty();
+            }
+        } else if (binary && !read_to(file_size_, bytes, error)) {
+            return invalid("", error);
+        }
         draco_ = bvi_hide_draco(doc);
         if (rewrite || !draco_.empty()) {
             bvi_rewrite_json(doc, binary, json_size, bytes);
@@ -379,7 +413,7 @@ private:
         size_t k = model_.buffers.size();
         size_t files_before = 0;
         for (size_t i = 0; i < k && i < json_buffers_.size(); i++) {
-            files_before += json_buffers_[i].file;
+            files_before += json_buffers_[i].read;
         }
         if (k < json_buffers_.size() && json_buffers_[k].file && fs_log_.reads == files_before + 1) {
             const json_buffer &buffer = json_buffers_[k];
@@ -1150,6 +1184,8 @@ private:
     bv_load_report &report_;
     std::string file_;
     bvi_sandbox sandbox_;
+    std::string real_path_; // the file's, as read
+    uint64_t file_size_ = 0;
     logged_fs fs_log_;
     bvi_buffer_plan buffer_plan_;
     std::vector<json_buffer> json_buffers_;

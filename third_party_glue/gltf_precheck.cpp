@@ -32,12 +32,17 @@ std::string hex_bytes(const unsigned char *p, size_t n)
 
 // glTF 2.0 section 4.4: a 12-byte header (magic "glTF", version 2, the file's length), a JSON
 // chunk, then optionally a BIN chunk; a chunk is an 8-byte header (length, type), then its data.
-// On success `json_at`, `json_size` and `bin_size` (0: none) describe the chunks.
-bool check_glb_layout(const std::vector<unsigned char> &bytes, size_t &json_at, size_t &json_size,
-                      size_t &bin_size, bvi_problem &out)
+// Of the file (`size` bytes) only its first bvi_glb_head_size bytes are looked at (`bytes` may
+// hold no more): the BIN chunk's data is checked by its length alone. On success `json_at`,
+// `json_size` and `bin_size` (0: none) describe the chunks.
+bool check_glb_layout(const std::vector<unsigned char> &bytes, uint64_t file_size, size_t &json_at,
+                      size_t &json_size, uint64_t &bin_size, bvi_problem &out)
 {
     const unsigned char *p = bytes.data();
-    size_t size = bytes.size();
+    if (bytes.size() < bvi_glb_head_size(bytes, file_size)) { // the loader's mistake, never the file's
+        return out.set("GLB header", "not read as far as its checks need");
+    }
+    size_t size = size_t(file_size);
     if (size < 12) {
         return out.set("GLB header", size == 0 ? "the file is empty"
                                                : "the file is " + std::to_string(size) +
@@ -610,12 +615,22 @@ private:
 
 } // namespace
 
-bool bvi_precheck_gltf(const std::vector<unsigned char> &bytes, bool binary, nlohmann::json &doc,
-                       size_t &json_size, bvi_problem &out)
+uint64_t bvi_glb_head_size(const std::vector<unsigned char> &first, uint64_t file_size)
 {
-    size_t json_at = 0, bin_size = 0;
+    if (first.size() < 20 || file_size < 20) {
+        return first.size();
+    }
+    uint64_t json_end = 20 + uint64_t(read_u32le(first.data() + 12));
+    return json_end > file_size ? first.size() : std::min(file_size, json_end + 8);
+}
+
+bool bvi_precheck_gltf(const std::vector<unsigned char> &bytes, uint64_t file_size, bool binary,
+                       nlohmann::json &doc, size_t &json_size, uint64_t &bin_size, bvi_problem &out)
+{
+    size_t json_at = 0;
     json_size = bytes.size();
-    return (!binary || check_glb_layout(bytes, json_at, json_size, bin_size, out)) &&
+    bin_size = 0;
+    return (!binary || check_glb_layout(bytes, file_size, json_at, json_size, bin_size, out)) &&
            check_json_text(bytes.data() + json_at, json_size, out) &&
            parse_json(bytes.data() + json_at, json_size, doc, out) &&
            json_checker(doc, binary, bin_size, out).run();

@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cstring>
 
 namespace {
 
@@ -227,48 +226,25 @@ bool plan_ranges(const json &views, const std::vector<size_t> &needed, uint64_t 
     uint64_t kept = 0, cursor = 0;
     for (range &r : ranges) {
         kept += r.length;
-        r.to = cursor + (r.from - cursor) % keep_alignment; // never past r.from: compacting in place is safe
+        r.to = cursor + (r.from - cursor) % keep_alignment;
         cursor = r.to + r.length;
     }
-    compacted_size = std::max<uint64_t>(4, (cursor + 3) / 4 * 4); // a GLB chunk's length is a multiple of 4
+    compacted_size = std::max<uint64_t>(4, (cursor + 3) / 4 * 4); // never 0, even when nothing is needed
     return length - kept > min_unneeded_bytes && length - kept > length / 4;
 }
 
-void put_u32le(unsigned char *p, uint64_t value)
-{
-    for (int i = 0; i < 4; i++) {
-        p[i] = uint8_t(value >> (8 * i));
-    }
-}
-
-// The BIN chunk of the GLB `bytes` cut down to `ranges`, in place (each moves toward the start).
-void compact_bin_chunk(std::vector<unsigned char> &bytes, size_t json_size, const std::vector<range> &ranges,
-                       uint64_t compacted_size)
-{
-    size_t header = 20 + json_size, data = header + 8;
-    uint64_t cursor = 0;
-    for (const range &r : ranges) {
-        std::memset(bytes.data() + data + cursor, 0, size_t(r.to - cursor));
-        std::memmove(bytes.data() + data + r.to, bytes.data() + data + r.from, size_t(r.length));
-        cursor = r.to + r.length;
-    }
-    std::memset(bytes.data() + data + cursor, 0, size_t(compacted_size - cursor));
-    bytes.resize(data + size_t(compacted_size));
-    put_u32le(bytes.data() + header, compacted_size);
-    put_u32le(bytes.data() + 8, bytes.size());
-}
-
-// The buffer read from its file, only `ranges` of it; false (nothing changed) when it cannot be.
-bool read_compacted(const bvi_sandbox &sandbox, const std::string &uri, uint64_t length,
+// Only `ranges` of the buffer, read from the file `path` of `file_size` bytes where the buffer
+// starts at `at`; false (nothing changed) when it cannot be.
+bool read_compacted(const bvi_sandbox &sandbox, const std::string &path, uint64_t file_size, uint64_t at,
                     const std::vector<range> &ranges, uint64_t compacted_size, std::vector<unsigned char> &out)
 {
     std::vector<bvi_file_part> parts;
     for (const range &r : ranges) {
-        parts.push_back({r.from, r.length, r.to});
+        parts.push_back({at + r.from, r.length, r.to});
     }
     out.assign(size_t(compacted_size), 0);
     std::string error; // the whole read will say it again, as it always has
-    return bvi_sandbox_read_parts(sandbox, bvi_sandbox_buffer_path(sandbox, uri), length, parts, out, error);
+    return bvi_sandbox_read_parts(sandbox, path, file_size, parts, out, error);
 }
 
 // The needed views of a compacted buffer at their new offsets; the others at its first byte.
@@ -292,8 +268,8 @@ void rewrite_views(json &views, const std::vector<size_t> &on_buffer, const std:
 
 } // namespace
 
-bool bvi_plan_buffers(json &doc, int scene, bool binary, size_t json_size, std::vector<unsigned char> &bytes,
-                      const bvi_sandbox &sandbox, bvi_buffer_plan &plan)
+bool bvi_plan_buffers(json &doc, int scene, const bvi_glb_bin *bin, const bvi_sandbox &sandbox,
+                      bvi_buffer_plan &plan)
 {
     plan = bvi_buffer_plan{};
     const json &buffers = top(doc, "buffers");
@@ -337,7 +313,7 @@ bool bvi_plan_buffers(json &doc, int scene, bool binary, size_t json_size, std::
         auto uri = buffer.find("uri");
         bool bin_chunk = uri == buffer.end();
         bool data_uri = !bin_chunk && uri->get_ref<const std::string &>().compare(0, 5, "data:") == 0;
-        if (bin_chunk ? !binary || bin_buffers != 1 : data_uri) {
+        if (bin_chunk ? !bin || bin_buffers != 1 : data_uri) {
             continue; // a data: URI is in memory already; BIN chunks shared by buffers are rare
         }
         uint64_t length = buffer["byteLength"].get<uint64_t>(), compacted_size = 0;
@@ -345,15 +321,15 @@ bool bvi_plan_buffers(json &doc, int scene, bool binary, size_t json_size, std::
         if (!plan_ranges(views, needed_on[b], length, ranges, compacted_size)) {
             continue;
         }
-        bvi_buffer_plan::compacted record{b, bin_chunk ? "" : uri->get<std::string>(), "", {}};
-        if (bin_chunk) {
-            compact_bin_chunk(bytes, json_size, ranges, compacted_size);
-        } else if (!read_compacted(sandbox, record.uri, length, ranges, compacted_size, record.data)) {
+        bvi_buffer_plan::compacted record{b, bin_chunk ? "" : uri->get<std::string>(), marker_stem + std::to_string(b), {}};
+        bool got = bin_chunk ? read_compacted(sandbox, bin->path, bin->file_size, bin->at, ranges, compacted_size, record.data)
+                              : read_compacted(sandbox, bvi_sandbox_buffer_path(sandbox, record.uri), length, 0, ranges,
+                                               compacted_size, record.data);
+        if (!got) {
             continue;
-        } else {
-            record.marker = marker_stem + std::to_string(b);
-            buffer["uri"] = record.marker;
         }
+        plan.bin_chunk_read |= bin_chunk;
+        buffer["uri"] = record.marker;
         buffer["byteLength"] = compacted_size;
         if (!on_buffer[b].empty()) { // (a file without bufferViews must not get a null one)
             rewrite_views(doc["bufferViews"], on_buffer[b], needed, ranges, plan);

@@ -663,8 +663,8 @@ static void check_default_scene(const bv_scene *scene, const bvt_unused_scene *f
     CHECK(r->images.skipped_bytes == with_uri, "images skipped %llu B, expected %llu B (bufferView "
           "%llu + file %llu)", (unsigned long long)r->images.skipped_bytes, (unsigned long long)with_uri,
           (unsigned long long)file->big_image_png_bytes, (unsigned long long)file->uri_image_png_bytes);
-    /* Of the buffer, only the triangle's views are read from the .bin (or kept of the GLB's BIN
-     * chunk): the 12 MB of the unused mesh and image never are. */
+    /* Of the buffer, only the triangle's views are read from the .bin (or the GLB's BIN chunk):
+     * the 12 MB of the unused mesh and image never are (check_bytes_read holds the kernel to it). */
     uint64_t unread = file->buffer_bytes - file->used_buffer_bytes;
     CHECK(r->buffers.loaded == 1 && r->buffers.skipped == 0 && r->buffers.loaded_bytes == file->used_buffer_bytes &&
               r->buffers.skipped_bytes == unread,
@@ -706,6 +706,47 @@ static void check_everything_used(const bv_scene *scene, const bvt_unused_scene 
     CHECK(patterns == 3, "%d of 3 decoded images hold the pattern written", patterns);
 }
 
+/* Bytes this process has read so far through read(2) and pread(2), all threads (Linux's
+ * /proc/self/io rchar): the kernel's count, against which the load report's claim that a buffer's
+ * unneeded bytes are never read is checked. -1 where there is none. */
+static long long bytes_read_so_far(void)
+{
+    FILE *file = fopen("/proc/self/io", "r");
+    long long n = -1;
+    char line[128];
+    while (file && fgets(line, sizeof line, file) && sscanf(line, "rchar: %lld", &n) != 1) {
+    }
+    if (file) {
+        fclose(file);
+    }
+    return n;
+}
+
+static long long file_bytes(const char *path)
+{
+    struct stat info;
+    return stat(path, &info) == 0 ? (long long)info.st_size : -1;
+}
+
+/* The load of `file` (its default scene) read at most what the report says it read: its files
+ * (the .gltf and .bin, or the .glb) less the buffer bytes the report says were never read, and
+ * 64 KiB for anything else (such as /proc/self/io). Before GLBs were read in parts, the GLB's load
+ * read all of its 12.7 MB. */
+static void check_bytes_read(const bvt_unused_scene *file, long long read, const bv_scene *scene)
+{
+    if (read < 0 || !scene) {
+        return;
+    }
+    bv_scene_info info = info_of(scene);
+    const bv_load_report *r = &info.load;
+    bool glb = strstr(file->gltf_path, ".glb") != NULL;
+    long long files = file_bytes(file->gltf_path) + (glb ? 0 : (long long)file->buffer_bytes);
+    long long bound = files - (long long)r->buffers.skipped_bytes + 65536;
+    printf("  read by the process: %lld B of %lld B (at most %lld B by the report)\n", read, files, bound);
+    CHECK(read <= bound, "%s: the process read %lld B, more than the %lld B the report allows (%llu B of "
+          "buffers never read)", file->gltf_path, read, bound, (unsigned long long)r->buffers.skipped_bytes);
+}
+
 static void test_skip_unused(void)
 {
     bvt_unused_scene with, without, glb;
@@ -719,11 +760,20 @@ static void test_skip_unused(void)
     /* The .gltf with its .bin, and the same as a GLB (the buffer in the BIN chunk). */
     const bvt_unused_scene *files[] = {&with, &glb};
     for (size_t i = 0; i < 2; i++) {
+        long long before = bytes_read_so_far();
         bv_scene *a = load(files[i]->gltf_path);
+        long long read_default = before < 0 ? -1 : bytes_read_so_far() - before;
+        before = bytes_read_so_far();
         bv_scene *all = load_desc(files[i]->gltf_path, (bv_scene_desc){.override_scene = true, .scene = 1});
+        long long read_all = before < 0 ? -1 : bytes_read_so_far() - before;
         printf("%s\n", files[i]->gltf_path);
         if (a) check_default_scene(a, files[i], true);
+        check_bytes_read(files[i], read_default, a);
         if (all) check_everything_used(all, files[i]);
+        /* The counter sees the reads: the whole buffer when everything is drawn. */
+        CHECK(read_all < 0 || read_all >= (long long)files[i]->buffer_bytes, "%s, scene 1: the process read "
+              "only %lld B of the %llu B buffer", files[i]->gltf_path, read_all,
+              (unsigned long long)files[i]->buffer_bytes);
         bv_scene_destroy(all);
         bv_scene_destroy(a);
     }

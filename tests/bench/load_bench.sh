@@ -82,7 +82,8 @@ for relative in DamagedHelmet/glTF-Binary/DamagedHelmet.glb NormalTangentTest/gl
     notes+=("$(basename "$relative"): $(field images "$last") images on $(field threads "$last") threads, $(field triangles "$last") triangles; baseline: $(grep -h '^tinygltf' "$work/baseline.err" | head -1)")
 done
 echo
-echo "rest: bv_scene_create outside the three phases (reading the main file, flat normals, tangents)."
+echo "rest: bv_scene_create outside the three phases (reading a .gltf, or a GLB's header and JSON chunk"
+echo "      (its BIN chunk is read in parse), flat normals, tangents)."
 if [ -s "$work/refused.note" ]; then
     echo "*: Debian's tinygltf has no Draco and refuses the file ($(cat "$work/refused.note")); the figure is"
     echo "   its default decoding (tinygltf::LoadImageData, stb_image, to RGBA) of the same images alone."

@@ -461,8 +461,8 @@ def extension_cases(c):
 
 
 def unused_tail_cases(c):
-    """A buffer of which over 1 MiB is not needed is read only in the needed ranges (or compacted
-    in a GLB's BIN chunk; see gltf_ranges.h): what it loads and the errors it gives must be the
+    """A buffer of which over 1 MiB is not needed is read only in the needed ranges (of its file or
+    of a GLB's BIN chunk; see gltf_ranges.h): what it loads and the errors it gives must be the
     same as for a buffer read whole, sizes named as the file gives them."""
     tail = b"\x5a" * (2 << 20)  # after the triangle: 2 MiB that no bufferView of the scene reaches
     big = base_bin() + tail

@@ -110,9 +110,9 @@ typedef struct bv_load_report {
     bv_load_counts primitives; /* bytes: the vertex and index data converted */
     bv_load_counts accessors;  /* bytes: as stored in the file */
     bv_load_counts images;     /* bytes: decoded pixels (loaded) or encoded file bytes (skipped) */
-    bv_load_counts buffers;    /* bytes: read from the buffer's file or kept of the GLB's BIN
-                                * chunk (loaded), or never read or dropped from it before
-                                * parsing (skipped); skipped: buffers of which nothing was needed.
+    bv_load_counts buffers;    /* bytes: read from the buffer's file or the GLB's BIN chunk
+                                * (loaded), or never read (skipped); skipped: buffers of which
+                                * nothing was needed.
                                 * A buffer with much that the drawn scene does not need is read
                                 * only in the needed ranges; a smaller one is read whole. */
     uint32_t warnings;
