@@ -118,13 +118,16 @@ static bool same_asset(const char *a, const char *b)
     return (!a && !b) || (a && b && strcmp(a, b) == 0);
 }
 
-static loaded_scene *scene_for(batch_state *state, const char *asset)
+/* The asset's scene, loaded on first use; *fresh says whether this call loaded it. */
+static loaded_scene *scene_for(batch_state *state, const char *asset, bool *fresh)
 {
+    *fresh = false;
     for (uint32_t i = 0; i < state->scene_count; i++) {
         if (same_asset(state->scenes[i].asset, asset)) {
             return &state->scenes[i];
         }
     }
+    *fresh = true;
     loaded_scene *loaded = &state->scenes[state->scene_count++];
     *loaded = (loaded_scene){.asset = asset};
     double started = now_ms();
@@ -183,11 +186,8 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
 {
     const bvi_batch_job *job = &state->file.jobs[index];
     job_result *result = &state->results[index];
-    bool first_load = true;
-    for (uint32_t i = 0; i < state->scene_count; i++) {
-        first_load = first_load && !same_asset(state->scenes[i].asset, job->asset);
-    }
-    loaded_scene *loaded = scene_for(state, job->asset);
+    bool first_load;
+    loaded_scene *loaded = scene_for(state, job->asset, &first_load);
     result->load_ms = first_load ? loaded->load_ms : 0.0;
     if (!loaded->scene) {
         result->status = JOB_FAILED;

@@ -8,44 +8,14 @@
 
 #include <stdlib.h>
 
-/* The #define that selects the decode of shaders/normal_decode.glsl. */
-static const char *format_define(bv_normal_format format)
-{
-    switch (format) {
-    case BV_NORMAL_FORMAT_RG8:
-    case BV_NORMAL_FORMAT_BC5:
-    case BV_NORMAL_FORMAT_BC5_DRIVER: return "#define NORMAL_FORMAT_RG 1\n";
-    case BV_NORMAL_FORMAT_OCT8: return "#define NORMAL_FORMAT_OCT 1\n";
-    case BV_NORMAL_FORMAT_RGB16F: return "#define NORMAL_FORMAT_FLOAT 1\n";
-    default: return "";
-    }
-}
-
-
 /* Compiled for each check rather than cached in the context: a check is a measurement, run once
  * per map, and the renderer's cache is keyed on its own features. */
 static bv_result build_program(const bv_context *context, bv_normal_format format, GLuint *out)
 {
     const char *vertex_parts[] = {context->glsl_version_line, bvi_shader_normal_check_vert};
-    const char *fragment_parts[] = {context->glsl_version_line, format_define(format),
+    const char *fragment_parts[] = {context->glsl_version_line, bvi_normal_format_define(format),
                                     bvi_shader_normal_decode_glsl, bvi_shader_normal_check_frag};
-    GLuint vertex = bvi_shader_compile(GL_VERTEX_SHADER, vertex_parts, 2, "normal_check.vert");
-    if (!vertex) {
-        return BV_ERROR_GL;
-    }
-    GLuint fragment = bvi_shader_compile(GL_FRAGMENT_SHADER, fragment_parts, 4, "normal_check.frag");
-    if (!fragment) {
-        glDeleteShader(vertex);
-        return BV_ERROR_GL;
-    }
-    GLuint program = bvi_program_link(vertex, fragment);
-    glDeleteShader(vertex);
-    glDeleteShader(fragment);
-    if (!program) {
-        return BV_ERROR_GL; /* bvi_program_link said why */
-    }
-    *out = program;
-    return BV_SUCCESS;
+    return bvi_program_build(vertex_parts, 2, fragment_parts, 4, "normal_check", out);
 }
 
 /* The GL state the check changes, to be put back for the renderer. */

@@ -43,6 +43,17 @@ static const char *const view_defines[BV_VIEW_COUNT] = {
     [BV_VIEW_ERROR] = "#define VIEW_ERROR 1\n",
 };
 
+const char *bvi_normal_format_define(bv_normal_format format)
+{
+    uint32_t feature = bvi_normal_format_feature(format);
+    for (size_t i = 0; feature && i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
+        if (feature_defines[i].feature == feature) {
+            return feature_defines[i].define;
+        }
+    }
+    return "";
+}
+
 uint32_t bvi_normal_format_feature(bv_normal_format format)
 {
     switch (format) {
@@ -55,10 +66,11 @@ uint32_t bvi_normal_format_feature(bv_normal_format format)
     }
 }
 
-static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t features,
-                             const char *const *sources, const char *name)
+/* A stage's source: the #version line, the features' #defines, then `sources` (NULL-terminated).
+ * Returns the number of parts. */
+static GLsizei collect_parts(const char *version_line, uint32_t features,
+                             const char *const *sources, const char *parts[32])
 {
-    const char *parts[32];
     GLsizei count = 0;
     parts[count++] = version_line;
     for (size_t i = 0; i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
@@ -73,10 +85,7 @@ static GLuint compile_shader(GLenum stage, const char *version_line, uint32_t fe
     for (; *sources; sources++) {
         parts[count++] = *sources;
     }
-
-    char label[128];
-    snprintf(label, sizeof label, "%s (features 0x%x)", name, (unsigned)features);
-    return bvi_shader_compile(stage, parts, count, label);
+    return count;
 }
 
 GLuint bvi_shader_compile(GLenum stage, const char *const *parts, GLsizei count, const char *name)
@@ -94,6 +103,32 @@ GLuint bvi_shader_compile(GLenum stage, const char *const *parts, GLsizei count,
         return 0;
     }
     return shader;
+}
+
+bv_result bvi_program_build(const char *const *vertex_parts, GLsizei vertex_count,
+                            const char *const *fragment_parts, GLsizei fragment_count,
+                            const char *name, GLuint *out_program)
+{
+    char label[160];
+    snprintf(label, sizeof label, "%s (vertex)", name);
+    GLuint vertex = bvi_shader_compile(GL_VERTEX_SHADER, vertex_parts, vertex_count, label);
+    if (!vertex) {
+        return BV_ERROR_GL;
+    }
+    snprintf(label, sizeof label, "%s (fragment)", name);
+    GLuint fragment = bvi_shader_compile(GL_FRAGMENT_SHADER, fragment_parts, fragment_count, label);
+    if (!fragment) {
+        glDeleteShader(vertex);
+        return BV_ERROR_GL;
+    }
+    GLuint program = bvi_program_link(vertex, fragment);
+    glDeleteShader(vertex);
+    glDeleteShader(fragment);
+    if (!program) {
+        return BV_ERROR_GL; /* bvi_program_link said why */
+    }
+    *out_program = program;
+    return BV_SUCCESS;
 }
 
 GLuint bvi_program_link(GLuint vertex, GLuint fragment)
@@ -190,22 +225,16 @@ static bv_result build_program(bv_context *context, uint32_t features, bvi_progr
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
     const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
                                             bvi_shader_pbr_glsl, bvi_shader_bump_frag, NULL};
-    GLuint vertex = compile_shader(GL_VERTEX_SHADER, version, features, vertex_sources,
-                                   "bump.vert");
-    if (!vertex) {
-        return BV_ERROR_GL;
-    }
-    GLuint fragment = compile_shader(GL_FRAGMENT_SHADER, version, features, fragment_sources,
-                                     "bump.frag");
-    if (!fragment) {
-        glDeleteShader(vertex);
-        return BV_ERROR_GL;
-    }
-    GLuint program = bvi_program_link(vertex, fragment);
-    glDeleteShader(vertex);
-    glDeleteShader(fragment);
-    if (!program) {
-        return BV_ERROR_GL;
+    const char *vertex_parts[32], *fragment_parts[32];
+    GLsizei vertex_count = collect_parts(version, features, vertex_sources, vertex_parts);
+    GLsizei fragment_count = collect_parts(version, features, fragment_sources, fragment_parts);
+    char name[64];
+    snprintf(name, sizeof name, "bump (features 0x%x)", (unsigned)features);
+    GLuint program = 0;
+    bv_result result = bvi_program_build(vertex_parts, vertex_count, fragment_parts, fragment_count,
+                                         name, &program);
+    if (result != BV_SUCCESS) {
+        return result;
     }
     *out = (bvi_program){.features = features, .program = program};
     find_uniforms(out);

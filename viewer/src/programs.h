@@ -78,6 +78,12 @@ typedef struct bvi_program {
  * bv_last_error; and two stages linked into a program (0 on failure, the shaders kept). */
 GLuint bvi_shader_compile(GLenum stage, const char *const *parts, GLsizei count, const char *name);
 GLuint bvi_program_link(GLuint vertex, GLuint fragment);
+/* Both stages compiled and linked, the shaders deleted; BV_ERROR_GL with the log on failure. */
+bv_result bvi_program_build(const char *const *vertex_parts, GLsizei vertex_count,
+                            const char *const *fragment_parts, GLsizei fragment_count,
+                            const char *name, GLuint *out_program);
+/* The #define that selects a format's decode in shaders/normal_decode.glsl ("" for RGB8). */
+const char *bvi_normal_format_define(bv_normal_format format);
 
 /* The program for `features`, compiled and cached on first use. */
 bv_result bvi_program_get(bv_context *context, uint32_t features, const bvi_program **out_program);

@@ -338,21 +338,18 @@ static bv_result bind_color_texture(bv_scene *scene, const bvi_texture_ref *ref,
 static bv_result bind_normal_texture(bv_scene *scene, const bvi_texture_ref *ref,
                                      const bv_view_desc *desc)
 {
-    GLuint normal = 0, toksvig = 0, reference = 0, unused = 0;
+    bvi_normal_request request = {.format = desc->normal_format, .toksvig = desc->toksvig,
+                                  .reference = desc->view == BV_VIEW_ERROR};
+    bvi_normal_textures textures;
     glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
-    bv_result result = bvi_scene_normal_texture(scene, ref->image, desc->normal_format,
-                                                desc->toksvig, &normal, &toksvig);
-    if (result == BV_SUCCESS && desc->view == BV_VIEW_ERROR) {
-        result = bvi_scene_normal_texture(scene, ref->image, BV_NORMAL_FORMAT_RGB16F, false,
-                                          &reference, &unused);
-    }
+    bv_result result = bvi_scene_normal_texture(scene, ref->image, &request, &textures);
     if (result == BV_SUCCESS) {
-        bind_sampled(normal, ref, BVI_UNIT_NORMAL);
-        if (toksvig) {
-            bind_sampled(toksvig, ref, BVI_UNIT_TOKSVIG);
+        bind_sampled(textures.normal, ref, BVI_UNIT_NORMAL);
+        if (textures.toksvig) {
+            bind_sampled(textures.toksvig, ref, BVI_UNIT_TOKSVIG);
         }
-        if (reference) {
-            bind_sampled(reference, ref, BVI_UNIT_REFERENCE_NORMAL);
+        if (textures.reference) {
+            bind_sampled(textures.reference, ref, BVI_UNIT_REFERENCE_NORMAL);
         }
     }
     return result;

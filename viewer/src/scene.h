@@ -33,10 +33,20 @@ struct bv_scene {
 bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context);
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out);
 bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, GLuint *out);
-/* The image as a normal map in `format` (scene_normal_maps.c), and with `toksvig` its map of
- * mean lengths too (else *out_toksvig is 0). */
-bv_result bvi_scene_normal_texture(bv_scene *scene, int image, bv_normal_format format,
-                                   bool toksvig, GLuint *out_normal, GLuint *out_toksvig);
+/* The image as a normal map (scene_normal_maps.c): in `format`, with `toksvig` its map of mean
+ * lengths too, with `reference` also as rgb16f (the error view's reference); what is not asked
+ * for is 0. Everything missing is made from one float mip chain. */
+typedef struct bvi_normal_request {
+    bv_normal_format format;
+    bool toksvig, reference;
+} bvi_normal_request;
+
+typedef struct bvi_normal_textures {
+    GLuint normal, toksvig, reference;
+} bvi_normal_textures;
+
+bv_result bvi_scene_normal_texture(bv_scene *scene, int image, const bvi_normal_request *request,
+                                   bvi_normal_textures *out);
 void bvi_scene_release_gpu(bv_scene *scene);
 
 #endif

@@ -34,7 +34,10 @@ static void log_source_problems(const bv_scene *scene, int image, const bvi_norm
     }
 }
 
-static bv_result make_textures(bv_scene *scene, int image, bv_normal_format format, bool toksvig)
+/* Every texture asked for that is not there yet, from one float chain: the formats, and with
+ * `toksvig` the map of mean lengths. */
+static bv_result make_textures(bv_scene *scene, int image, const bv_normal_format *formats,
+                               int format_count, bool toksvig)
 {
     bvi_gpu_image *gpu = &scene->gpu_images[image];
     const bvi_image *source = &scene->data.images[image];
@@ -50,7 +53,12 @@ static bv_result make_textures(bv_scene *scene, int image, bv_normal_format form
         gpu->checked_as_normal_map = true;
     }
     double chained = now_ms();
-    if (!gpu->normal[format]) {
+    for (int f = 0; f < format_count && result == BV_SUCCESS; f++) {
+        bv_normal_format format = formats[f];
+        if (gpu->normal[format]) {
+            continue;
+        }
+        double encode_started = now_ms();
         bvi_encoded_map map;
         result = bvi_normal_map_encode(source, &chain, format, 0, &map);
         double encoded = now_ms();
@@ -61,7 +69,7 @@ static bv_result make_textures(bv_scene *scene, int image, bv_normal_format form
         bvi_log(scene->context, BV_LOG_INFO,
                 "normal map image %d (%dx%d, %d levels) as %s: chain %.1f ms, encode %.1f ms, "
                 "upload %.1f ms", image, source->width, source->height, chain.level_count,
-                bvi_normal_format_name(format), chained - started, encoded - chained,
+                bvi_normal_format_name(format), chained - started, encoded - encode_started,
                 now_ms() - encoded);
     }
     if (result == BV_SUCCESS && toksvig && !gpu->toksvig) {
@@ -71,17 +79,26 @@ static bv_result make_textures(bv_scene *scene, int image, bv_normal_format form
     return result;
 }
 
-bv_result bvi_scene_normal_texture(bv_scene *scene, int image, bv_normal_format format,
-                                   bool toksvig, GLuint *out_normal, GLuint *out_toksvig)
+bv_result bvi_scene_normal_texture(bv_scene *scene, int image, const bvi_normal_request *request,
+                                   bvi_normal_textures *out)
 {
     bvi_gpu_image *gpu = &scene->gpu_images[image];
-    if (!gpu->normal[format] || (toksvig && !gpu->toksvig)) {
-        bv_result result = make_textures(scene, image, format, toksvig);
+    bv_normal_format formats[2] = {request->format, BV_NORMAL_FORMAT_RGB16F};
+    int format_count = request->reference ? 2 : 1;
+    bool missing = (request->toksvig && !gpu->toksvig);
+    for (int f = 0; f < format_count; f++) {
+        missing = missing || !gpu->normal[formats[f]];
+    }
+    if (missing) {
+        bv_result result = make_textures(scene, image, formats, format_count, request->toksvig);
         if (result != BV_SUCCESS) {
             return result;
         }
     }
-    *out_normal = gpu->normal[format];
-    *out_toksvig = toksvig ? gpu->toksvig : 0;
+    *out = (bvi_normal_textures){
+        .normal = gpu->normal[request->format],
+        .toksvig = request->toksvig ? gpu->toksvig : 0,
+        .reference = request->reference ? gpu->normal[BV_NORMAL_FORMAT_RGB16F] : 0,
+    };
     return BV_SUCCESS;
 }
