@@ -20,6 +20,8 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 # the library is found through its pkg-config file instead.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(draco CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
@@ -48,7 +50,20 @@ add_custom_command(
     DEPENDS ${BV_SHADERS} ${CMAKE_SOURCE_DIR}/scripts/embed_shaders.cmake
     COMMENT "Embedding GLSL shaders")
 
-# The C++ glue: tinygltf (with Draco) and OpenImageIO behind extern "C" functions.
+# OpenImageIO, for image files that are neither PNG nor JPEG, is a module of its own: linking it
+# into the binary would load its 260 shared libraries at every start (0.5 s, 130 MiB measured).
+# The module's file is embedded in the binary (which still runs from anywhere) and loaded from
+# memory on first use (viewer/src/oiio_loader.c).
+add_library(bumpview_oiio MODULE third_party_glue/oiio_module.cpp)
+target_compile_options(bumpview_oiio PRIVATE ${BV_WARNINGS} -fvisibility=hidden)
+target_link_libraries(bumpview_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(bumpview_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/modules)
+set(BV_OIIO_MODULE_FILE ${CMAKE_BINARY_DIR}/modules/libbumpview_oiio.so)
+set(BV_OIIO_BLOB_C ${CMAKE_BINARY_DIR}/generated/oiio_module_blob.c)
+configure_file(scripts/oiio_module_blob.c.in ${BV_OIIO_BLOB_C} @ONLY)
+set_source_files_properties(${BV_OIIO_BLOB_C} PROPERTIES OBJECT_DEPENDS ${BV_OIIO_MODULE_FILE})
+
+# The C++ glue: tinygltf (with Draco) behind extern "C" functions.
 add_library(bumpview_glue OBJECT
     third_party_glue/tinygltf_impl.cpp
     third_party_glue/batch_jobs.cpp
@@ -60,13 +75,12 @@ add_library(bumpview_glue OBJECT
     third_party_glue/gltf_ranges.cpp
     third_party_glue/gltf_rewrite.cpp
     third_party_glue/gltf_write.cpp
-    third_party_glue/image_decode.cpp
-    third_party_glue/image_io.cpp)
+    third_party_glue/image_decode.cpp)
 target_include_directories(bumpview_glue PRIVATE viewer/include viewer/src third_party_glue)
 # tinygltf's own code is not ours to fix; its warnings would bury ours.
 target_compile_options(bumpview_glue PRIVATE ${BV_WARNINGS})
 set_source_files_properties(third_party_glue/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
-target_link_libraries(bumpview_glue PRIVATE PkgConfig::OIIO draco::draco nlohmann_json::nlohmann_json)
+target_link_libraries(bumpview_glue PRIVATE draco::draco nlohmann_json::nlohmann_json)
 
 # The static core library: viewer/ + samples' built-in scene + the glue.
 add_library(bumpview_core STATIC
@@ -79,6 +93,11 @@ add_library(bumpview_core STATIC
     viewer/src/flat_normals.c
     viewer/src/half_float.c
     viewer/src/image.c
+    viewer/src/image_codec.c
+    viewer/src/image_file.c
+    viewer/src/jpeg_codec.c
+    viewer/src/oiio_loader.c
+    viewer/src/png_codec.c
     viewer/src/image_compare.c
     viewer/src/large_alloc.c
     viewer/src/math3d.c
@@ -102,6 +121,7 @@ add_library(bumpview_core STATIC
     samples/sample_scene.c
     samples/sample_textures.c
     ${BV_SHADER_C}
+    ${BV_OIIO_BLOB_C}
     $<TARGET_OBJECTS:bumpview_glue>)
 target_include_directories(bumpview_core
     PUBLIC viewer/include
@@ -109,7 +129,9 @@ target_include_directories(bumpview_core
 target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNINGS}>)
 target_link_libraries(bumpview_core
-    PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
+    PUBLIC OpenGL::OpenGL OpenGL::EGL PNG::PNG JPEG::JPEG draco::draco Threads::Threads m
+           ${CMAKE_DL_LIBS})
+add_dependencies(bumpview_core bumpview_oiio)
 
 add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c
     viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)

@@ -16,7 +16,7 @@ set(BV_CLI_CASES
     help version no_arguments unknown_command unknown_option bad_size missing_output
     shot_size shot_from_other_directory deterministic_files verbose_info platform_device
     platform_bad_environment unwritable_directory output_is_directory unknown_extension_no_partial
-    no_egl_vendor reference_same reference_different reference_size_mismatch reference_missing
+    oiio_only_when_needed no_egl_vendor reference_same reference_different reference_size_mismatch reference_missing
     diff_command batch_run batch_bad_jobs)
 foreach(case IN LISTS BV_CLI_CASES)
     add_test(NAME cli.${case}

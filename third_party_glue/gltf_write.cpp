@@ -2,7 +2,7 @@
 // draw a node with its world matrix, images embedded as PNG. Tangents we generated are written
 // only when asked for (export), so that the built-in sample's file keeps saying it has none.
 #include "glue.h"
-#include "png_memory.h"
+#include "image_codec.h"
 #include "tinygltf_config.h"
 
 #include "write_output.h"
@@ -82,8 +82,14 @@ private:
     bool add_image(const bvi_image &image, std::string &error)
     {
         std::vector<unsigned char> png;
-        if (!bvi_png_encode_append(image.width, image.height, image.channels, image.pixels, png,
-                                   error)) {
+        auto append = [](void *user, const uint8_t *bytes, size_t size) {
+            auto &out = *static_cast<std::vector<unsigned char> *>(user);
+            out.insert(out.end(), bytes, bytes + size);
+            return true;
+        };
+        if (bvi_png_encode(image.width, image.height, image.channels, image.pixels, append, &png) !=
+            BV_SUCCESS) {
+            error = bv_last_error();
             return false;
         }
         tinygltf::Image out;

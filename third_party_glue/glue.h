@@ -1,4 +1,5 @@
-/* The C face of the C++ glue (tinygltf, Draco, OpenImageIO). Only plain C types of the core
+/* The C face of the C++ glue (tinygltf, Draco; OpenImageIO is a module of its own,
+ * oiio_module.h). Only plain C types of the core
  * cross it; every function catches its C++ exceptions and reports through bvi_fail. */
 #ifndef BV_GLUE_H
 #define BV_GLUE_H
@@ -9,11 +10,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Image files through OpenImageIO (image_io.cpp). Pixels are 8-bit, top row first. */
-bv_result bvi_glue_image_write(const char *path, int width, int height, int channels,
-                               const uint8_t *pixels);
-bv_result bvi_glue_image_read(const char *path, bvi_image *out);
 
 typedef struct bvi_load_options {
     const char *path;

@@ -1,9 +1,6 @@
 #include "image_decode.h"
 
-#include "large_alloc.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "image_codec.h"
 
 #include <algorithm>
 #include <atomic>
@@ -15,74 +12,6 @@
 #include <thread>
 
 namespace {
-
-// OpenImageIO picks a reader from the name; the bytes decide, not a URI's or mimeType's claim.
-// glTF's images are PNG or JPEG; anything else gets no name (and no reader).
-const char *name_for_format(const unsigned char *bytes, size_t size)
-{
-    static const unsigned char png[] = {0x89, 'P', 'N', 'G'};
-    if (size >= 4 && std::equal(png, png + 4, bytes)) {
-        return "image.png";
-    }
-    if (size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff) {
-        return "image.jpg";
-    }
-    return nullptr;
-}
-
-std::string hex_start(const unsigned char *bytes, size_t size)
-{
-    std::string out;
-    for (size_t i = 0; i < std::min<size_t>(size, 4); i++) {
-        char text[4];
-        std::snprintf(text, sizeof text, i ? " %02x" : "%02x", bytes[i]);
-        out += text;
-    }
-    return out;
-}
-
-uint32_t read_u32be(const unsigned char *p)
-{
-    return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
-}
-
-// The chunk layout of a PNG: the signature, then chunks (length, type, data, CRC) up to IEND,
-// each inside the file. OpenImageIO 2.4's libpng error handler returns to libpng, which then
-// prints "libpng error: ..." on stderr itself: a truncated file, the commonest damage, is caught
-// here instead. (Damage inside the compressed data still reaches libpng and its stray line.)
-bool check_png_chunks(const unsigned char *bytes, size_t size, std::string &problem)
-{
-    size_t at = 8;
-    while (size >= at && size - at >= 12) {
-        uint32_t length = read_u32be(bytes + at);
-        bool end = std::memcmp(bytes + at + 4, "IEND", 4) == 0;
-        if (length > size - at - 12) {
-            std::string type(reinterpret_cast<const char *>(bytes + at + 4), 4);
-            std::replace_if(type.begin(), type.end(), [](char c) { return !std::isalnum(uint8_t(c)); }, '?');
-            problem = "truncated PNG: its " + type + " chunk at byte " + std::to_string(at) +
-                      " runs past the end (" + std::to_string(size) + " bytes)";
-            return false;
-        }
-        at += 12 + size_t(length);
-        if (end) {
-            return true;
-        }
-    }
-    problem = "truncated PNG: it ends after " + std::to_string(size) + " bytes without an IEND chunk";
-    return false;
-}
-
-// OpenImageIO's messages run over several lines; ours are one.
-std::string one_line(std::string text)
-{
-    while (!text.empty() && text.back() == '\n') {
-        text.pop_back();
-    }
-    for (size_t at; (at = text.find('\n')) != std::string::npos;) {
-        text.replace(at, 1, "; ");
-    }
-    return text;
-}
 
 bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint32_t max_side,
                 bvi_image &out, std::string &error)
@@ -102,81 +31,34 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
         error = source.name + ": empty image";
         return false;
     }
-    const char *format = name_for_format(bytes, size);
-    if (!format) {
-        error = source.name + ": not a PNG or JPEG image (it starts with bytes " +
-                hex_start(bytes, size) + ")";
+    // glTF's images are PNG or JPEG, and the bytes decide, not a URI's or mimeType's claim.
+    if (bvi_codec_sniff(bytes, size) == BVI_CODEC_UNKNOWN) {
+        std::string start;
+        for (size_t i = 0; i < std::min<size_t>(size, 4); i++) {
+            char hex[4];
+            std::snprintf(hex, sizeof hex, i ? " %02x" : "%02x", bytes[i]);
+            start += hex;
+        }
+        error = source.name + ": not a PNG or JPEG image (it starts with bytes " + start + ")";
         return false;
     }
-    std::string problem;
-    if (std::strcmp(format, "image.png") == 0 && !check_png_chunks(bytes, size, problem)) {
-        error = source.name + ": " + problem;
+    bv_result result = bvi_image_decode(source.name.c_str(), bytes, size, max_side, &out);
+    if (result == BV_ERROR_UNSUPPORTED) {
+        error = source.name + ": a CMYK JPEG, which glTF does not allow";
         return false;
     }
-    OIIO::Filesystem::IOMemReader memory(bytes, size);
-    // glTF's colours are not premultiplied, and OpenImageIO premultiplies PNG alpha unless told
-    // not to (an RGBA texel (200, 100, 50, 64) read back as (50, 25, 12)). With a configuration
-    // spec, OpenImageIO 2.4 takes the proxy only from the spec's "oiio:ioproxy" attribute.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    void *proxy = &memory;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(format, &config);
-    if (!input) {
-        error = source.name + ": cannot decode image: " + one_line(OIIO::geterror());
+    if (result != BV_SUCCESS) {
+        error = bv_last_error();
         return false;
     }
-    const OIIO::ImageSpec &spec = input->spec();
-    if (spec.width < 1 || spec.height < 1 || spec.depth != 1 || spec.nchannels < 1) {
-        error = source.name + ": image has no pixels";
-        return false;
-    }
-    if (uint32_t(spec.width) > max_side || uint32_t(spec.height) > max_side) {
-        error = source.name + ": image of " + std::to_string(spec.width) + "x" +
-                std::to_string(spec.height) + " is over the size limit of " +
-                std::to_string(max_side) + " per side (--max-image-size raises it)";
-        return false;
-    }
-    int channels = std::min(spec.nchannels, 4);
-    size_t bytes_out = size_t(spec.width) * size_t(spec.height) * size_t(channels);
-    uint8_t *pixels = static_cast<uint8_t *>(bvi_large_alloc(bytes_out));
-    if (!pixels) {
-        error = source.name + ": out of memory";
-        return false;
-    }
-    if (!bvi_read_pixels8(*input, channels, pixels)) {
-        bvi_large_free(pixels);
-        error = source.name + ": cannot decode image: " + one_line(input->geterror());
-        return false;
-    }
-    out.width = spec.width;
-    out.height = spec.height;
-    out.channels = channels;
-    out.pixels = pixels;
     return true;
 }
 
 } // namespace
 
-// 8-bit images, nearly all of glTF's, are read in their native layout in one call: OpenImageIO
-// 2.4's read_image converts scanline by scanline even when nothing needs converting, which made
-// a 2048x2048 JPEG decode take 45 ms instead of 8 (measured on DamagedHelmet's). Other formats
-// (16-bit PNG) go through the converting path to 8 bits.
-bool bvi_read_pixels8(OIIO::ImageInput &input, int channels, uint8_t *pixels)
-{
-    const OIIO::ImageSpec &spec = input.spec();
-    if (spec.format == OIIO::TypeDesc::UINT8 && spec.channelformats.empty() && channels == spec.nchannels) {
-        return input.read_native_scanlines(0, 0, spec.y, spec.y + spec.height, 0, 0, channels, pixels);
-    }
-    return input.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels);
-}
-
-
 bool bvi_decode_images(const std::vector<bvi_image_source> &sources, const bvi_sandbox &sandbox,
                        uint32_t max_side, int max_threads, bvi_image *out, std::string &error)
 {
-    // Our threads split the images; OpenImageIO's own pool would only oversubscribe the cores.
-    OIIO::attribute("threads", 1);
     // Largest first: the encoded size predicts the decode time well enough, and starting the
     // longest job first keeps one slow image (a progressive JPEG) from finishing alone at the end.
     std::vector<size_t> order(sources.size());

@@ -1,11 +1,10 @@
-// Glue-internal (C++): decoding the images a scene uses, in parallel, through OpenImageIO.
+// Glue-internal (C++): decoding the images a scene uses, in parallel, through our PNG and JPEG
+// codecs (image_codec.h).
 #ifndef BV_IMAGE_DECODE_H
 #define BV_IMAGE_DECODE_H
 
 #include "gltf_fs.h"
 #include "scene_data.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <string>
 #include <vector>
@@ -16,10 +15,6 @@ struct bvi_image_source {
     const unsigned char *bytes = nullptr; // else the encoded bytes in memory
     size_t size = 0;
 };
-
-// Reads the first subimage's first `channels` channels as 8 bits: in one native read when the
-// file is 8-bit already (OpenImageIO's converting path is several times slower), else converted.
-bool bvi_read_pixels8(OIIO::ImageInput &input, int channels, uint8_t *pixels);
 
 // Decodes each source into `out[i]` (8 bits per channel, channels as stored), spreading the work
 // over up to `max_threads` threads. Returns false with `error` naming the first image that failed.

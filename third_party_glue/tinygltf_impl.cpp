@@ -1,5 +1,6 @@
 // tinygltf's implementation, compiled once here with Draco and without its own image codecs:
-// images are decoded by OpenImageIO (image_io.cpp), lazily, and only those the drawn scene uses.
+// images are decoded by our PNG and JPEG codecs (image_decode.cpp), lazily, and only those the
+// drawn scene uses.
 #define TINYGLTF_IMPLEMENTATION
 #define TINYGLTF_ENABLE_DRACO
 #define TINYGLTF_NO_STB_IMAGE

@@ -22,3 +22,18 @@ foreach(group IN LISTS BV_ASSET_GROUPS)
              COMMAND test_assets ${group} ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(assets.${group} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Our PNG and JPEG codecs decode every image of the shared models exactly as OpenImageIO does.
+add_executable(test_codecs test_codecs.c)
+target_compile_options(test_codecs PRIVATE ${BV_WARNINGS})
+target_include_directories(test_codecs PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src
+                           ${PROJECT_SOURCE_DIR}/third_party_glue ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(test_codecs PRIVATE bumpview_core)
+add_test(NAME assets.codecs_match_oiio COMMAND test_codecs ${BV_ASSETS_DIR})
+set_tests_properties(assets.codecs_match_oiio PROPERTIES SKIP_RETURN_CODE 77)
+# ...and every kind of PNG (bit depths, palettes, transparency, interlacing), made by the test.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME assets.codecs_png_kinds
+         COMMAND sh -c "rm -rf \"$1\" && \"$2\" \"$3\" \"$1\" && \"$4\" \"$1\" png"
+                 sh ${CMAKE_CURRENT_BINARY_DIR}/png-kinds ${Python3_EXECUTABLE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/make_png_kinds.py $<TARGET_FILE:test_codecs>)

@@ -85,6 +85,14 @@ unknown_extension_no_partial)
     run shot --output out/shot.notanimageformat --size 32x32; expect_rc 4
     expect_err "out/shot.notanimageformat: cannot write"
     [ -z "$(ls -A out)" ] || fail "partial or temporary files left: $(ls -A out)" ;;
+oiio_only_when_needed)
+    # PNG in and out never loads OpenImageIO (0.5 s of start-up); a TIFF does, and works.
+    LD_DEBUG=files run shot --output a.png --size 32x32; expect_rc 0
+    ! grep -q "libOpenImageIO" err.txt || fail "a PNG shot loaded OpenImageIO"
+    run diff a.png a.png; expect_rc 0
+    LD_DEBUG=files run shot --output b.tif --size 32x32; expect_rc 0
+    grep -q "libOpenImageIO" err.txt || fail "a TIFF shot did not load OpenImageIO"
+    run diff a.png b.tif; expect_rc 0; expect_out "identical" ;;
 no_egl_vendor)
     # GLVND finds no vendor library: no display, a hint naming the packages, exit 4.
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json run shot --output a.png; expect_rc 4

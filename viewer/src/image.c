@@ -1,6 +1,6 @@
-/* bv_image: screenshots and reference images, read and written through the OpenImageIO glue. */
+/* bv_image: screenshots and reference images, read and written (image_file.h). */
 #include "error.h"
-#include "glue.h"
+#include "image_file.h"
 #include "large_alloc.h"
 
 #include <stdlib.h>
@@ -19,7 +19,7 @@ bv_result bv_image_write(const bv_image *image, const char *path)
     if (!image_is_valid(image)) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: bv_image_write: empty or invalid image", path);
     }
-    return bvi_glue_image_write(path, image->width, image->height, image->channels, image->pixels);
+    return bvi_image_write_file(path, image->width, image->height, image->channels, image->pixels);
 }
 
 bv_result bv_image_read(const char *path, bv_image *out_image)
@@ -29,7 +29,7 @@ bv_result bv_image_read(const char *path, bv_image *out_image)
     }
     *out_image = (bv_image){0};
     bvi_image image = {0};
-    bv_result result = bvi_glue_image_read(path, &image);
+    bv_result result = bvi_image_read_file(path, &image);
     if (result == BV_SUCCESS) {
         *out_image = (bv_image){image.width, image.height, image.channels, image.pixels};
     }

@@ -5,7 +5,7 @@
 #include "context.h"
 #include "dds_write.h"
 #include "error.h"
-#include "glue.h"
+#include "image_file.h"
 #include "large_alloc.h"
 #include "normal_formats.h"
 #include "normal_gpu_check.h"
@@ -190,7 +190,7 @@ bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_rep
 
     bvi_image image = {0};
     double started = now_ms();
-    result = bvi_glue_image_read(desc->image_path, &image);
+    result = bvi_image_read_file(desc->image_path, &image);
     out->decode_ms = now_ms() - started;
     if (result != BV_SUCCESS) {
         return result;

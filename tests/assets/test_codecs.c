@@ -1,0 +1,111 @@
+/* Our PNG and JPEG codecs against OpenImageIO: every PNG and JPEG file under ASSETS_DIR decodes
+ * to the same size, channel count and bytes through both. OpenImageIO was the project's decoder
+ * before the codecs replaced it for start-up time, so any difference is a regression.
+ * usage: test_codecs DIR [png]   (exits 77, skipped, when DIR is absent; `png`: a folder of PNGs
+ * only, else both kinds must be there) */
+#define _XOPEN_SOURCE 700
+#include "check.h"
+#include "image_codec.h"
+#include "large_alloc.h"
+#include "oiio_loader.h"
+
+#include <ftw.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+static int files_compared, png_count, jpeg_count;
+
+static uint8_t *read_file(const char *path, size_t *size)
+{
+    FILE *file = fopen(path, "rb");
+    if (!file) {
+        return NULL;
+    }
+    fseek(file, 0, SEEK_END);
+    long length = ftell(file);
+    fseek(file, 0, SEEK_SET);
+    uint8_t *bytes = length > 0 ? malloc((size_t)length) : NULL;
+    if (bytes && fread(bytes, 1, (size_t)length, file) != (size_t)length) {
+        free(bytes);
+        bytes = NULL;
+    }
+    fclose(file);
+    *size = (size_t)length;
+    return bytes;
+}
+
+static void compare_file(const char *path)
+{
+    size_t size = 0;
+    uint8_t *bytes = read_file(path, &size);
+    CHECK(bytes, "%s: cannot read", path);
+    if (!bytes) {
+        return;
+    }
+    bvi_codec codec = bvi_codec_sniff(bytes, size);
+    bvi_image ours = {0};
+    bv_result result = bvi_image_decode(path, bytes, size, UINT32_MAX, &ours);
+    free(bytes);
+    CHECK(result == BV_SUCCESS, "%s: our codec: %s", path, bv_last_error());
+
+    const bvi_oiio_module *oiio = NULL;
+    CHECK(bvi_oiio_get(path, &oiio) == BV_SUCCESS, "%s", bv_last_error());
+    bvi_image theirs = {0};
+    char error[512];
+    if (oiio) {
+        int rc = oiio->read(path, bvi_large_alloc, &theirs.width, &theirs.height,
+                            &theirs.channels, &theirs.pixels, error, sizeof error);
+        CHECK(rc == 0, "%s: OpenImageIO: %s", path, error);
+    }
+    if (result == BV_SUCCESS && theirs.pixels) {
+        size_t count = (size_t)ours.width * ours.height * ours.channels;
+        bool same_shape = ours.width == theirs.width && ours.height == theirs.height &&
+                          ours.channels == theirs.channels;
+        CHECK(same_shape, "%s: ours %dx%dx%d, OpenImageIO's %dx%dx%d", path, ours.width,
+              ours.height, ours.channels, theirs.width, theirs.height, theirs.channels);
+        size_t differing = 0;
+        for (size_t i = 0; same_shape && i < count; i++) {
+            differing += ours.pixels[i] != theirs.pixels[i];
+        }
+        CHECK(differing == 0, "%s: %zu of %zu bytes differ", path, differing, count);
+        printf("%-5s %5dx%-5d %d ch  %s\n", codec == BVI_CODEC_PNG ? "png" : "jpeg", ours.width,
+               ours.height, ours.channels, path);
+        files_compared++;
+        png_count += codec == BVI_CODEC_PNG;
+        jpeg_count += codec == BVI_CODEC_JPEG;
+    }
+    bvi_large_free(ours.pixels);
+    bvi_large_free(theirs.pixels);
+}
+
+static int visit(const char *path, const struct stat *info, int type, struct FTW *where)
+{
+    (void)info;
+    const char *dot = strrchr(path + where->base, '.');
+    if (type == FTW_F && dot &&
+        (!strcasecmp(dot, ".png") || !strcasecmp(dot, ".jpg") || !strcasecmp(dot, ".jpeg"))) {
+        compare_file(path);
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    bool png_only = argc == 3 && strcmp(argv[2], "png") == 0;
+    if (argc != 2 && !png_only) {
+        fprintf(stderr, "usage: test_codecs DIR [png]\n");
+        return 2;
+    }
+    struct stat info;
+    if (stat(argv[1], &info) != 0) {
+        printf("skipped: %s is absent (the shared Khronos sample models)\n", argv[1]);
+        return 77;
+    }
+    nftw(argv[1], visit, 16, FTW_PHYS);
+    printf("%d files identical in both (%d PNG, %d JPEG)\n", files_compared, png_count, jpeg_count);
+    CHECK(png_count > 0 && (png_only || jpeg_count > 0), "expected %s files under %s",
+          png_only ? "PNG" : "both PNG and JPEG", argv[1]);
+    return check_exit_code();
+}
