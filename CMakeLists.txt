@@ -87,6 +87,7 @@ add_library(bumpview_core STATIC
     viewer/src/angle_stats.c
     viewer/src/batch.c
     viewer/src/bc5.c
+    viewer/src/color_chain.c
     viewer/src/dds_write.c
     viewer/src/egl_context.c
     viewer/src/error.c
@@ -114,10 +115,12 @@ add_library(bumpview_core STATIC
     viewer/src/scene_gpu.c
     viewer/src/scene_normal_maps.c
     viewer/src/mikk_tangents.c
+    viewer/src/mip_taps.c
     viewer/src/normal_chain.c
     viewer/src/normal_encode.c
     viewer/src/tangents.c
     viewer/src/target.c
+    viewer/src/texture_detail.c
     samples/sample_scene.c
     samples/sample_textures.c
     ${BV_SHADER_C}
@@ -133,7 +136,8 @@ target_link_libraries(bumpview_core
            ${CMAKE_DL_LIBS})
 add_dependencies(bumpview_core bumpview_oiio)
 
-add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c
+add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c
+    viewer/cli/huge_pages.c viewer/cli/options.c
     viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})

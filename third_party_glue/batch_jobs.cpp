@@ -151,6 +151,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
         throw bad_job("\"threshold\" must be positive (decibels)");
     }
     bv_view_desc base = {};
+    base.visible_texture_detail = true; // each job is one view at one size
     base.camera.yaw_deg = float(number(entry, defaults, "yaw", 0.0));
     base.camera.pitch_deg = float(number(entry, defaults, "pitch", 0.0));
     for (const json &shading : choices(entry, defaults, "shading", "pbr")) {

@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "compare.h"
 #include "encode_command.h"
+#include "huge_pages.h"
 #include "options.h"
 
 #include <stdio.h>
@@ -46,6 +47,8 @@ static const char help_text[] =
     "                              (the driver encodes), oct8 (hemi-octahedral), rgb16f (float\n"
     "                              reference) or none (normal mapping off)\n"
     "  --toksvig                   lower the specular exponent where minified normals spread\n"
+    "  --full-textures             upload every mip level (by default only the levels this view\n"
+    "                              at this size can sample: the same pixels, less time)\n"
     "  --shading S                 pbr (glTF metallic-roughness, default) or phong (the\n"
     "                              lecture's Blinn-Phong with the key light)\n"
     "  --view V                    lit (default), normal, tangent, bitangent, uv0, normal-texel,\n"
@@ -337,6 +340,7 @@ int main(int argc, char **argv)
         printf("bumpview %s\n", BV_VERSION_STRING);
         return EXIT_OK;
     }
+    bvc_use_huge_pages(argv);
     if (strcmp(command, "batch") == 0) {
         return run_batch(argc - 2, argv + 2);
     }

@@ -211,6 +211,10 @@ static bool parse_one(bvc_parser *p, const char *arg, shot_options *out)
         out->view.toksvig = true;
         return true;
     }
+    if (strcmp(arg, "--full-textures") == 0) {
+        out->full_textures = true;
+        return true;
+    }
     if (strcmp(arg, "--generate-tangents") == 0) {
         out->scene.generate_tangents = true;
         return true;
@@ -259,6 +263,8 @@ bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, s
     if (!out->output) {
         return bvc_usage_error(&p, "--output PATH is required");
     }
+    /* One view at one size: only the texture levels it can sample are uploaded. */
+    out->view.visible_texture_detail = !out->full_textures;
     if (!*out->output) {
         return bvc_usage_error(&p, "--output: the path is empty");
     }

@@ -17,6 +17,7 @@ typedef struct shot_options {
     bvc_compare_options compare;
     bool verbose;
     bool timings;
+    bool full_textures; /* upload every mip level, not only those the shot can sample */
 } shot_options;
 
 /* Parses the arguments after "shot". On a usage error returns false with a message in `error`. */

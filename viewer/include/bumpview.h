@@ -241,6 +241,11 @@ typedef struct bv_view_desc {
     bool ignore_tangents;
     bool custom_background;
     float background[3]; /* sRGB, 0 to 1, with custom_background; else a dark grey */
+    /* Upload only the mip levels of each texture that this view at this target's size can
+     * sample (a conservative bound from the projected triangles): the same pixels for far less
+     * upload and memory. A later render that needs finer levels uploads them. Off by default,
+     * since an interactive view would pay for the bound every frame; `shot` and `batch` use it. */
+    bool visible_texture_detail;
 } bv_view_desc;
 
 /* Uploads the scene on first use, draws it into the target (multisampled) and waits for the GPU. */

@@ -5,6 +5,7 @@
 
 #include "error.h"
 #include "large_alloc.h"
+#include "mip_taps.h"
 #include "parallel.h"
 
 #include <math.h>
@@ -72,33 +73,10 @@ static void decode_rows(uint32_t begin, uint32_t end, int worker, void *user)
 
 /* The source texels one destination texel covers along an axis, with their share of it. A level
  * halves and rounds down, so a texel covers 2 to 3 source texels: at most 4 partly. */
-typedef struct axis_taps {
-    uint32_t first;
-    int count;
-    float weight[4];
-} axis_taps;
-
-static void compute_taps(int source_size, int size, axis_taps *taps)
-{
-    double scale = (double)source_size / (double)size;
-    for (int i = 0; i < size; i++) {
-        double start = i * scale, end = (i + 1) * scale;
-        int first = (int)floor(start);
-        int last = (int)ceil(end) - 1;
-        last = last >= source_size ? source_size - 1 : last;
-        taps[i].first = (uint32_t)first;
-        taps[i].count = last - first + 1;
-        for (int j = first; j <= last; j++) {
-            double covered = fmin(end, j + 1.0) - fmax(start, (double)j);
-            taps[i].weight[j - first] = (float)(covered / scale);
-        }
-    }
-}
-
 typedef struct filter_job {
     const float *source_means; /* 3 floats per texel of the level above */
     int source_width;
-    const axis_taps *taps_x, *taps_y;
+    const bvi_axis_taps *taps_x, *taps_y;
     bvi_normal_level *level;
     float *means;
 } filter_job;
@@ -109,9 +87,9 @@ static void filter_rows(uint32_t begin, uint32_t end, int worker, void *user)
     const filter_job *job = user;
     int width = job->level->width;
     for (uint32_t y = begin; y < end; y++) {
-        const axis_taps *ty = &job->taps_y[y];
+        const bvi_axis_taps *ty = &job->taps_y[y];
         for (int x = 0; x < width; x++) {
-            const axis_taps *tx = &job->taps_x[x];
+            const bvi_axis_taps *tx = &job->taps_x[x];
             float sum[3] = {0.0f, 0.0f, 0.0f};
             for (int j = 0; j < ty->count; j++) {
                 const float *row = &job->source_means[3 * ((size_t)(ty->first + (uint32_t)j) * (size_t)job->source_width)];
@@ -178,17 +156,17 @@ static bv_result filter_level(bvi_normal_chain *chain, int index, const float *s
                               float *means, int threads)
 {
     const bvi_normal_level *above = &chain->levels[index - 1];
-    int width = above->width > 1 ? above->width / 2 : 1;
-    int height = above->height > 1 ? above->height / 2 : 1;
+    int width = bvi_mip_next_size(above->width);
+    int height = bvi_mip_next_size(above->height);
     bvi_normal_level *level = &chain->levels[index];
-    axis_taps *taps_x = bvi_large_alloc((size_t)(width + height) * sizeof *taps_x);
+    bvi_axis_taps *taps_x = bvi_large_alloc((size_t)(width + height) * sizeof *taps_x);
     if (!allocate_level(level, width, height, true) || !taps_x) {
         bvi_large_free(taps_x);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map mip level %d: out of memory", index);
     }
-    axis_taps *taps_y = taps_x + width;
-    compute_taps(above->width, width, taps_x);
-    compute_taps(above->height, height, taps_y);
+    bvi_axis_taps *taps_y = taps_x + width;
+    bvi_mip_taps(above->width, width, taps_x);
+    bvi_mip_taps(above->height, height, taps_y);
     filter_job job = {source_means, above->width, taps_x, taps_y, level, means};
     bvi_parallel_for((uint32_t)height, threads_for(threads, (size_t)width * (size_t)height),
                      filter_rows, &job);
@@ -205,10 +183,7 @@ bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_norma
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal map: no pixels, or %d channels",
                         source->channels);
     }
-    int levels = 1;
-    for (int side = source->width > source->height ? source->width : source->height; side > 1; side /= 2) {
-        levels++;
-    }
+    int levels = bvi_mip_level_count(source->width, source->height);
     if (levels > BVI_MAX_MIP_LEVELS) {
         return bvi_fail(BV_ERROR_UNSUPPORTED, "normal map of %dx%d: over %d mip levels",
                         source->width, source->height, BVI_MAX_MIP_LEVELS);

@@ -208,14 +208,23 @@ static bv_result encode_level(const bvi_image *source, const bvi_normal_level *l
 bv_result bvi_normal_map_encode(const bvi_image *source, const bvi_normal_chain *chain,
                                 bv_normal_format format, int threads, bvi_encoded_map *out)
 {
-    *out = (bvi_encoded_map){.format = format};
+    return bvi_normal_map_encode_from(source, chain, format, 0, threads, out);
+}
+
+bv_result bvi_normal_map_encode_from(const bvi_image *source, const bvi_normal_chain *chain,
+                                     bv_normal_format format, int first_level, int threads,
+                                     bvi_encoded_map *out)
+{
+    int last = chain->level_count - 1;
+    first_level = first_level < 0 ? 0 : first_level > last ? last : first_level;
+    *out = (bvi_encoded_map){.format = format, .first_level = first_level};
     if (!bvi_normal_level_gpu_bytes(format, 1, 1)) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal format %d cannot be encoded", (int)format);
     }
     bool keeps_bytes = format == BV_NORMAL_FORMAT_RGB8 || format == BV_NORMAL_FORMAT_RG8 ||
                        format == BV_NORMAL_FORMAT_BC5 || format == BV_NORMAL_FORMAT_BC5_DRIVER;
     bv_result result = BV_SUCCESS;
-    for (int i = 0; i < chain->level_count && result == BV_SUCCESS; i++) {
+    for (int i = first_level; i < chain->level_count && result == BV_SUCCESS; i++) {
         const bvi_image *stored = (i == 0 && keeps_bytes && source) ? source : NULL;
         result = encode_level(stored, &chain->levels[i], format, threads, &out->levels[i]);
         out->level_count = i + 1;

@@ -6,6 +6,7 @@
 #define BV_NORMAL_FORMATS_H
 
 #include "bumpview.h"
+#include "mip_taps.h"
 #include "scene_data.h"
 
 #include <stddef.h>
@@ -14,9 +15,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* 16 levels cover every side up to 32768 texels. */
-#define BVI_MAX_MIP_LEVELS 16
 
 /* One level of the float reference. */
 typedef struct bvi_normal_level {
@@ -59,6 +57,7 @@ typedef struct bvi_encoded_level {
 typedef struct bvi_encoded_map {
     bv_normal_format format;
     int level_count;
+    int first_level; /* levels above it are not encoded (their data is NULL) */
     bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
 } bvi_encoded_map;
 
@@ -69,6 +68,10 @@ typedef struct bvi_encoded_map {
  * BV_NORMAL_FORMAT_BC5_DRIVER encodes to RG8: the driver compresses at upload. */
 bv_result bvi_normal_map_encode(const bvi_image *source, const bvi_normal_chain *chain,
                                 bv_normal_format format, int threads, bvi_encoded_map *out);
+/* The same from `first_level` down only (clamped to the last level): what a view can sample. */
+bv_result bvi_normal_map_encode_from(const bvi_image *source, const bvi_normal_chain *chain,
+                                     bv_normal_format format, int first_level, int threads,
+                                     bvi_encoded_map *out);
 void bvi_encoded_map_free(bvi_encoded_map *map);
 
 /* Decodes one encoded level as the shader does with scale 1: unit vectors, 3 floats per texel,

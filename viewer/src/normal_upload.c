@@ -44,7 +44,8 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int i = 0; i < map->level_count; i++) {
+    /* Levels above the first stay unspecified; lambda is measured from the base level's size. */
+    for (int i = map->first_level; i < map->level_count; i++) {
         const bvi_encoded_level *level = &map->levels[i];
         if (layout.format) {
             glTexImage2D(GL_TEXTURE_2D, i, (GLint)layout.internal, level->width, level->height, 0,
@@ -54,7 +55,7 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
                                    level->height, 0, (GLsizei)level->bytes, level->data);
         }
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, map->first_level);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, map->level_count - 1);
     if (out_ms) {
         glFinish();
@@ -109,7 +110,7 @@ bv_result bvi_normal_map_read_back_bc5(GLuint texture, const bvi_encoded_map *up
     return result;
 }
 
-bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
+bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, int first_level, GLuint *out_texture)
 {
     const bvi_normal_level *top = &chain->levels[0];
     uint8_t *bytes = bvi_large_alloc((size_t)top->width * (size_t)top->height);
@@ -120,7 +121,7 @@ bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int i = 0; i < chain->level_count; i++) {
+    for (int i = first_level; i < chain->level_count; i++) {
         const bvi_normal_level *level = &chain->levels[i];
         size_t texels = (size_t)level->width * (size_t)level->height;
         for (size_t t = 0; t < texels; t++) {
@@ -130,7 +131,7 @@ bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
         glTexImage2D(GL_TEXTURE_2D, i, GL_R8, level->width, level->height, 0, GL_RED,
                      GL_UNSIGNED_BYTE, bytes);
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, first_level);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain->level_count - 1);
     glBindTexture(GL_TEXTURE_2D, 0);
     bvi_large_free(bytes);

@@ -11,7 +11,7 @@
 bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture, double *out_ms);
 
 /* An R8 texture of the chain's mean lengths, level by level, for Toksvig's factor. */
-bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture);
+bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, int first_level, GLuint *out_texture);
 
 /* What the driver stored for a BV_NORMAL_FORMAT_BC5_DRIVER texture: its RGTC2 blocks, read back
  * level by level into `out` (format BV_NORMAL_FORMAT_BC5), freed with bvi_encoded_map_free. */

@@ -4,6 +4,7 @@
 #include "math3d.h"
 #include "programs.h"
 #include "scene.h"
+#include "texture_detail.h"
 #include "target.h"
 
 #include <math.h>
@@ -43,6 +44,7 @@ typedef struct light_uniforms {
 
 typedef struct view_setup {
     const bv_view_desc *desc;
+    bvi_detail_view detail; /* for desc->visible_texture_detail */
     float view[16], view_projection[16];
     float eye[3];
     float shininess, error_scale;
@@ -323,26 +325,56 @@ static void bind_sampled(GLuint texture, const bvi_texture_ref *ref, GLenum unit
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, ref->mag_filter ? ref->mag_filter : GL_LINEAR);
 }
 
-static bv_result bind_color_texture(bv_scene *scene, const bvi_texture_ref *ref,
+/* What a draw binds textures for: its primitive as placed, in its view. */
+typedef struct texture_use {
+    bv_scene *scene;
+    const bvi_draw *draw;
+    const bvi_material *material;
+    const view_setup *setup;
+} texture_use;
+
+/* The finest level of `ref`'s image that the draw can sample: 0 unless the view asks to skip. */
+static int first_level_for(const texture_use *use, const bvi_texture_ref *ref)
+{
+    if (!use->setup->desc->visible_texture_detail) {
+        return 0;
+    }
+    const bvi_scene_data *data = &use->scene->data;
+    const bvi_image *image = &data->images[ref->image];
+    const bvi_primitive *primitive = &data->primitives[use->draw->primitive];
+    /* As draw_one culls: back faces of single-sided materials, the winding flipped by a
+     * mirroring transform. */
+    bool double_sided = use->material->double_sided;
+    bool mirrored = bvi_mat4_determinant3(use->draw->world) < 0.0f;
+    bvi_detail_faces faces = double_sided ? BVI_DETAIL_BOTH_FACES
+                             : mirrored   ? BVI_DETAIL_CW_FACES
+                                          : BVI_DETAIL_CCW_FACES;
+    return bvi_texture_finest_level(primitive, use->draw->world, faces, &use->setup->detail, ref,
+                                    image->width, image->height);
+}
+
+static bv_result bind_color_texture(const texture_use *use, const bvi_texture_ref *ref,
                                     bvi_color_space space, GLenum unit)
 {
     GLuint texture = 0;
     glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
-    bv_result result = bvi_scene_texture(scene, ref->image, space, &texture);
+    bv_result result = bvi_scene_texture(use->scene, ref->image, space,
+                                         first_level_for(use, ref), &texture);
     if (result == BV_SUCCESS) {
         bind_sampled(texture, ref, unit);
     }
     return result;
 }
 
-static bv_result bind_normal_texture(bv_scene *scene, const bvi_texture_ref *ref,
-                                     const bv_view_desc *desc)
+static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_ref *ref)
 {
+    const bv_view_desc *desc = use->setup->desc;
     bvi_normal_request request = {.format = desc->normal_format, .toksvig = desc->toksvig,
-                                  .reference = desc->view == BV_VIEW_ERROR};
+                                  .reference = desc->view == BV_VIEW_ERROR,
+                                  .first_level = first_level_for(use, ref)};
     bvi_normal_textures textures;
     glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
-    bv_result result = bvi_scene_normal_texture(scene, ref->image, &request, &textures);
+    bv_result result = bvi_scene_normal_texture(use->scene, ref->image, &request, &textures);
     if (result == BV_SUCCESS) {
         bind_sampled(textures.normal, ref, BVI_UNIT_NORMAL);
         if (textures.toksvig) {
@@ -355,25 +387,25 @@ static bv_result bind_normal_texture(bv_scene *scene, const bvi_texture_ref *ref
     return result;
 }
 
-static bv_result bind_material_textures(bv_scene *scene, const bvi_material *m, uint32_t features,
-                                        const bv_view_desc *desc)
+static bv_result bind_material_textures(const texture_use *use, const bvi_material *m,
+                                        uint32_t features)
 {
     bv_result result = BV_SUCCESS;
     if (features & BVI_FEATURE_NORMAL_MAP) {
-        result = bind_normal_texture(scene, &m->normal_texture, desc);
+        result = bind_normal_texture(use, &m->normal_texture);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_BASE_COLOR_TEXTURE)) {
-        result = bind_color_texture(scene, &m->base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
+        result = bind_color_texture(use, &m->base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE)) {
-        result = bind_color_texture(scene, &m->metallic_roughness_texture, BVI_LINEAR,
+        result = bind_color_texture(use, &m->metallic_roughness_texture, BVI_LINEAR,
                                     BVI_UNIT_METALLIC_ROUGHNESS);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_OCCLUSION_TEXTURE)) {
-        result = bind_color_texture(scene, &m->occlusion_texture, BVI_LINEAR, BVI_UNIT_OCCLUSION);
+        result = bind_color_texture(use, &m->occlusion_texture, BVI_LINEAR, BVI_UNIT_OCCLUSION);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_EMISSIVE_TEXTURE)) {
-        result = bind_color_texture(scene, &m->emissive_texture, BVI_SRGB, BVI_UNIT_EMISSIVE);
+        result = bind_color_texture(use, &m->emissive_texture, BVI_SRGB, BVI_UNIT_EMISSIVE);
     }
     return result;
 }
@@ -450,7 +482,8 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
         result = bvi_scene_primitive_vertex_array(scene, draw->primitive, &vertex_array);
     }
     if (result == BV_SUCCESS) {
-        result = bind_material_textures(scene, &material, features, setup->desc);
+        texture_use use = {scene, draw, &material, setup};
+        result = bind_material_textures(&use, &material, features);
     }
     if (result != BV_SUCCESS) {
         return result;
@@ -609,6 +642,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     } else {
         setup_orbit(scene, &desc->camera, aspect, &setup);
     }
+    setup.detail = (bvi_detail_view){setup.view_projection, target->width, target->height};
     /* The key light always leads (Blinn-Phong lights with light 0 only); PBR uses the file's
      * lights instead when it has any. */
     if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {

@@ -14,10 +14,15 @@ typedef struct bvi_gpu_primitive {
 typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
 
 /* One image's textures, each made when first needed. */
+/* Each texture holds its mip levels from a first level down (texture_detail.h); a draw that
+ * needs finer levels has it made again. */
 typedef struct bvi_gpu_image {
     GLuint color[2];                         /* by bvi_color_space */
+    int color_first[2];
     GLuint normal[BV_NORMAL_FORMAT_COUNT];   /* as a normal map, by storage format */
+    int normal_first[BV_NORMAL_FORMAT_COUNT];
     GLuint toksvig;                          /* R8: |mean normal| per texel and level */
+    int toksvig_first;
     bool checked_as_normal_map;              /* its warnings were logged */
 } bvi_gpu_image;
 
@@ -32,13 +37,17 @@ struct bv_scene {
 /* GPU upload on demand (scene_gpu.c); the context must be current. */
 bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context);
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out);
-bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, GLuint *out);
+/* A colour texture holding at least the levels from `first_level` down. */
+bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, int first_level,
+                            GLuint *out);
 /* The image as a normal map (scene_normal_maps.c): in `format`, with `toksvig` its map of mean
  * lengths too, with `reference` also as rgb16f (the error view's reference); what is not asked
- * for is 0. Everything missing is made from one float mip chain. */
+ * for is 0. Everything missing is made from one float mip chain. Each texture holds at least the
+ * levels from `first_level` down. */
 typedef struct bvi_normal_request {
     bv_normal_format format;
     bool toksvig, reference;
+    int first_level;
 } bvi_normal_request;
 
 typedef struct bvi_normal_textures {

@@ -2,6 +2,7 @@
  * material first samples it, in the colour space of that use. */
 #include "scene.h"
 
+#include "color_chain.h"
 #include "error.h"
 
 #include <stdlib.h>
@@ -110,28 +111,46 @@ static bool internal_format(int channels, bvi_color_space space, GLenum *interna
     return true;
 }
 
-/* Colour data (base colour, emissive, occlusion, metallic-roughness) filters well in boxes:
- * glGenerateMipmap does it. Normal maps go through bvi_scene_normal_texture instead. */
-bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space space, GLuint *out)
+/* Colour data (base colour, emissive, occlusion, metallic-roughness): its mip chain is made on
+ * the CPU (color_chain.h), so that a texture starting at any level has the same bytes there.
+ * Normal maps go through bvi_scene_normal_texture instead. */
+bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space space,
+                            int first_level, GLuint *out)
 {
-    GLuint *texture = &scene->gpu_images[image_index].color[space];
-    if (*texture) {
+    bvi_gpu_image *gpu = &scene->gpu_images[image_index];
+    GLuint *texture = &gpu->color[space];
+    if (*texture && gpu->color_first[space] <= first_level) {
         *out = *texture;
         return BV_SUCCESS;
     }
+    glDeleteTextures(1, texture); /* too coarse for this draw, or none yet */
+    *texture = 0;
     const bvi_image *image = &scene->data.images[image_index];
     GLenum internal, format;
     if (!internal_format(image->channels, space, &internal, &format)) {
         return bvi_fail(BV_ERROR_UNSUPPORTED, "image %d has %d channels", image_index,
                         image->channels);
     }
+    bvi_color_chain chain;
+    bv_result result = bvi_color_chain_build(image, space == BVI_SRGB, first_level, &chain);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
     glGenTextures(1, texture);
     glBindTexture(GL_TEXTURE_2D, *texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)internal, image->width, image->height, 0, format,
-                 GL_UNSIGNED_BYTE, image->pixels);
-    glGenerateMipmap(GL_TEXTURE_2D);
+    /* Levels above the first stay unspecified: OpenGL needs only base to max for completeness,
+     * and measures lambda from the base level's size, so sampling is unchanged from there. */
+    for (int i = chain.first_level; i < chain.level_count; i++) {
+        const bvi_color_level *level = &chain.levels[i];
+        glTexImage2D(GL_TEXTURE_2D, i, (GLint)internal, level->width, level->height, 0, format,
+                     GL_UNSIGNED_BYTE, level->pixels);
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, chain.first_level);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain.level_count - 1);
     glBindTexture(GL_TEXTURE_2D, 0);
+    gpu->color_first[space] = chain.first_level;
+    bvi_color_chain_free(&chain);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
         return bvi_fail(BV_ERROR_GL, "upload of image %d (%dx%d) failed (GL error 0x%x)",

@@ -34,10 +34,16 @@ static void log_source_problems(const bv_scene *scene, int image, const bvi_norm
     }
 }
 
+/* Whether `texture` (of first level `first`) is missing or too coarse for `first_level`. */
+static bool needs_making(GLuint texture, int first, int first_level)
+{
+    return !texture || first > first_level;
+}
+
 /* Every texture asked for that is not there yet, from one float chain: the formats, and with
  * `toksvig` the map of mean lengths. */
 static bv_result make_textures(bv_scene *scene, int image, const bv_normal_format *formats,
-                               int format_count, bool toksvig)
+                               int format_count, bool toksvig, int first_level)
 {
     bvi_gpu_image *gpu = &scene->gpu_images[image];
     const bvi_image *source = &scene->data.images[image];
@@ -55,25 +61,33 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
     double chained = now_ms();
     for (int f = 0; f < format_count && result == BV_SUCCESS; f++) {
         bv_normal_format format = formats[f];
-        if (gpu->normal[format]) {
+        if (!needs_making(gpu->normal[format], gpu->normal_first[format], first_level)) {
             continue;
         }
+        glDeleteTextures(1, &gpu->normal[format]);
+        gpu->normal[format] = 0;
         double encode_started = now_ms();
         bvi_encoded_map map;
-        result = bvi_normal_map_encode(source, &chain, format, 0, &map);
+        result = bvi_normal_map_encode_from(source, &chain, format, first_level, 0, &map);
         double encoded = now_ms();
         if (result == BV_SUCCESS) {
             result = bvi_normal_map_upload(&map, &gpu->normal[format], NULL);
+            gpu->normal_first[format] = map.first_level;
             bvi_encoded_map_free(&map);
         }
         bvi_log(scene->context, BV_LOG_INFO,
-                "normal map image %d (%dx%d, %d levels) as %s: chain %.1f ms, encode %.1f ms, "
-                "upload %.1f ms", image, source->width, source->height, chain.level_count,
-                bvi_normal_format_name(format), chained - started, encoded - encode_started,
-                now_ms() - encoded);
+                "normal map image %d (%dx%d, levels %d to %d) as %s: chain %.1f ms, encode "
+                "%.1f ms, upload %.1f ms", image, source->width, source->height,
+                gpu->normal_first[format], chain.level_count - 1, bvi_normal_format_name(format),
+                chained - started, encoded - encode_started, now_ms() - encoded);
     }
-    if (result == BV_SUCCESS && toksvig && !gpu->toksvig) {
-        result = bvi_toksvig_upload(&chain, &gpu->toksvig);
+    if (result == BV_SUCCESS && toksvig &&
+        needs_making(gpu->toksvig, gpu->toksvig_first, first_level)) {
+        glDeleteTextures(1, &gpu->toksvig);
+        gpu->toksvig = 0;
+        int first = first_level < chain.level_count ? first_level : chain.level_count - 1;
+        result = bvi_toksvig_upload(&chain, first, &gpu->toksvig);
+        gpu->toksvig_first = first;
     }
     bvi_normal_chain_free(&chain);
     return result;
@@ -85,12 +99,14 @@ bv_result bvi_scene_normal_texture(bv_scene *scene, int image, const bvi_normal_
     bvi_gpu_image *gpu = &scene->gpu_images[image];
     bv_normal_format formats[2] = {request->format, BV_NORMAL_FORMAT_RGB16F};
     int format_count = request->reference ? 2 : 1;
-    bool missing = (request->toksvig && !gpu->toksvig);
+    int first = request->first_level;
+    bool missing = request->toksvig && needs_making(gpu->toksvig, gpu->toksvig_first, first);
     for (int f = 0; f < format_count; f++) {
-        missing = missing || !gpu->normal[formats[f]];
+        missing = missing || needs_making(gpu->normal[formats[f]], gpu->normal_first[formats[f]], first);
     }
     if (missing) {
-        bv_result result = make_textures(scene, image, formats, format_count, request->toksvig);
+        bv_result result = make_textures(scene, image, formats, format_count, request->toksvig,
+                                         first);
         if (result != BV_SUCCESS) {
             return result;
         }
