@@ -27,3 +27,11 @@ foreach(case orientation texture_coordinate texture_transform texture_transform_
     add_test(NAME render.${case} COMMAND test_asset_views ${case} ${BV_ASSETS_DIR} ${BV_RENDER_OUT})
     set_tests_properties(render.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Uploading only the mip levels a view can sample leaves every pixel as it was.
+add_executable(test_texture_detail test_texture_detail.c)
+target_compile_options(test_texture_detail PRIVATE ${BV_WARNINGS})
+target_include_directories(test_texture_detail PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+target_link_libraries(test_texture_detail PRIVATE bv_render_util)
+add_test(NAME render.texture_detail_same_pixels COMMAND test_texture_detail ${BV_ASSETS_DIR})
+set_tests_properties(render.texture_detail_same_pixels PROPERTIES SKIP_RETURN_CODE 77)
