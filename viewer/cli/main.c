@@ -100,6 +100,42 @@ typedef struct phase_clock {
     double started;
 } phase_clock;
 
+/* The parts of a phase, indented under it. */
+static void print_part(const char *part, double ms)
+{
+    fprintf(stderr, "timing:   %-24s %9.3f ms\n", part, ms);
+}
+
+/* With --timings, where the scene's load went (bv_load_report). */
+static void print_load_parts(const phase_clock *clock, const bv_scene *scene)
+{
+    bv_scene_info info;
+    if (!clock->enabled) {
+        return;
+    }
+    bv_scene_get_info(scene, &info);
+    print_part("parse", info.load.parse_ms);
+    print_part("convert", info.load.convert_ms);
+    print_part("image-decode", info.load.image_decode_ms);
+    print_part("tangents", info.load.tangents_ms);
+}
+
+/* With --timings, where the render went (bv_render_stats). */
+static void print_render_stats(const phase_clock *clock, const bv_target *target)
+{
+    bv_render_stats s;
+    if (!clock->enabled || bv_target_get_render_stats(target, &s) != BV_SUCCESS) {
+        return;
+    }
+    print_part("texture-prepare", s.texture_prepare_ms);
+    print_part("texture-upload", s.texture_upload_ms);
+    print_part("geometry-upload", s.geometry_upload_ms);
+    print_part("programs", s.program_ms);
+    print_part("draw", s.draw_ms);
+    fprintf(stderr, "timing:   texture levels %u uploaded, %u left out\n",
+            s.texture_levels_uploaded, s.texture_levels_left_out);
+}
+
 /* Prints the time since the previous phase ended. */
 static void phase_done(phase_clock *clock, const char *phase)
 {
@@ -180,6 +216,7 @@ static bv_result render_and_write(const shot_options *options, bv_context *conte
     }
     if (result == BV_SUCCESS) {
         phase_done(clock, "render");
+        print_render_stats(clock, target);
         result = bv_target_read_image(target, &image);
     }
     if (result == BV_SUCCESS) {
@@ -240,6 +277,7 @@ static int run_shot(int argc, char **argv)
         return bvc_fail(result);
     }
     phase_done(&clock, "scene");
+    print_load_parts(&clock, scene);
 
     bv_context *context = NULL;
     bv_context_desc context_desc = {

@@ -256,6 +256,20 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
  * 56 ms of wall time), so there the wall time of bv_render is the measure to use. */
 bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms);
 
+/* Where the last bv_render's wall time went, in milliseconds. Uploads happen on first use, so a
+ * first render pays for them and later ones mostly draw. */
+typedef struct bv_render_stats {
+    double total_ms;
+    double texture_prepare_ms; /* on the CPU: colour mip chains, normal maps decoded and encoded */
+    double texture_upload_ms;  /* handing texture levels to the driver */
+    double geometry_upload_ms; /* vertex and index buffers */
+    double program_ms;         /* shader variants compiled and linked */
+    double draw_ms;            /* the draws and the wait for them (llvmpipe compiles its
+                                * rasterizer code for a new shader here, at the first draw) */
+    uint32_t texture_levels_uploaded, texture_levels_left_out; /* visible_texture_detail */
+} bv_render_stats;
+bv_result bv_target_get_render_stats(const bv_target *target, bv_render_stats *out_stats);
+
 /* ---- images ------------------------------------------------------------------------------------ */
 
 /* 8-bit pixels, top row first, channels interleaved; owned by the library. */
@@ -266,7 +280,8 @@ typedef struct bv_image {
 
 /* Resolves the target and reads it back as sRGB-encoded RGB. */
 bv_result bv_target_read_image(bv_target *target, bv_image *out_image);
-/* Writes through OpenImageIO, the format chosen by the extension (.png, .jpg, .tif, .exr, ...).
+/* Writes the format the extension names: .png through libpng, others (.jpg, .tif, .exr, ...)
+ * through OpenImageIO, loaded on first use.
  * The file appears whole or not at all: a temporary beside it is renamed into place. */
 bv_result bv_image_write(const bv_image *image, const char *path);
 /* Reads an image file as 8 bits per channel, keeping its channel count. */
@@ -330,7 +345,7 @@ bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report);
 #define BV_NORMAL_MAP_MAX_LEVELS 16
 
 typedef struct bv_normal_map_desc {
-    const char *image_path;  /* the normal map: any image file OpenImageIO reads, 1 to 4 channels */
+    const char *image_path;  /* the normal map: PNG, JPEG or any file OpenImageIO reads, 1 to 4 channels */
     bv_normal_format format; /* 0: rgb8; not BV_NORMAL_FORMAT_NONE */
     const char *dds_path;    /* NULL: write nothing; else a DDS file (DX10 header, every level),
                                 written whole or not at all */

@@ -3,6 +3,7 @@
  * thread while the next job renders. */
 #include "bumpview.h"
 
+#include "clock.h"
 #include "error.h"
 #include "glue.h"
 
@@ -13,13 +14,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 typedef enum job_status { JOB_SAME = 0, JOB_DIFFERENT, JOB_FAILED } job_status;
 
@@ -67,14 +61,14 @@ static void *finish_job(void *argument)
 {
     finish_work *work = argument;
     job_result *result = work->result;
-    double started = now_ms();
+    double started = bvi_now_ms();
     bv_result written = bv_image_write(&work->image, work->job->output);
-    result->write_ms = now_ms() - started;
+    result->write_ms = bvi_now_ms() - started;
     if (written != BV_SUCCESS) {
         result->status = JOB_FAILED;
         snprintf(result->error, sizeof result->error, "%s", bv_last_error());
     } else if (work->job->reference) {
-        started = now_ms();
+        started = bvi_now_ms();
         bv_image reference = {0};
         bv_compare_report report;
         if (bv_image_read(work->job->reference, &reference) != BV_SUCCESS ||
@@ -88,7 +82,7 @@ static void *finish_job(void *argument)
             result->status = report.psnr_db >= work->job->threshold_db ? JOB_SAME : JOB_DIFFERENT;
         }
         bv_image_free(&reference);
-        result->compare_ms = now_ms() - started;
+        result->compare_ms = bvi_now_ms() - started;
     }
     bv_image_free(&work->image);
     return NULL;
@@ -130,13 +124,13 @@ static loaded_scene *scene_for(batch_state *state, const char *asset, bool *fres
     *fresh = true;
     loaded_scene *loaded = &state->scenes[state->scene_count++];
     *loaded = (loaded_scene){.asset = asset};
-    double started = now_ms();
+    double started = bvi_now_ms();
     bv_scene_desc desc = {.path = asset, .log = state->desc->log, .log_user_data = state->desc->log_user_data};
     if (bv_scene_create(&desc, &loaded->scene) != BV_SUCCESS) {
         snprintf(loaded->error, sizeof loaded->error, "%s", bv_last_error());
         loaded->scene = NULL;
     }
-    loaded->load_ms = now_ms() - started;
+    loaded->load_ms = bvi_now_ms() - started;
     return loaded;
 }
 
@@ -200,13 +194,13 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
         return false;
     }
     make_parent_folders(job->output);
-    double started = now_ms();
+    double started = bvi_now_ms();
     bv_result r = bv_render(target, loaded->scene, &job->view);
-    result->render_ms = now_ms() - started;
+    result->render_ms = bvi_now_ms() - started;
     if (r == BV_SUCCESS) {
-        started = now_ms();
+        started = bvi_now_ms();
         r = bv_target_read_image(target, &work->image);
-        result->read_ms = now_ms() - started;
+        result->read_ms = bvi_now_ms() - started;
     }
     if (r != BV_SUCCESS) {
         result->status = JOB_FAILED;
@@ -314,7 +308,7 @@ bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report)
     if (!desc || !desc->jobs_path || !desc->context || !out_report) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_batch_run: needs a jobs file and a context");
     }
-    double started = now_ms();
+    double started = bvi_now_ms();
     batch_state state = {.desc = desc};
     bv_result result = bvi_glue_read_batch(desc->jobs_path, desc->output_dir, &state.file);
     if (result != BV_SUCCESS) {
@@ -343,7 +337,7 @@ bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report)
             desc->log(BV_LOG_WARNING, line, desc->log_user_data);
         }
     }
-    report.total_ms = now_ms() - started;
+    report.total_ms = bvi_now_ms() - started;
     if (desc->summary_path) {
         result = write_summary(&state, desc->summary_path, &report);
     }

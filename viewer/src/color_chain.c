@@ -14,7 +14,11 @@
 #define PARALLEL_TEXELS (64u * 1024u)
 
 static float to_float[2][256];    /* [srgb][byte]: the value in linear light */
-static float srgb_threshold[255]; /* the linear value halfway (in sRGB code) between codes i, i+1 */
+static float srgb_threshold[256]; /* the linear value halfway (in sRGB code) between codes i, i+1;
+                                   * the last is above every value */
+/* The sRGB code of linear i / SRGB_STEPS rounded down, where encoding starts its search. */
+#define SRGB_STEPS 65536
+static uint8_t srgb_start[SRGB_STEPS + 1];
 static pthread_once_t tables_once = PTHREAD_ONCE_INIT;
 
 static double srgb_decode(double c)
@@ -31,21 +35,32 @@ static void make_tables(void)
     for (int i = 0; i < 255; i++) {
         srgb_threshold[i] = (float)srgb_decode((i + 0.5) / 255.0);
     }
+    srgb_threshold[255] = INFINITY;
+    int code = 0;
+    for (int i = 0; i <= SRGB_STEPS; i++) {
+        while ((float)i / SRGB_STEPS > srgb_threshold[code]) {
+            code++;
+        }
+        srgb_start[i] = (uint8_t)code;
+    }
 }
 
-/* The sRGB code nearest in code space, which is the count of thresholds below the value. */
+/* The sRGB code nearest in code space, which is the count of thresholds below the value: from
+ * the table's code for the value rounded down, a step or two up (two codes are at least 1/65536
+ * apart in linear light except near 0, where the table's steps are finer than the codes). */
 static uint8_t encode_srgb(float linear)
 {
-    int low = 0, high = 255;
-    while (low < high) {
-        int mid = (low + high) / 2;
-        if (linear > srgb_threshold[mid]) {
-            low = mid + 1;
-        } else {
-            high = mid;
-        }
+    if (!(linear > 0.0f)) {
+        return 0;
     }
-    return (uint8_t)low;
+    if (linear >= 1.0f) {
+        return 255;
+    }
+    int code = srgb_start[(int)(linear * SRGB_STEPS)];
+    while (linear > srgb_threshold[code]) {
+        code++;
+    }
+    return (uint8_t)code;
 }
 
 static uint8_t encode_linear(float value)
@@ -74,6 +89,54 @@ static float source_value(const filter_job *job, size_t texel, int c)
     return job->source_means[at];
 }
 
+static void store_texel(const filter_job *job, size_t at, const float *sum)
+{
+    if (job->means) {
+        memcpy(&job->means[at], sum, (size_t)job->channels * sizeof(float));
+    }
+    if (job->bytes) {
+        for (int c = 0; c < job->channels; c++) {
+            job->bytes[at + (size_t)c] = job->srgb && c < 3 ? encode_srgb(sum[c]) : encode_linear(sum[c]);
+        }
+    }
+}
+
+/* Even sides, the usual case: each texel is the plain mean of a 2x2 block, the same weights the
+ * general taps give, summed in the same order, without their bookkeeping. */
+static void box_rows(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const filter_job *job = user;
+    int channels = job->channels;
+    size_t source_stride = (size_t)job->source_width * (size_t)channels;
+    const float *table[4];
+    for (int c = 0; c < 4; c++) {
+        table[c] = to_float[job->srgb && c < 3];
+    }
+    for (uint32_t y = begin; y < end; y++) {
+        size_t top = (size_t)(2 * y) * source_stride, bottom = top + source_stride;
+        for (int x = 0; x < job->width; x++) {
+            float sum[4];
+            size_t left = (size_t)(2 * x) * (size_t)channels;
+            for (int c = 0; c < channels; c++) {
+                size_t a = top + left + (size_t)c, b = bottom + left + (size_t)c;
+                size_t step = (size_t)channels;
+                float v00, v01, v10, v11;
+                if (job->source_bytes) {
+                    const uint8_t *s = job->source_bytes;
+                    v00 = table[c][s[a]], v01 = table[c][s[a + step]];
+                    v10 = table[c][s[b]], v11 = table[c][s[b + step]];
+                } else {
+                    const float *s = job->source_means;
+                    v00 = s[a], v01 = s[a + step], v10 = s[b], v11 = s[b + step];
+                }
+                sum[c] = 0.25f * v00 + 0.25f * v01 + 0.25f * v10 + 0.25f * v11;
+            }
+            store_texel(job, ((size_t)y * (size_t)job->width + (size_t)x) * (size_t)channels, sum);
+        }
+    }
+}
+
 static void filter_rows(uint32_t begin, uint32_t end, int worker, void *user)
 {
     (void)worker;
@@ -94,16 +157,7 @@ static void filter_rows(uint32_t begin, uint32_t end, int worker, void *user)
                     }
                 }
             }
-            size_t at = ((size_t)y * (size_t)job->width + (size_t)x) * (size_t)channels;
-            if (job->means) {
-                memcpy(&job->means[at], sum, (size_t)channels * sizeof(float));
-            }
-            if (job->bytes) {
-                for (int c = 0; c < channels; c++) {
-                    job->bytes[at + (size_t)c] = job->srgb && c < 3 ? encode_srgb(sum[c])
-                                                                    : encode_linear(sum[c]);
-                }
-            }
+            store_texel(job, ((size_t)y * (size_t)job->width + (size_t)x) * (size_t)channels, sum);
         }
     }
 }
@@ -180,7 +234,9 @@ bv_result bvi_color_chain_build(const bvi_image *source, bool srgb, int first_le
             .bytes = bytes,
         };
         size_t texels = (size_t)width * (size_t)height;
-        bvi_parallel_for((uint32_t)height, texels < PARALLEL_TEXELS ? 1 : 0, filter_rows, &job);
+        bool box = previous->width == 2 * width && previous->height == 2 * height;
+        bvi_parallel_for((uint32_t)height, texels < PARALLEL_TEXELS ? 1 : 0,
+                         box ? box_rows : filter_rows, &job);
         out->levels[i] = (bvi_color_level){width, height, bytes};
         above = job.means;
     }

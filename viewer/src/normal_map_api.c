@@ -2,6 +2,7 @@
  * the measures, in that order, each timed; and a format from its name. */
 #include "bumpview.h"
 
+#include "clock.h"
 #include "context.h"
 #include "dds_write.h"
 #include "error.h"
@@ -17,13 +18,6 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format)
 {
@@ -106,10 +100,10 @@ static bv_result gpu_round_trip(const bv_normal_map_desc *desc, const bvi_encode
         on_gpu = driver_blocks;
     }
     if (result == BV_SUCCESS) {
-        double started = now_ms();
+        double started = bvi_now_ms();
         result = bvi_normal_gpu_check(desc->context, texture, on_gpu, threads,
                                       &out->gpu_check_max_deg);
-        out->gpu_check_ms = now_ms() - started;
+        out->gpu_check_ms = bvi_now_ms() - started;
     }
     glDeleteTextures(1, &texture);
     out->gpu_measured = result == BV_SUCCESS;
@@ -134,14 +128,14 @@ static bv_result encode_and_measure(const bv_normal_map_desc *desc, const bvi_im
     bvi_normal_source_stats stats = {0};
     bvi_encoded_map encoded = {0}, driver_blocks = {0};
 
-    double started = now_ms();
+    double started = bvi_now_ms();
     bv_result result = bvi_normal_chain_build(image, threads, &chain, &stats);
-    out->chain_ms = now_ms() - started;
+    out->chain_ms = bvi_now_ms() - started;
     if (result == BV_SUCCESS) {
         copy_source_stats(&stats, &out->source);
-        started = now_ms();
+        started = bvi_now_ms();
         result = bvi_normal_map_encode(image, &chain, desc->format, threads, &encoded);
-        out->encode_ms = now_ms() - started;
+        out->encode_ms = bvi_now_ms() - started;
     }
     if (result == BV_SUCCESS && desc->context) {
         result = gpu_round_trip(desc, &encoded, threads, &driver_blocks, out);
@@ -150,9 +144,9 @@ static bv_result encode_and_measure(const bv_normal_map_desc *desc, const bvi_im
     const bvi_encoded_map *stored =
         desc->format == BV_NORMAL_FORMAT_BC5_DRIVER ? &driver_blocks : &encoded;
     if (result == BV_SUCCESS) {
-        started = now_ms();
+        started = bvi_now_ms();
         result = bvi_normal_map_measure(&chain, stored, threads, out);
-        out->measure_ms = now_ms() - started;
+        out->measure_ms = bvi_now_ms() - started;
     }
     if (result == BV_SUCCESS) {
         out->level_count = stored->level_count;
@@ -166,9 +160,9 @@ static bv_result encode_and_measure(const bv_normal_map_desc *desc, const bvi_im
     }
     result = name_the_file(result, desc->image_path);
     if (result == BV_SUCCESS && desc->dds_path) {
-        started = now_ms();
+        started = bvi_now_ms();
         result = bvi_dds_write(desc->dds_path, stored, &out->dds_bytes);
-        out->write_ms = now_ms() - started;
+        out->write_ms = bvi_now_ms() - started;
     }
     bvi_encoded_map_free(&driver_blocks);
     bvi_encoded_map_free(&encoded);
@@ -189,9 +183,9 @@ bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_rep
     out->threads = desc->threads ? desc->threads : bvi_core_count();
 
     bvi_image image = {0};
-    double started = now_ms();
+    double started = bvi_now_ms();
     result = bvi_image_read_file(desc->image_path, &image);
-    out->decode_ms = now_ms() - started;
+    out->decode_ms = bvi_now_ms() - started;
     if (result != BV_SUCCESS) {
         return result;
     }

@@ -1,16 +1,10 @@
 #include "normal_upload.h"
 
+#include "clock.h"
 #include "error.h"
 #include "large_alloc.h"
 
 #include <time.h>
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 /* How each format's bytes are handed to OpenGL: the internal format, and for uncompressed data
  * its layout (format 0: the bytes are compressed blocks already). */
@@ -39,7 +33,7 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal map upload: no levels in format %d",
                         (int)map->format);
     }
-    double started = now_ms();
+    double started = bvi_now_ms();
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
@@ -59,7 +53,7 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, map->level_count - 1);
     if (out_ms) {
         glFinish();
-        *out_ms = now_ms() - started;
+        *out_ms = bvi_now_ms() - started;
     }
     glBindTexture(GL_TEXTURE_2D, 0);
     GLenum error = glGetError();

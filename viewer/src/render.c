@@ -1,5 +1,6 @@
 /* Drawing a view of a scene into a target: camera, lights, per-draw program choice, material
  * uniforms and textures, opaque then blended draws. */
+#include "clock.h"
 #include "error.h"
 #include "math3d.h"
 #include "programs.h"
@@ -477,14 +478,22 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     uint32_t features = draw_features(&material, primitive, setup->desc);
     const bvi_program *program = NULL;
     GLuint vertex_array = 0;
+    bv_render_stats *stats = &scene->render_stats;
+    double started = bvi_now_ms();
     bv_result result = bvi_program_get(scene->context, features, &program);
+    double programmed = bvi_now_ms();
+    stats->program_ms += programmed - started;
     if (result == BV_SUCCESS) {
         result = bvi_scene_primitive_vertex_array(scene, draw->primitive, &vertex_array);
     }
+    double uploaded = bvi_now_ms();
+    stats->geometry_upload_ms += uploaded - programmed;
     if (result == BV_SUCCESS) {
         texture_use use = {scene, draw, &material, setup};
         result = bind_material_textures(&use, &material, features);
     }
+    /* Texture time less its CPU part is the upload; both are summed per draw. */
+    stats->texture_upload_ms += bvi_now_ms() - uploaded;
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -615,11 +624,22 @@ bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms)
     return BV_SUCCESS;
 }
 
+bv_result bv_target_get_render_stats(const bv_target *target, bv_render_stats *out_stats)
+{
+    if (!target || !out_stats || target->last_frame_ms < 0.0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "render stats: no target, or nothing rendered yet");
+    }
+    *out_stats = target->last_stats;
+    return BV_SUCCESS;
+}
+
 bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc)
 {
     if (!target || !scene || !desc) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_render: NULL argument");
     }
+    double started = bvi_now_ms();
+    scene->render_stats = (bv_render_stats){0};
     bv_result result = check_view(desc, scene);
     if (result == BV_SUCCESS) {
         result = bvi_context_make_current(target->context);
@@ -674,6 +694,12 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     GLuint64 elapsed_ns = 0;
     glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
     target->last_frame_ms = (double)elapsed_ns / 1e6;
+    bv_render_stats *stats = &scene->render_stats;
+    stats->total_ms = bvi_now_ms() - started;
+    stats->texture_upload_ms -= stats->texture_prepare_ms;
+    stats->draw_ms = stats->total_ms - stats->texture_prepare_ms - stats->texture_upload_ms -
+                     stats->geometry_upload_ms - stats->program_ms;
+    target->last_stats = *stats;
     GLenum error = glGetError();
     if (result == BV_SUCCESS && error != GL_NO_ERROR) {
         result = bvi_fail(BV_ERROR_GL, "rendering failed (GL error 0x%x)", error);

@@ -32,6 +32,7 @@ struct bv_scene {
     bv_context *context; /* the context its GPU objects live in; NULL before the first render */
     bvi_gpu_primitive *gpu_primitives;        /* data.primitive_count */
     bvi_gpu_image *gpu_images;                /* data.image_count */
+    bv_render_stats render_stats; /* of the bv_render in progress: its uploads add to it */
 };
 
 /* GPU upload on demand (scene_gpu.c); the context must be current. */

@@ -2,6 +2,7 @@
  * material first samples it, in the colour space of that use. */
 #include "scene.h"
 
+#include "clock.h"
 #include "color_chain.h"
 #include "error.h"
 
@@ -132,10 +133,14 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
                         image->channels);
     }
     bvi_color_chain chain;
+    double started = bvi_now_ms();
     bv_result result = bvi_color_chain_build(image, space == BVI_SRGB, first_level, &chain);
+    scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
     if (result != BV_SUCCESS) {
         return result;
     }
+    scene->render_stats.texture_levels_uploaded += (uint32_t)(chain.level_count - chain.first_level);
+    scene->render_stats.texture_levels_left_out += (uint32_t)chain.first_level;
     glGenTextures(1, texture);
     glBindTexture(GL_TEXTURE_2D, *texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -3,18 +3,12 @@
  * (image, format) pair is made once per scene and kept. */
 #include "scene.h"
 
+#include "clock.h"
 #include "error.h"
 #include "normal_formats.h"
 #include "normal_upload.h"
 
 #include <time.h>
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 /* What the source looked like, said once per image: a grey image is a height map given as a
  * normal map by mistake; many texels below the horizon cannot be surface normals. */
@@ -47,7 +41,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
 {
     bvi_gpu_image *gpu = &scene->gpu_images[image];
     const bvi_image *source = &scene->data.images[image];
-    double started = now_ms();
+    double started = bvi_now_ms();
     bvi_normal_chain chain;
     bvi_normal_source_stats stats;
     bv_result result = bvi_normal_chain_build(source, 0, &chain, &stats);
@@ -58,7 +52,8 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
         log_source_problems(scene, image, &stats);
         gpu->checked_as_normal_map = true;
     }
-    double chained = now_ms();
+    double chained = bvi_now_ms();
+    scene->render_stats.texture_prepare_ms += chained - started;
     for (int f = 0; f < format_count && result == BV_SUCCESS; f++) {
         bv_normal_format format = formats[f];
         if (!needs_making(gpu->normal[format], gpu->normal_first[format], first_level)) {
@@ -66,11 +61,14 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
         }
         glDeleteTextures(1, &gpu->normal[format]);
         gpu->normal[format] = 0;
-        double encode_started = now_ms();
+        double encode_started = bvi_now_ms();
         bvi_encoded_map map;
         result = bvi_normal_map_encode_from(source, &chain, format, first_level, 0, &map);
-        double encoded = now_ms();
+        double encoded = bvi_now_ms();
+        scene->render_stats.texture_prepare_ms += encoded - encode_started;
         if (result == BV_SUCCESS) {
+            scene->render_stats.texture_levels_uploaded += (uint32_t)(map.level_count - map.first_level);
+            scene->render_stats.texture_levels_left_out += (uint32_t)map.first_level;
             result = bvi_normal_map_upload(&map, &gpu->normal[format], NULL);
             gpu->normal_first[format] = map.first_level;
             bvi_encoded_map_free(&map);
@@ -79,7 +77,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
                 "normal map image %d (%dx%d, levels %d to %d) as %s: chain %.1f ms, encode "
                 "%.1f ms, upload %.1f ms", image, source->width, source->height,
                 gpu->normal_first[format], chain.level_count - 1, bvi_normal_format_name(format),
-                chained - started, encoded - encode_started, now_ms() - encoded);
+                chained - started, encoded - encode_started, bvi_now_ms() - encoded);
     }
     if (result == BV_SUCCESS && toksvig &&
         needs_making(gpu->toksvig, gpu->toksvig_first, first_level)) {

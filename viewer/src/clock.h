@@ -1,0 +1,14 @@
+/* Internal: wall-clock milliseconds for the timings the API reports. */
+#ifndef BV_CLOCK_H
+#define BV_CLOCK_H
+
+#include <time.h>
+
+static inline double bvi_now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
+}
+
+#endif
