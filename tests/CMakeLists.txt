@@ -43,3 +43,11 @@ add_test(NAME golden.batch
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh $<TARGET_FILE:bumpview>
                  ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-work)
 set_tests_properties(golden.batch PROPERTIES SKIP_RETURN_CODE 77)
+# The same goldens drawn by another rasterizer, Mesa's softpipe: the tolerance across drivers
+# that the 40 dB threshold must hold (single-sampled goldens: drivers place MSAA samples
+# differently, which alone cost 23 dB at 4x).
+add_test(NAME golden.other_rasterizer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh $<TARGET_FILE:bumpview>
+                 ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-softpipe-work)
+set_tests_properties(golden.other_rasterizer PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "GALLIUM_DRIVER=softpipe")

@@ -150,6 +150,10 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
     if (!(threshold > 0.0)) {
         throw bad_job("\"threshold\" must be positive (decibels)");
     }
+    double samples = number(entry, defaults, "samples", 0.0);
+    if (!(samples >= 0.0 && samples <= 64.0 && samples == double(int(samples)))) {
+        throw bad_job("\"samples\" must be a whole number from 1 to 64 (0: the default, 4)");
+    }
     bv_view_desc base = {};
     base.visible_texture_detail = true; // each job is one view at one size
     base.camera.yaw_deg = float(number(entry, defaults, "yaw", 0.0));
@@ -175,6 +179,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
                     job.output = copy_string(resolve(output_dir, expand(output, fields)));
                     job.reference = reference.empty() ? nullptr : copy_string(resolve(folder, expand(reference, fields)));
                     job.threshold_db = threshold;
+                    job.samples = int(samples);
                     jobs.push_back(job);
                 }
             }

@@ -39,6 +39,7 @@ typedef struct bvi_batch_job {
     char *reference; /* NULL: none */
     double threshold_db;
     int width, height;
+    int samples; /* MSAA samples; 0: the default (4) */
     bv_view_desc view;
 } bvi_batch_job;
 

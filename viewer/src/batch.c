@@ -33,7 +33,7 @@ typedef struct loaded_scene {
 } loaded_scene;
 
 typedef struct sized_target {
-    int width, height;
+    int width, height, samples;
     bv_target *target;
 } sized_target;
 
@@ -134,17 +134,18 @@ static loaded_scene *scene_for(batch_state *state, const char *asset, bool *fres
     return loaded;
 }
 
-static bv_target *target_for(batch_state *state, int width, int height, char *error, size_t size)
+static bv_target *target_for(batch_state *state, const bvi_batch_job *job, char *error, size_t size)
 {
     for (uint32_t i = 0; i < state->target_count; i++) {
-        if (state->targets[i].width == width && state->targets[i].height == height) {
-            return state->targets[i].target;
+        const sized_target *t = &state->targets[i];
+        if (t->width == job->width && t->height == job->height && t->samples == job->samples) {
+            return t->target;
         }
     }
     sized_target *t = &state->targets[state->target_count];
-    *t = (sized_target){width, height, NULL};
-    if (bv_target_create(state->desc->context, &(bv_target_desc){.width = width, .height = height},
-                         &t->target) != BV_SUCCESS) {
+    *t = (sized_target){job->width, job->height, job->samples, NULL};
+    bv_target_desc desc = {.width = job->width, .height = job->height, .samples = job->samples};
+    if (bv_target_create(state->desc->context, &desc, &t->target) != BV_SUCCESS) {
         snprintf(error, size, "%s", bv_last_error());
         return NULL;
     }
@@ -188,7 +189,7 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
         snprintf(result->error, sizeof result->error, "%s", loaded->error);
         return false;
     }
-    bv_target *target = target_for(state, job->width, job->height, result->error, sizeof result->error);
+    bv_target *target = target_for(state, job, result->error, sizeof result->error);
     if (!target) {
         result->status = JOB_FAILED;
         return false;
