@@ -32,9 +32,8 @@ bvi_codec bvi_codec_sniff(const uint8_t *bytes, size_t size);
 bv_result bvi_image_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
                            bvi_image *out);
 
-/* A PNG at zlib level 3: on a 1920x1080 screenshot 83 ms instead of 185 ms at libpng's default
- * level 6, for a file 12% larger; screenshots are written far more often than kept. The encoded
- * bytes go to `write(user, bytes, size)`, which returns false to stop with an I/O error. */
+/* A PNG, made for speed (zlib level 1, Paeth filter: see png_codec.c). The encoded bytes go to
+ * `write(user, bytes, size)`, which returns false to stop with an I/O error. */
 typedef bool (*bvi_byte_sink)(void *user, const uint8_t *bytes, size_t size);
 bv_result bvi_png_encode(int width, int height, int channels, const uint8_t *pixels,
                          bvi_byte_sink write, void *user);

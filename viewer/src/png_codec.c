@@ -198,7 +198,12 @@ bv_result bvi_png_encode(int width, int height, int channels, const uint8_t *pix
                         "PNG encode: %s", job.message);
     }
     png_set_write_fn(png, &job, write_bytes, flush_nothing);
-    png_set_compression_level(png, 3);
+    /* zlib level 1 and the Paeth filter on every row: on a 1280x720 screenshot of DamagedHelmet
+     * 47 ms and 405 KB, against 94 ms and 381 KB for level 3 with libpng's adaptive filter
+     * choice and 240 ms and 337 KB for its defaults (best of 3, loaded machine). Screenshots
+     * are written far more often than they are kept. */
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
     png_set_IHDR(png, info, (uint32_t)width, (uint32_t)height, 8, color_types[channels - 1],
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     /* Screenshots are sRGB, and say so, as OpenImageIO's writer did. */
