@@ -47,6 +47,12 @@ static void compare_file(const char *path)
     bvi_codec codec = bvi_codec_sniff(bytes, size);
     bvi_image ours = {0};
     bv_result result = bvi_image_decode(path, bytes, size, UINT32_MAX, &ours);
+    bvi_image probed = {0};
+    CHECK(bvi_image_probe(path, bytes, size, UINT32_MAX, &probed) == BV_SUCCESS && !probed.pixels &&
+              probed.width == ours.width && probed.height == ours.height &&
+              probed.channels == ours.channels,
+          "%s: the headers say %dx%dx%d, the decode %dx%dx%d", path, probed.width, probed.height,
+          probed.channels, ours.width, ours.height, ours.channels);
     free(bytes);
     CHECK(result == BV_SUCCESS, "%s: our codec: %s", path, bv_last_error());
 

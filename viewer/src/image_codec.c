@@ -31,13 +31,25 @@ bv_result bvi_image_check_side(const char *name, uint32_t width, uint32_t height
     return BV_SUCCESS;
 }
 
-bv_result bvi_image_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
-                           bvi_image *out)
+static bv_result decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                        bool header_only, bvi_image *out)
 {
     switch (bvi_codec_sniff(bytes, size)) {
-    case BVI_CODEC_PNG: return bvi_png_decode(name, bytes, size, max_side, out);
-    case BVI_CODEC_JPEG: return bvi_jpeg_decode(name, bytes, size, max_side, out);
+    case BVI_CODEC_PNG: return bvi_png_decode(name, bytes, size, max_side, header_only, out);
+    case BVI_CODEC_JPEG: return bvi_jpeg_decode(name, bytes, size, max_side, header_only, out);
     case BVI_CODEC_UNKNOWN: break;
     }
     return bvi_fail(BV_ERROR_UNSUPPORTED, "%s: not a PNG or JPEG image", name);
+}
+
+bv_result bvi_image_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                           bvi_image *out)
+{
+    return decode(name, bytes, size, max_side, false, out);
+}
+
+bv_result bvi_image_probe(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                          bvi_image *out)
+{
+    return decode(name, bytes, size, max_side, true, out);
 }

@@ -32,6 +32,11 @@ bvi_codec bvi_codec_sniff(const uint8_t *bytes, size_t size);
 bv_result bvi_image_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
                            bvi_image *out);
 
+/* The size and channel count bvi_image_decode would give, from the headers alone (no pixel is
+ * decoded; `out->pixels` stays NULL). */
+bv_result bvi_image_probe(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                          bvi_image *out);
+
 /* A PNG, made for speed (zlib level 1, Paeth filter: see png_codec.c). The encoded bytes go to
  * `write(user, bytes, size)`, which returns false to stop with an I/O error. */
 typedef bool (*bvi_byte_sink)(void *user, const uint8_t *bytes, size_t size);
@@ -40,9 +45,9 @@ bv_result bvi_png_encode(int width, int height, int channels, const uint8_t *pix
 
 /* Internal to the codecs. */
 bv_result bvi_png_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
-                         bvi_image *out);
+                         bool header_only, bvi_image *out);
 bv_result bvi_jpeg_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
-                          bvi_image *out);
+                          bool header_only, bvi_image *out);
 bv_result bvi_image_check_side(const char *name, uint32_t width, uint32_t height,
                                uint32_t max_side);
 

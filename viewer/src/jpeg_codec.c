@@ -31,7 +31,7 @@ static void on_message(j_common_ptr jpeg, int level)
 }
 
 bv_result bvi_jpeg_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
-                          bvi_image *out)
+                          bool header_only, bvi_image *out)
 {
     struct jpeg_decompress_struct jpeg;
     jpeg_failure failure;
@@ -58,7 +58,11 @@ bv_result bvi_jpeg_decode(const char *name, const uint8_t *bytes, size_t size, u
     int channels = jpeg.num_components;
     jpeg.out_color_space = channels == 1 ? JCS_GRAYSCALE : JCS_RGB;
     result = bvi_image_check_side(name, jpeg.image_width, jpeg.image_height, max_side);
-    if (result != BV_SUCCESS) {
+    if (result != BV_SUCCESS || header_only) {
+        if (header_only && result == BV_SUCCESS) {
+            *out = (bvi_image){.width = (int)jpeg.image_width, .height = (int)jpeg.image_height,
+                               .channels = channels};
+        }
         jpeg_destroy_decompress(&jpeg);
         return result;
     }

@@ -103,7 +103,7 @@ static int set_transforms(png_structp png, png_infop info)
 }
 
 bv_result bvi_png_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
-                         bvi_image *out)
+                         bool header_only, bvi_image *out)
 {
     bv_result checked = check_chunks(name, bytes, size);
     if (checked != BV_SUCCESS) {
@@ -137,6 +137,11 @@ bv_result bvi_png_decode(const char *name, const uint8_t *bytes, size_t size, ui
     int channels = set_transforms(png, info);
     if (channels < 1 || channels > 4 || png_get_rowbytes(png, info) != (size_t)width * channels) {
         bvi_fail(result, "%s: PNG with an unexpected layout (%d channels)", name, channels);
+        goto done;
+    }
+    if (header_only) {
+        *out = (bvi_image){.width = (int)width, .height = (int)height, .channels = channels};
+        result = BV_SUCCESS;
         goto done;
     }
     size_t stride = (size_t)width * (size_t)channels;
