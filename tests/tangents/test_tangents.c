@@ -1,5 +1,6 @@
 /* Tangent generation without the oracle: numerical stability on hostile input, the re-indexing
- * that splits only the vertices that must split, and KHR_texture_transform turning the frame. */
+ * that splits only the vertices that must split, KHR_texture_transform turning the frame, and
+ * the same results whatever the number of threads. */
 #include "check.h"
 #include "meshes.h"
 #include "mikk_tangents.h"
@@ -218,11 +219,98 @@ static void test_texture_transform(void)
     mesh_free(&p);
 }
 
+/* The results must not depend on the number of threads: every corner's tangent and defined flag
+ * and the counts, bit for bit, on 1, 2, 3 and 7 threads, on meshes large enough to be split (at
+ * least 20,000 triangles) and shaped to reach every parallel path: welding that merges vertices,
+ * shuffled triangles, degenerate and group-with-any triangles, hubs shared by many triangles. */
+static void compare_thread_counts(const char *name, const bvi_primitive *p)
+{
+    const int threads[] = {1, 2, 3, 7};
+    size_t corners = p->index_count;
+    float *reference = malloc(corners * 4 * sizeof(float) + 16), *other = malloc(corners * 4 * sizeof(float) + 16);
+    uint8_t *reference_defined = malloc(corners + 1), *other_defined = malloc(corners + 1);
+    bvi_mikk_input in = {p->positions, p->normals, p->uv0, p->vertex_count, p->indices, p->index_count, 1};
+    bvi_mikk_stats first, stats;
+    CHECK(bvi_mikktspace_corners(&in, reference, reference_defined, &first) == BV_SUCCESS, "%s: failed", name);
+    for (size_t t = 1; t < sizeof threads / sizeof threads[0]; t++) {
+        in.threads = threads[t];
+        memset(other, 0xa5, corners * 4 * sizeof(float));
+        memset(other_defined, 0xa5, corners);
+        CHECK(bvi_mikktspace_corners(&in, other, other_defined, &stats) == BV_SUCCESS, "%s: failed", name);
+        size_t k = 0;
+        while (k < corners && memcmp(&reference[4 * k], &other[4 * k], 4 * sizeof(float)) == 0 &&
+               reference_defined[k] == other_defined[k]) {
+            k++;
+        }
+        CHECK(k == corners, "%s: corner %zu differs on %d threads from 1 thread", name, k, threads[t]);
+        CHECK(stats.degenerate_triangles == first.degenerate_triangles &&
+                  stats.fallback_corners == first.fallback_corners && stats.groups == first.groups,
+              "%s: counts differ on %d threads", name, threads[t]);
+    }
+    printf("%-28s %6u triangles, %6u groups, %5u degenerate: the same on 1, 2, 3, 7 threads\n", name,
+           p->index_count / 3, first.groups, first.degenerate_triangles);
+    free(reference);
+    free(other);
+    free(reference_defined);
+    free(other_defined);
+}
+
+/* Every corner its own vertex, as in a de-indexed mesh: the welding merges them back. */
+static void de_index(bvi_primitive *p)
+{
+    uint32_t corners = p->index_count;
+    float *positions = malloc((size_t)corners * 3 * sizeof(float)), *normals = malloc((size_t)corners * 3 * sizeof(float));
+    float *uvs = malloc((size_t)corners * 2 * sizeof(float));
+    for (uint32_t k = 0; k < corners; k++) {
+        uint32_t v = p->indices[k];
+        memcpy(&positions[3 * k], &p->positions[3 * v], 3 * sizeof(float));
+        memcpy(&normals[3 * k], &p->normals[3 * v], 3 * sizeof(float));
+        memcpy(&uvs[2 * k], &p->uv0[2 * v], 2 * sizeof(float));
+        p->indices[k] = k;
+    }
+    free(p->positions), free(p->normals), free(p->uv0);
+    p->positions = positions, p->normals = normals, p->uv0 = uvs, p->vertex_count = corners;
+}
+
+static void test_thread_counts(void)
+{
+    bvi_primitive p;
+    mesh_mirrored_grid(&p, 120);
+    compare_thread_counts("grid", &p);
+    uint32_t state = 7, triangles = p.index_count / 3;
+    for (uint32_t t = triangles - 1; t > 0; t--) { /* shuffled, so that slices share vertices */
+        state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+        uint32_t u = state % (t + 1), swap[3];
+        memcpy(swap, &p.indices[3 * t], sizeof swap);
+        memcpy(&p.indices[3 * t], &p.indices[3 * u], sizeof swap);
+        memcpy(&p.indices[3 * u], swap, sizeof swap);
+    }
+    de_index(&p);
+    compare_thread_counts("grid shuffled, de-indexed", &p);
+    mesh_free(&p);
+
+    mesh_with_degenerates(&p, 120);
+    de_index(&p);
+    compare_thread_counts("degenerates, de-indexed", &p);
+    mesh_free(&p);
+
+    mesh_mirrored_grid(&p, 120);
+    for (uint32_t v = 0; v < p.vertex_count; v += 5) { /* zero UV area around every 5th vertex */
+        p.uv0[2 * v] = p.uv0[2 * v + 1] = 0.5f;
+    }
+    for (uint32_t t = 0; t < p.index_count / 3; t += 3) { /* 17 hubs of about 500 corners each */
+        p.indices[3 * t] = (t / 3) % 17;
+    }
+    compare_thread_counts("group-with-any and hubs", &p);
+    mesh_free(&p);
+}
+
 int main(void)
 {
     test_scales();
     test_hostile_input();
     test_reindex();
     test_texture_transform();
+    test_thread_counts();
     return check_exit_code();
 }

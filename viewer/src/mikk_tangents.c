@@ -27,8 +27,10 @@
  *
  * Layout of the work, for speed: everything from step 4 on depends only on the corners around one
  * welded vertex (its "star"): the neighbours across its edges, its groups and their tangents.
- * So each star is handled on its own, from a list of the corners at every vertex, on all cores;
- * the only link between stars is the orientation a group-with-any triangle takes from the first
+ * So each star is handled on its own, from a list of the corners at every vertex, on all cores
+ * (in chunks of vertices, which a core that is done early takes over from a slower one); the
+ * lists come from a counting sort in the triangles' own slices, each core reading and writing
+ * its own ranges; the only link between stars is the orientation a group-with-any triangle takes from the first
  * group that reaches it, so the stars next to such triangles are handled afterwards, one group at
  * a time in the reference's order. Nothing depends on the number of threads. */
 #if defined(__linux__) && !defined(_DEFAULT_SOURCE)
@@ -146,11 +148,14 @@ typedef struct frame {
     vec3 os, ot;
 } frame;
 
+struct star;
+
 typedef struct mikk {
     const bvi_mikk_input *in;
     uint32_t triangle_count;
     int threads;              /* for bvi_parallel_for */
     uint32_t workers;         /* the slices it makes: one counter of each kind per slice */
+    uint32_t slices;          /* the slices it makes of the triangles */
     const uint32_t *welded;   /* 3 per triangle: each corner's representative vertex */
     uint32_t *own_welded;     /* welded, where some vertices merged (else the input's indices) */
     uint8_t *finite;          /* per vertex: all its attributes finite */
@@ -158,6 +163,9 @@ typedef struct mikk {
     frame *frames;            /* per triangle, unset for degenerate ones */
     uint32_t *star_start;     /* welded vertex -> its first entry in `star` (vertex_count + 1) */
     uint32_t *star;           /* the corners of non-degenerate triangles by welded vertex, ascending */
+    uint32_t *star_count[MAX_WORKERS]; /* per triangle slice: its corners at each vertex, then
+                                        * its cursor in the lists; [0] is star_start */
+    struct star *scratch;     /* per worker, for its stars */
     uint32_t largest_star;
     uint8_t *star_with_any;   /* per vertex: its star has a group-with-any triangle, left for later */
     uint8_t *first_defined;   /* per vertex: the first corner of its star got a MikkTSpace tangent */
@@ -199,13 +207,6 @@ static bool any_failed(const mikk *m)
         }
     }
     return false;
-}
-
-/* [begin, end) of part `part` out of `parts` equal parts of [0, count). */
-static void part_span(uint32_t count, uint32_t parts, uint32_t part, uint32_t *begin, uint32_t *end)
-{
-    *begin = (uint32_t)((uint64_t)count * part / parts);
-    *end = (uint32_t)((uint64_t)count * (part + 1) / parts);
 }
 
 static void prefetch(const void *address)
@@ -279,6 +280,45 @@ static void arena_close(arena *a)
     }
 #endif
     free(a->block);
+}
+
+/* Returns the pages of part `part` of `parts` of a mapped arena (cut at huge-page bounds) to the
+ * system, from the calling thread. Freed pages go to the freeing CPU's own free lists, which
+ * serve its next page faults first; pages that reach the common pool can be handed back to the
+ * host by free page reporting (as on this kind of virtual machine), and faulting those in again
+ * costs about 2 ms per MiB instead of 0.07. So the workers free the arena in equal parts, each
+ * keeping about as many pages at hand as it will fault in on the next call; had the calling
+ * thread freed it all, the other workers' faults would all have been of the costly kind. */
+static void arena_release_part(const arena *a, uint32_t part, uint32_t parts)
+{
+#if defined(__linux__) && defined(MAP_ANONYMOUS) && defined(MADV_DONTNEED)
+    if (!a->mapped) {
+        return;
+    }
+    char *base = a->block, *limit = base + a->mapped;
+    size_t span = (size_t)(limit - base);
+    char *begin = part == 0 ? base : base + ((span * part / parts) & ~(size_t)(HUGE_PAGE - 1));
+    char *end = part + 1 == parts ? limit : base + ((span * (part + 1) / parts) & ~(size_t)(HUGE_PAGE - 1));
+    if (begin < end) {
+        madvise(begin, (size_t)(end - begin), MADV_DONTNEED);
+    }
+#else
+    (void)a, (void)part, (void)parts;
+#endif
+}
+
+typedef struct arena_release {
+    const arena *a;
+    uint32_t parts;
+} arena_release;
+
+static void release_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const arena_release *r = user;
+    for (uint32_t part = begin; part < end; part++) {
+        arena_release_part(r->a, part, r->parts);
+    }
 }
 
 float *bvi_mikk_corner_buffer(size_t corners)
@@ -375,43 +415,66 @@ static uint32_t part_of(uint32_t hash, uint32_t parts)
 static void hash_vertex_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     weld_tables *w = user;
+    const bvi_mikk_input *in = w->in;
+    uint32_t *hash = w->hash, *representative = w->representative, parts = w->parts;
+    uint8_t *finite = w->finite;
+    uint32_t in_part[MAX_WORKERS] = {0}; /* counted here, not in w: no line shared between cores */
     for (uint32_t v = begin; v < end; v++) {
-        w->representative[v] = v;
-        w->finite[v] = vertex_is_finite(w->in, v);
-        w->hash[v] = 0;
-        if (w->finite[v]) { /* NaN equals nothing, not even itself */
+        representative[v] = v;
+        bool usable = vertex_is_finite(in, v); /* NaN equals nothing, not even itself */
+        uint32_t h = 0;
+        if (usable) {
             uint32_t key[8];
-            vertex_key(w->in, v, key);
-            w->hash[v] = key_hash(key);
-            w->part_vertices[worker][part_of(w->hash[v], w->parts)]++;
+            vertex_key(in, v, key);
+            h = key_hash(key);
+            in_part[part_of(h, parts)]++;
         }
+        finite[v] = usable;
+        hash[v] = h;
     }
+    memcpy(w->part_vertices[worker], in_part, sizeof in_part);
 }
+
+/* The part's vertices go into its table in ascending order. They are picked out of each block
+ * of vertices first, without a branch (which, with several parts, would guess wrong half the
+ * time), so that the table's slots can be prefetched ahead of the inserts. */
+enum { WELD_BLOCK = 512, WELD_AHEAD = 16 };
 
 static void weld_part(weld_tables *w, uint32_t part)
 {
     uint64_t *slots = w->slots + w->slot_first[part];
-    uint32_t mask = w->slot_mask[part], merged = 0, n = w->in->vertex_count;
+    uint32_t mask = w->slot_mask[part], merged = 0, n = w->in->vertex_count, parts = w->parts;
     const uint32_t *hash = w->hash;
-    for (uint32_t v = 0; v < n; v++) {
-        if (v + 16 < n) {
-            prefetch(&slots[hash[v + 16] & mask]); /* the table is far larger than the caches */
+    const uint8_t *finite = w->finite;
+    uint32_t *representative = w->representative;
+    uint32_t mine[WELD_BLOCK];
+    for (uint32_t block = 0; block < n; block += WELD_BLOCK) {
+        uint32_t end = n - block < WELD_BLOCK ? n : block + WELD_BLOCK, count = 0;
+        for (uint32_t v = block; v < end; v++) {
+            mine[count] = v;
+            count += finite[v] & (part_of(hash[v], parts) == part);
         }
-        if (!w->finite[v] || part_of(hash[v], w->parts) != part) {
-            continue;
+        for (uint32_t i = 0; i < count && i < WELD_AHEAD; i++) {
+            prefetch(&slots[hash[mine[i]] & mask]); /* the table is far larger than the caches */
         }
-        uint64_t entry = (uint64_t)hash[v] << 32 | (v + 1);
-        for (uint32_t slot = hash[v] & mask;; slot = (slot + 1) & mask) {
-            uint64_t held = slots[slot];
-            if (held == 0) {
-                slots[slot] = entry;
-                break;
+        for (uint32_t i = 0; i < count; i++) {
+            if (i + WELD_AHEAD < count) {
+                prefetch(&slots[hash[mine[i + WELD_AHEAD]] & mask]);
             }
-            uint32_t other = (uint32_t)held - 1;
-            if ((uint32_t)(held >> 32) == hash[v] && same_key(w->in, other, v)) {
-                w->representative[v] = other;
-                merged++;
-                break;
+            uint32_t v = mine[i], h = hash[v];
+            uint64_t entry = (uint64_t)h << 32 | (v + 1);
+            for (uint32_t slot = h & mask;; slot = (slot + 1) & mask) {
+                uint64_t held = slots[slot];
+                if (held == 0) {
+                    slots[slot] = entry;
+                    break;
+                }
+                uint32_t other = (uint32_t)held - 1;
+                if ((uint32_t)(held >> 32) == h && same_key(w->in, other, v)) {
+                    representative[v] = other;
+                    merged++;
+                    break;
+                }
             }
         }
     }
@@ -526,15 +589,24 @@ static uint8_t init_triangle(const mikk *m, uint32_t t, frame *f)
     return flags;
 }
 
+/* The triangles in bvi_parallel_for's slices, one slice per worker; slice p also counts its
+ * corners at every welded vertex, in star_count[p], for the star lists. */
 static void init_triangle_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     mikk *m = user;
+    uint32_t *count = m->star_count[worker];
+    memset(count, 0, (size_t)m->in->vertex_count * sizeof *count);
     uint32_t degenerate = 0, with_any = 0;
     for (uint32_t t = begin; t < end; t++) {
         uint8_t flags = init_triangle(m, t, &m->frames[t]);
         m->flags[t] = flags;
-        degenerate += (flags & FLAG_DEGENERATE) != 0;
-        with_any += (flags & (FLAG_DEGENERATE | FLAG_GROUP_WITH_ANY)) == FLAG_GROUP_WITH_ANY;
+        if (flags & FLAG_DEGENERATE) {
+            degenerate++;
+            continue;
+        }
+        with_any += (flags & FLAG_GROUP_WITH_ANY) != 0;
+        const uint32_t *w = &m->welded[3 * t];
+        count[w[0]]++, count[w[1]]++, count[w[2]]++;
     }
     m->degenerate[worker] = degenerate;
     m->with_any[worker] = with_any;
@@ -542,100 +614,80 @@ static void init_triangle_range(uint32_t begin, uint32_t end, int worker, void *
 
 /* ---- the corners around each vertex ------------------------------------------------------------- */
 
-/* Each part of the vertices (one per worker) scans all corners for its own, so that the lists
- * come out in ascending corner order, as the reference visits them, with no merging. */
+/* A counting sort of the corners by welded vertex, in the triangle slices of
+ * init_triangle_range: v's list holds slice 0's corners at v, then slice 1's, and so on, each
+ * slice's ascending, so the whole list is ascending, as the reference visits the corners. Each
+ * slice fills its own part of every list, from its end down, with star_count[p][v] as its
+ * cursor; star_count[0] is star_start, which so ends at each list's first entry. */
 typedef struct star_lists {
     mikk *m;
-    uint32_t parts;
-    uint32_t total[MAX_WORKERS];
-    uint32_t largest[MAX_WORKERS];
+    uint32_t slices;          /* the triangle slices */
+    uint32_t total[MAX_WORKERS], largest[MAX_WORKERS]; /* per vertex slice */
     uint32_t base[MAX_WORKERS];
 } star_lists;
 
-/* star_start[v] = the end of v's entries counted from its part's first vertex. */
-static void count_star_part(star_lists *s, uint32_t part)
+static void sum_star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    const mikk *m = s->m;
-    uint32_t first, end;
-    part_span(m->in->vertex_count, s->parts, part, &first, &end);
-    uint32_t span = end - first, *count = m->star_start;
-    for (uint32_t v = first; v < end; v++) {
-        count[v] = 0;
-    }
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        if (m->flags[t] & FLAG_DEGENERATE) {
-            continue;
+    star_lists *s = user;
+    uint32_t *const *count = s->m->star_count;
+    uint32_t total = 0, largest = 0;
+    for (uint32_t v = begin; v < end; v++) {
+        uint32_t entries = 0;
+        for (uint32_t p = 0; p < s->slices; p++) {
+            entries += count[p][v];
         }
-        for (int c = 0; c < 3; c++) {
-            uint32_t v = m->welded[3 * t + c];
-            if (v - first < span) {
-                count[v]++;
-            }
-        }
+        total += entries;
+        largest = entries > largest ? entries : largest;
     }
-    uint32_t running = 0, largest = 0;
-    for (uint32_t v = first; v < end; v++) {
-        largest = count[v] > largest ? count[v] : largest;
-        running += count[v];
-        count[v] = running;
-    }
-    s->total[part] = running;
-    s->largest[part] = largest;
+    s->total[worker] = total;
+    s->largest[worker] = largest;
 }
 
-/* Fills the part's lists from their ends, corners descending, so that each comes out ascending
- * and star_start[v] ends at v's first entry. */
-static void fill_star_part(star_lists *s, uint32_t part)
+/* count[p][v] becomes the end of slice p's entries in v's list. */
+static void cursor_star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    const mikk *m = s->m;
-    uint32_t first, end;
-    part_span(m->in->vertex_count, s->parts, part, &first, &end);
-    uint32_t span = end - first, *cursor = m->star_start;
-    for (uint32_t v = first; v < end; v++) {
-        cursor[v] += s->base[part];
-    }
-    for (uint32_t t = m->triangle_count; t-- > 0;) {
-        if (m->flags[t] & FLAG_DEGENERATE) {
-            continue;
+    star_lists *s = user;
+    uint32_t *const *count = s->m->star_count;
+    uint32_t running = s->base[worker];
+    for (uint32_t v = begin; v < end; v++) {
+        for (uint32_t p = 0; p < s->slices; p++) {
+            running += count[p][v];
+            count[p][v] = running;
         }
-        for (uint32_t c = 3; c-- > 0;) {
-            uint32_t v = m->welded[3 * t + c];
-            if (v - first < span) {
-                m->star[--cursor[v]] = 3 * t + c;
-            }
-        }
-    }
-}
-
-static void count_star_range(uint32_t begin, uint32_t end, int worker, void *user)
-{
-    (void)worker;
-    for (uint32_t part = begin; part < end; part++) {
-        count_star_part(user, part);
     }
 }
 
 static void fill_star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    (void)worker;
-    for (uint32_t part = begin; part < end; part++) {
-        fill_star_part(user, part);
+    mikk *m = user;
+    uint32_t *cursor = m->star_count[worker], *star = m->star;
+    const uint32_t *welded = m->welded;
+    for (uint32_t t = end; t-- > begin;) {
+        if (m->flags[t] & FLAG_DEGENERATE) {
+            continue;
+        }
+        for (uint32_t c = 3; c-- > 0;) {
+            star[--cursor[welded[3 * t + c]]] = 3 * t + c;
+        }
     }
 }
 
 static void build_stars(mikk *m)
 {
     uint32_t n = m->in->vertex_count;
-    star_lists s = {.m = m, .parts = m->workers < n ? m->workers : 1};
-    bvi_parallel_for(s.parts, (int)s.parts, count_star_range, &s);
+    star_lists s = {.m = m, .slices = m->slices};
+    uint32_t vertex_slices = (uint32_t)bvi_thread_count(m->threads);
+    vertex_slices = vertex_slices < n ? vertex_slices : 1;
+    bvi_parallel_for(n, (int)vertex_slices, sum_star_range, &s);
     uint32_t total = 0;
-    for (uint32_t part = 0; part < s.parts; part++) {
-        s.base[part] = total;
-        total += s.total[part];
-        m->largest_star = s.largest[part] > m->largest_star ? s.largest[part] : m->largest_star;
+    for (uint32_t slice = 0; slice < vertex_slices; slice++) {
+        s.base[slice] = total;
+        total += s.total[slice];
+        m->largest_star = s.largest[slice] > m->largest_star ? s.largest[slice] : m->largest_star;
     }
+    bvi_parallel_for(n, (int)vertex_slices, cursor_star_range, &s);
     m->star_start[n] = total;
-    bvi_parallel_for(s.parts, (int)s.parts, fill_star_range, &s);
+    bvi_parallel_for(m->triangle_count, m->threads, fill_star_range, m);
 }
 
 /* ---- 4. a star: the corners at one vertex and the neighbours between them ------------------------ */
@@ -1239,34 +1291,37 @@ static bool orient_of(const mikk *m, uint32_t corner)
 static void star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     mikk *m = user;
-    star s;
-    if (!alloc_star(&s, m->largest_star, m->largest_star)) {
+    if (!m->scratch[worker].block && !alloc_star(&m->scratch[worker], m->largest_star, m->largest_star)) {
         m->failed[worker] = true;
+    }
+    if (m->failed[worker]) {
         return;
     }
+    /* A copy on this thread's stack: the star's fields change at every vertex, and the workers'
+     * scratch structs lie side by side, sharing cache lines. */
+    star local = m->scratch[worker], *s = &local;
     uint32_t groups = 0;
     for (uint32_t v = begin; v < end; v++) {
         if (m->star_start[v] == m->star_start[v + 1]) {
             continue;
         }
-        if (gather_star(m, v, &s)) {
+        if (gather_star(m, v, s)) {
             m->star_with_any[v] = 1;
             continue;
         }
-        link_star(&s);
-        prepare_star(m, &s);
-        memset(s.grouped, 0, s.count);
-        for (uint32_t i = 0; i < s.count; i++) {
-            if (!s.grouped[i]) {
-                bool orient = (s.flags[i] & FLAG_ORIENT_PRESERVING) != 0;
-                uint32_t count = flood_group(m, &s, i, orient);
-                eval_group(m, &s, count, orient, worker);
+        link_star(s);
+        prepare_star(m, s);
+        memset(s->grouped, 0, s->count);
+        for (uint32_t i = 0; i < s->count; i++) {
+            if (!s->grouped[i]) {
+                bool orient = (s->flags[i] & FLAG_ORIENT_PRESERVING) != 0;
+                uint32_t count = flood_group(m, s, i, orient);
+                eval_group(m, s, count, orient, worker);
                 groups++;
             }
         }
     }
     m->groups[worker] += groups;
-    free_star(&s);
 }
 
 /* The corners at the stars left for later, where a group may start: those of triangles with a
@@ -1414,7 +1469,8 @@ static bool alloc_mikk(mikk *m, arena *a)
     size_t n = m->in->vertex_count, t = m->triangle_count;
     size_t weld_bytes = 2 * aligned_size(n * sizeof(uint32_t)) +
                         aligned_size(slot_bound(m->in->vertex_count, m->workers) * sizeof(uint64_t));
-    size_t star_bytes = aligned_size((n + 1) * sizeof(uint32_t)) + aligned_size(3 * t * sizeof(uint32_t));
+    size_t star_bytes = aligned_size((n + 1) * sizeof(uint32_t)) + aligned_size(3 * t * sizeof(uint32_t)) +
+                        (m->slices - 1) * aligned_size(n * sizeof(uint32_t));
     size_t shared = weld_bytes > star_bytes ? weld_bytes : star_bytes;
     size_t bytes = aligned_size(shared) + 3 * aligned_size(n) + aligned_size(t) +
                    aligned_size(t * sizeof(frame)) + aligned_size(3 * t * sizeof(uint32_t));
@@ -1427,6 +1483,11 @@ static bool alloc_mikk(mikk *m, arena *a)
     m->slots = (uint64_t *)(void *)(common + 2 * aligned_size(n * sizeof(uint32_t)));
     m->star_start = (uint32_t *)(void *)common;
     m->star = (uint32_t *)(void *)(common + aligned_size((n + 1) * sizeof(uint32_t)));
+    m->star_count[0] = m->star_start;
+    char *counts = (char *)m->star + aligned_size(3 * t * sizeof(uint32_t));
+    for (uint32_t p = 1; p < m->slices; p++) {
+        m->star_count[p] = (uint32_t *)(void *)(counts + (p - 1) * aligned_size(n * sizeof(uint32_t)));
+    }
     m->finite = arena_take(a, n);
     m->star_with_any = arena_take(a, n);
     m->first_defined = arena_take(a, n);
@@ -1444,13 +1505,16 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     /* Threads pay off only where starting them is small against the work. */
     m.threads = m.triangle_count < 20000 ? 1 : in->threads;
     m.workers = (uint32_t)bvi_thread_count(m.threads);
+    m.slices = m.workers < m.triangle_count ? m.workers : m.triangle_count;
     *stats = (bvi_mikk_stats){0};
     if (m.triangle_count == 0) {
         return BV_SUCCESS;
     }
     double clock = now_ms();
     arena a;
-    if (!alloc_mikk(&m, &a)) {
+    m.scratch = calloc(m.workers, sizeof *m.scratch);
+    if (!m.scratch || !alloc_mikk(&m, &a)) {
+        free(m.scratch);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
     }
     weld_mesh(&m);
@@ -1459,7 +1523,13 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     end_phase(stats, BVI_MIKK_TRIANGLES, &clock);
     build_stars(&m);
     end_phase(stats, BVI_MIKK_STARS, &clock);
-    bvi_parallel_for(m.in->vertex_count, m.threads, star_range, &m);
+    /* Stars cost unevenly and a core may be busy with other work: chunks, about 32 per worker. */
+    uint32_t chunk = m.in->vertex_count / (32 * m.workers);
+    bvi_parallel_chunks(m.in->vertex_count, chunk < 1024 ? 1024 : chunk, m.threads, star_range, &m);
+    for (uint32_t w = 0; w < m.workers; w++) {
+        free_star(&m.scratch[w]);
+    }
+    free(m.scratch);
     bool ok = !any_failed(&m);
     end_phase(stats, BVI_MIKK_GROUPS, &clock);
     if (ok && sum_of(m.with_any, m.workers) > 0) {
@@ -1472,6 +1542,10 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
         stats->degenerate_triangles = sum_of(m.degenerate, m.workers);
         stats->fallback_corners = sum_of(m.fallbacks, m.workers);
         stats->groups = sum_of(m.groups, m.workers);
+    }
+    if (m.workers > 1) {
+        arena_release r = {&a, m.workers};
+        bvi_parallel_for(m.workers, m.threads, release_range, &r);
     }
     arena_close(&a);
     return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");

@@ -12,6 +12,11 @@
 
 typedef void (*bvi_range_fn)(uint32_t begin, uint32_t end, int worker, void *user);
 bool bvi_parallel_for(uint32_t count, int threads, bvi_range_fn body, void *user);
+/* The same loop in chunks of `chunk` (the last one shorter): each thread takes the chunks of its
+ * own contiguous share in order, then those left in the others' shares, so that a thread slowed
+ * by other work on its core does less of the loop instead of holding up the rest. body may run
+ * several times on one worker, in no set order. */
+bool bvi_parallel_chunks(uint32_t count, uint32_t chunk, int threads, bvi_range_fn body, void *user);
 /* The number of threads bvi_parallel_for uses for threads = 0. */
 int bvi_core_count(void);
 /* The number of slices bvi_parallel_for makes of a loop at least that long for `threads`
