@@ -30,9 +30,10 @@
  * So each star is handled on its own, from a list of the corners at every vertex, on all cores
  * (in chunks of vertices, which a core that is done early takes over from a slower one); the
  * lists come from a counting sort in the triangles' own slices, each core reading and writing
- * its own ranges; the only link between stars is the orientation a group-with-any triangle takes from the first
- * group that reaches it, so the stars next to such triangles are handled afterwards, one group at
- * a time in the reference's order. Nothing depends on the number of threads. */
+ * its own ranges. The only link between stars is the orientation a group-with-any triangle
+ * takes from the first group that reaches it, so the stars next to such triangles are handled
+ * afterwards, one group at a time in the reference's order. Nothing depends on the number of
+ * threads. */
 #if defined(__linux__) && !defined(_DEFAULT_SOURCE)
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS and MADV_HUGEPAGE, for the arena */
 #endif
@@ -174,8 +175,10 @@ typedef struct mikk {
     /* the weld's arrays, then the stars', in the same memory (`shared`) */
     uint32_t *hash, *representative;
     uint64_t *slots;
-    uint32_t degenerate[MAX_WORKERS], with_any[MAX_WORKERS], fallbacks[MAX_WORKERS],
-        groups[MAX_WORKERS];
+    uint32_t degenerate[MAX_WORKERS], with_any[MAX_WORKERS], groups[MAX_WORKERS];
+    struct {
+        _Alignas(64) uint32_t count; /* a line per worker: counted corner by corner, by all at once */
+    } fallbacks[MAX_WORKERS];
     bool failed[MAX_WORKERS]; /* a slice could not get its scratch memory */
 } mikk;
 
@@ -216,6 +219,16 @@ static void prefetch(const void *address)
 #else
     (void)address;
 #endif
+}
+
+/* Chunks of a loop over `count` items for bvi_parallel_chunks: about 32 per worker, so that a
+ * core that is slower (busy with other work, or simply slower: the two virtual cores of the
+ * machine this was measured on differ by up to 1.6x) does fewer; at least 1024 items, so that
+ * taking one costs nothing against its work. */
+static uint32_t chunk_of(uint32_t count, uint32_t workers)
+{
+    uint32_t chunk = count / (32 * workers);
+    return chunk < 1024 ? 1024 : chunk;
 }
 
 /* ---- memory ------------------------------------------------------------------------------------ */
@@ -282,42 +295,68 @@ static void arena_close(arena *a)
     free(a->block);
 }
 
-/* Returns the pages of part `part` of `parts` of a mapped arena (cut at huge-page bounds) to the
- * system, from the calling thread. Freed pages go to the freeing CPU's own free lists, which
- * serve its next page faults first; pages that reach the common pool can be handed back to the
- * host by free page reporting (as on this kind of virtual machine), and faulting those in again
- * costs about 2 ms per MiB instead of 0.07. So the workers free the arena in equal parts, each
- * keeping about as many pages at hand as it will fault in on the next call; had the calling
- * thread freed it all, the other workers' faults would all have been of the costly kind. */
-static void arena_release_part(const arena *a, uint32_t part, uint32_t parts)
+/* Freed pages go to the freeing CPU's own free lists, which serve its next page faults first;
+ * pages that reach the common pool can be handed back to the host by free page reporting (as
+ * on this kind of virtual machine), and faulting those in again costs about 2 ms per MiB instead
+ * of 0.07. Had the calling thread freed the whole arena, the other workers' faults on the next
+ * call would all have been of the costly kind. So the workers free it, in parts holding equal
+ * numbers of the pages in use (cut at huge-page bounds), each keeping about as many at hand
+ * as it will fault in next time. */
+typedef struct arena_release {
+    char *cut[MAX_WORKERS + 1];
+} arena_release;
+
+/* The cuts: equal shares of the resident pages (mincore), or of the addresses where that fails. */
+static bool plan_release(const arena *a, uint32_t parts, arena_release *r)
 {
 #if defined(__linux__) && defined(MAP_ANONYMOUS) && defined(MADV_DONTNEED)
-    if (!a->mapped) {
-        return;
+    enum { PAGE = 4096 };
+    if (!a->mapped || parts < 2) {
+        return false;
     }
-    char *base = a->block, *limit = base + a->mapped;
-    size_t span = (size_t)(limit - base);
-    char *begin = part == 0 ? base : base + ((span * part / parts) & ~(size_t)(HUGE_PAGE - 1));
-    char *end = part + 1 == parts ? limit : base + ((span * (part + 1) / parts) & ~(size_t)(HUGE_PAGE - 1));
-    if (begin < end) {
-        madvise(begin, (size_t)(end - begin), MADV_DONTNEED);
+    char *base = a->block;
+    size_t pages = (a->mapped + PAGE - 1) / PAGE, resident = 0;
+    unsigned char *in_core = malloc(pages);
+    bool counted = in_core && mincore(base, a->mapped, in_core) == 0;
+    for (size_t k = 0; counted && k < pages; k++) {
+        resident += in_core[k] & 1;
     }
+    counted = counted && resident > 0;
+    r->cut[0] = base;
+    r->cut[parts] = base + a->mapped;
+    size_t seen = 0, k = 0;
+    for (uint32_t part = 1; part < parts; part++) {
+        size_t offset;
+        if (counted) {
+            for (size_t wanted = resident * part / parts; k < pages && seen < wanted; k++) {
+                seen += in_core[k] & 1;
+            }
+            offset = k * PAGE;
+        } else {
+            offset = a->mapped / parts * part;
+        }
+        /* at a huge page's start: none of them is split */
+        char *cut = (char *)(((uintptr_t)(base + offset)) & ~(uintptr_t)(HUGE_PAGE - 1));
+        r->cut[part] = cut < r->cut[part - 1] ? r->cut[part - 1] : cut;
+    }
+    free(in_core);
+    return true;
 #else
-    (void)a, (void)part, (void)parts;
+    (void)a, (void)parts, (void)r;
+    return false;
 #endif
 }
-
-typedef struct arena_release {
-    const arena *a;
-    uint32_t parts;
-} arena_release;
 
 static void release_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     (void)worker;
     const arena_release *r = user;
     for (uint32_t part = begin; part < end; part++) {
-        arena_release_part(r->a, part, r->parts);
+#if defined(__linux__) && defined(MADV_DONTNEED)
+        if (r->cut[part] < r->cut[part + 1]) {
+            madvise(r->cut[part], (size_t)(r->cut[part + 1] - r->cut[part]), MADV_DONTNEED);
+        }
+#endif
     }
 }
 
@@ -432,7 +471,9 @@ static void hash_vertex_range(uint32_t begin, uint32_t end, int worker, void *us
         finite[v] = usable;
         hash[v] = h;
     }
-    memcpy(w->part_vertices[worker], in_part, sizeof in_part);
+    for (uint32_t part = 0; part < parts; part++) {
+        w->part_vertices[worker][part] += in_part[part];
+    }
 }
 
 /* The part's vertices go into its table in ascending order. They are picked out of each block
@@ -502,7 +543,8 @@ static uint32_t weld_vertices(mikk *m)
     const bvi_mikk_input *in = m->in;
     weld_tables w = {.in = in, .parts = m->workers, .finite = m->finite,
                      .representative = m->representative, .hash = m->hash, .slots = m->slots};
-    bvi_parallel_for(in->vertex_count, m->threads, hash_vertex_range, &w);
+    bvi_parallel_chunks(in->vertex_count, chunk_of(in->vertex_count, m->workers), m->threads,
+                        hash_vertex_range, &w);
     size_t slot_count = 0;
     for (uint32_t part = 0; part < w.parts; part++) {
         uint32_t vertices = 0;
@@ -1219,7 +1261,7 @@ static void store_fallback(mikk *m, uint32_t k, int worker)
     if (m->defined) {
         m->defined[k] = 0;
     }
-    m->fallbacks[worker]++;
+    m->fallbacks[worker].count++;
 }
 
 /* Writes a tangent space into the output of the star's corner i (glTF's w is the reference's
@@ -1523,9 +1565,8 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     end_phase(stats, BVI_MIKK_TRIANGLES, &clock);
     build_stars(&m);
     end_phase(stats, BVI_MIKK_STARS, &clock);
-    /* Stars cost unevenly and a core may be busy with other work: chunks, about 32 per worker. */
-    uint32_t chunk = m.in->vertex_count / (32 * m.workers);
-    bvi_parallel_chunks(m.in->vertex_count, chunk < 1024 ? 1024 : chunk, m.threads, star_range, &m);
+    bvi_parallel_chunks(m.in->vertex_count, chunk_of(m.in->vertex_count, m.workers), m.threads,
+                        star_range, &m);
     for (uint32_t w = 0; w < m.workers; w++) {
         free_star(&m.scratch[w]);
     }
@@ -1537,14 +1578,17 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     }
     end_phase(stats, BVI_MIKK_WITH_ANY, &clock);
     if (ok) {
-        bvi_parallel_for(m.triangle_count, m.threads, degenerate_range, &m);
+        bvi_parallel_chunks(m.triangle_count, chunk_of(m.triangle_count, m.workers), m.threads,
+                            degenerate_range, &m);
         end_phase(stats, BVI_MIKK_DEGENERATE, &clock);
         stats->degenerate_triangles = sum_of(m.degenerate, m.workers);
-        stats->fallback_corners = sum_of(m.fallbacks, m.workers);
+        for (uint32_t w = 0; w < m.workers; w++) {
+            stats->fallback_corners += m.fallbacks[w].count;
+        }
         stats->groups = sum_of(m.groups, m.workers);
     }
-    if (m.workers > 1) {
-        arena_release r = {&a, m.workers};
+    arena_release r;
+    if (plan_release(&a, m.workers, &r)) {
         bvi_parallel_for(m.workers, m.threads, release_range, &r);
     }
     arena_close(&a);
