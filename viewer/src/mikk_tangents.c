@@ -27,10 +27,13 @@
  *
  * Layout of the work, for speed: everything from step 4 on depends only on the corners around one
  * welded vertex (its "star"): the neighbours across its edges, its groups and their tangents.
- * So each star is handled on its own, from a list of the corners at every vertex, on all cores;
- * the only link between stars is the orientation a group-with-any triangle takes from the first
- * group that reaches it, so the stars next to such triangles are handled afterwards, one group at
- * a time in the reference's order. Nothing depends on the number of threads. */
+ * So each star is handled on its own, from a list of the corners at every vertex, on all cores
+ * (in chunks of vertices, which a core that is done early takes over from a slower one); the
+ * lists come from a counting sort in the triangles' own slices, each core reading and writing
+ * its own ranges. The only link between stars is the orientation a group-with-any triangle
+ * takes from the first group that reaches it, so the stars next to such triangles are handled
+ * afterwards, one group at a time in the reference's order. Nothing depends on the number of
+ * threads. */
 #if defined(__linux__) && !defined(_DEFAULT_SOURCE)
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS and MADV_HUGEPAGE, for the arena */
 #endif
@@ -146,11 +149,14 @@ typedef struct frame {
     vec3 os, ot;
 } frame;
 
+struct star;
+
 typedef struct mikk {
     const bvi_mikk_input *in;
     uint32_t triangle_count;
     int threads;              /* for bvi_parallel_for */
     uint32_t workers;         /* the slices it makes: one counter of each kind per slice */
+    uint32_t slices;          /* the slices it makes of the triangles */
     const uint32_t *welded;   /* 3 per triangle: each corner's representative vertex */
     uint32_t *own_welded;     /* welded, where some vertices merged (else the input's indices) */
     uint8_t *finite;          /* per vertex: all its attributes finite */
@@ -158,6 +164,9 @@ typedef struct mikk {
     frame *frames;            /* per triangle, unset for degenerate ones */
     uint32_t *star_start;     /* welded vertex -> its first entry in `star` (vertex_count + 1) */
     uint32_t *star;           /* the corners of non-degenerate triangles by welded vertex, ascending */
+    uint32_t *star_count[MAX_WORKERS]; /* per triangle slice: its corners at each vertex, then
+                                        * its cursor in the lists; [0] is star_start */
+    struct star *scratch;     /* per worker, for its stars */
     uint32_t largest_star;
     uint8_t *star_with_any;   /* per vertex: its star has a group-with-any triangle, left for later */
     uint8_t *first_defined;   /* per vertex: the first corner of its star got a MikkTSpace tangent */
@@ -166,8 +175,10 @@ typedef struct mikk {
     /* the weld's arrays, then the stars', in the same memory (`shared`) */
     uint32_t *hash, *representative;
     uint64_t *slots;
-    uint32_t degenerate[MAX_WORKERS], with_any[MAX_WORKERS], fallbacks[MAX_WORKERS],
-        groups[MAX_WORKERS];
+    uint32_t degenerate[MAX_WORKERS], with_any[MAX_WORKERS], groups[MAX_WORKERS];
+    struct {
+        _Alignas(64) uint32_t count; /* a line per worker: counted corner by corner, by all at once */
+    } fallbacks[MAX_WORKERS];
     bool failed[MAX_WORKERS]; /* a slice could not get its scratch memory */
 } mikk;
 
@@ -201,13 +212,6 @@ static bool any_failed(const mikk *m)
     return false;
 }
 
-/* [begin, end) of part `part` out of `parts` equal parts of [0, count). */
-static void part_span(uint32_t count, uint32_t parts, uint32_t part, uint32_t *begin, uint32_t *end)
-{
-    *begin = (uint32_t)((uint64_t)count * part / parts);
-    *end = (uint32_t)((uint64_t)count * (part + 1) / parts);
-}
-
 static void prefetch(const void *address)
 {
 #if defined(__GNUC__)
@@ -215,6 +219,16 @@ static void prefetch(const void *address)
 #else
     (void)address;
 #endif
+}
+
+/* Chunks of a loop over `count` items for bvi_parallel_chunks: about 32 per worker, so that a
+ * core that is slower (busy with other work, or simply slower: the two virtual cores of the
+ * machine this was measured on differ by up to 1.6x) does fewer; at least 1024 items, so that
+ * taking one costs nothing against its work. */
+static uint32_t chunk_of(uint32_t count, uint32_t workers)
+{
+    uint32_t chunk = count / (32 * workers);
+    return chunk < 1024 ? 1024 : chunk;
 }
 
 /* ---- memory ------------------------------------------------------------------------------------ */
@@ -279,6 +293,71 @@ static void arena_close(arena *a)
     }
 #endif
     free(a->block);
+}
+
+/* Freed pages go to the freeing CPU's own free lists, which serve its next page faults first;
+ * pages that reach the common pool can be handed back to the host by free page reporting (as
+ * on this kind of virtual machine), and faulting those in again costs about 2 ms per MiB instead
+ * of 0.07. Had the calling thread freed the whole arena, the other workers' faults on the next
+ * call would all have been of the costly kind. So the workers free it, in parts holding equal
+ * numbers of the pages in use (cut at huge-page bounds), each keeping about as many at hand
+ * as it will fault in next time. */
+typedef struct arena_release {
+    char *cut[MAX_WORKERS + 1];
+} arena_release;
+
+/* The cuts: equal shares of the resident pages (mincore), or of the addresses where that fails. */
+static bool plan_release(const arena *a, uint32_t parts, arena_release *r)
+{
+#if defined(__linux__) && defined(MAP_ANONYMOUS) && defined(MADV_DONTNEED)
+    enum { PAGE = 4096 };
+    if (!a->mapped || parts < 2) {
+        return false;
+    }
+    char *base = a->block;
+    size_t pages = (a->mapped + PAGE - 1) / PAGE, resident = 0;
+    unsigned char *in_core = malloc(pages);
+    bool counted = in_core && mincore(base, a->mapped, in_core) == 0;
+    for (size_t k = 0; counted && k < pages; k++) {
+        resident += in_core[k] & 1;
+    }
+    counted = counted && resident > 0;
+    r->cut[0] = base;
+    r->cut[parts] = base + a->mapped;
+    size_t seen = 0, k = 0;
+    for (uint32_t part = 1; part < parts; part++) {
+        size_t offset;
+        if (counted) {
+            for (size_t wanted = resident * part / parts; k < pages && seen < wanted; k++) {
+                seen += in_core[k] & 1;
+            }
+            offset = k * PAGE;
+        } else {
+            offset = a->mapped / parts * part;
+        }
+        /* at a huge page's start: none of them is split */
+        char *cut = (char *)(((uintptr_t)(base + offset)) & ~(uintptr_t)(HUGE_PAGE - 1));
+        r->cut[part] = cut < r->cut[part - 1] ? r->cut[part - 1] : cut;
+    }
+    free(in_core);
+    return true;
+#else
+    (void)a, (void)parts, (void)r;
+    return false;
+#endif
+}
+
+static void release_range(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const arena_release *r = user;
+    for (uint32_t part = begin; part < end; part++) {
+#if defined(__linux__) && defined(MADV_DONTNEED)
+        if (r->cut[part] < r->cut[part + 1]) {
+            madvise(r->cut[part], (size_t)(r->cut[part + 1] - r->cut[part]), MADV_DONTNEED);
+        }
+#endif
+    }
 }
 
 float *bvi_mikk_corner_buffer(size_t corners)
@@ -375,43 +454,68 @@ static uint32_t part_of(uint32_t hash, uint32_t parts)
 static void hash_vertex_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     weld_tables *w = user;
+    const bvi_mikk_input *in = w->in;
+    uint32_t *hash = w->hash, *representative = w->representative, parts = w->parts;
+    uint8_t *finite = w->finite;
+    uint32_t in_part[MAX_WORKERS] = {0}; /* counted here, not in w: no line shared between cores */
     for (uint32_t v = begin; v < end; v++) {
-        w->representative[v] = v;
-        w->finite[v] = vertex_is_finite(w->in, v);
-        w->hash[v] = 0;
-        if (w->finite[v]) { /* NaN equals nothing, not even itself */
+        representative[v] = v;
+        bool usable = vertex_is_finite(in, v); /* NaN equals nothing, not even itself */
+        uint32_t h = 0;
+        if (usable) {
             uint32_t key[8];
-            vertex_key(w->in, v, key);
-            w->hash[v] = key_hash(key);
-            w->part_vertices[worker][part_of(w->hash[v], w->parts)]++;
+            vertex_key(in, v, key);
+            h = key_hash(key);
+            in_part[part_of(h, parts)]++;
         }
+        finite[v] = usable;
+        hash[v] = h;
+    }
+    for (uint32_t part = 0; part < parts; part++) {
+        w->part_vertices[worker][part] += in_part[part];
     }
 }
+
+/* The part's vertices go into its table in ascending order. They are picked out of each block
+ * of vertices first, without a branch (which, with several parts, would guess wrong half the
+ * time), so that the table's slots can be prefetched ahead of the inserts. */
+enum { WELD_BLOCK = 512, WELD_AHEAD = 16 };
 
 static void weld_part(weld_tables *w, uint32_t part)
 {
     uint64_t *slots = w->slots + w->slot_first[part];
-    uint32_t mask = w->slot_mask[part], merged = 0, n = w->in->vertex_count;
+    uint32_t mask = w->slot_mask[part], merged = 0, n = w->in->vertex_count, parts = w->parts;
     const uint32_t *hash = w->hash;
-    for (uint32_t v = 0; v < n; v++) {
-        if (v + 16 < n) {
-            prefetch(&slots[hash[v + 16] & mask]); /* the table is far larger than the caches */
+    const uint8_t *finite = w->finite;
+    uint32_t *representative = w->representative;
+    uint32_t mine[WELD_BLOCK];
+    for (uint32_t block = 0; block < n; block += WELD_BLOCK) {
+        uint32_t end = n - block < WELD_BLOCK ? n : block + WELD_BLOCK, count = 0;
+        for (uint32_t v = block; v < end; v++) {
+            mine[count] = v;
+            count += finite[v] & (part_of(hash[v], parts) == part);
         }
-        if (!w->finite[v] || part_of(hash[v], w->parts) != part) {
-            continue;
+        for (uint32_t i = 0; i < count && i < WELD_AHEAD; i++) {
+            prefetch(&slots[hash[mine[i]] & mask]); /* the table is far larger than the caches */
         }
-        uint64_t entry = (uint64_t)hash[v] << 32 | (v + 1);
-        for (uint32_t slot = hash[v] & mask;; slot = (slot + 1) & mask) {
-            uint64_t held = slots[slot];
-            if (held == 0) {
-                slots[slot] = entry;
-                break;
+        for (uint32_t i = 0; i < count; i++) {
+            if (i + WELD_AHEAD < count) {
+                prefetch(&slots[hash[mine[i + WELD_AHEAD]] & mask]);
             }
-            uint32_t other = (uint32_t)held - 1;
-            if ((uint32_t)(held >> 32) == hash[v] && same_key(w->in, other, v)) {
-                w->representative[v] = other;
-                merged++;
-                break;
+            uint32_t v = mine[i], h = hash[v];
+            uint64_t entry = (uint64_t)h << 32 | (v + 1);
+            for (uint32_t slot = h & mask;; slot = (slot + 1) & mask) {
+                uint64_t held = slots[slot];
+                if (held == 0) {
+                    slots[slot] = entry;
+                    break;
+                }
+                uint32_t other = (uint32_t)held - 1;
+                if ((uint32_t)(held >> 32) == h && same_key(w->in, other, v)) {
+                    representative[v] = other;
+                    merged++;
+                    break;
+                }
             }
         }
     }
@@ -439,7 +543,8 @@ static uint32_t weld_vertices(mikk *m)
     const bvi_mikk_input *in = m->in;
     weld_tables w = {.in = in, .parts = m->workers, .finite = m->finite,
                      .representative = m->representative, .hash = m->hash, .slots = m->slots};
-    bvi_parallel_for(in->vertex_count, m->threads, hash_vertex_range, &w);
+    bvi_parallel_chunks(in->vertex_count, chunk_of(in->vertex_count, m->workers), m->threads,
+                        hash_vertex_range, &w);
     size_t slot_count = 0;
     for (uint32_t part = 0; part < w.parts; part++) {
         uint32_t vertices = 0;
@@ -526,15 +631,24 @@ static uint8_t init_triangle(const mikk *m, uint32_t t, frame *f)
     return flags;
 }
 
+/* The triangles in bvi_parallel_for's slices, one slice per worker; slice p also counts its
+ * corners at every welded vertex, in star_count[p], for the star lists. */
 static void init_triangle_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     mikk *m = user;
+    uint32_t *count = m->star_count[worker];
+    memset(count, 0, (size_t)m->in->vertex_count * sizeof *count);
     uint32_t degenerate = 0, with_any = 0;
     for (uint32_t t = begin; t < end; t++) {
         uint8_t flags = init_triangle(m, t, &m->frames[t]);
         m->flags[t] = flags;
-        degenerate += (flags & FLAG_DEGENERATE) != 0;
-        with_any += (flags & (FLAG_DEGENERATE | FLAG_GROUP_WITH_ANY)) == FLAG_GROUP_WITH_ANY;
+        if (flags & FLAG_DEGENERATE) {
+            degenerate++;
+            continue;
+        }
+        with_any += (flags & FLAG_GROUP_WITH_ANY) != 0;
+        const uint32_t *w = &m->welded[3 * t];
+        count[w[0]]++, count[w[1]]++, count[w[2]]++;
     }
     m->degenerate[worker] = degenerate;
     m->with_any[worker] = with_any;
@@ -542,100 +656,80 @@ static void init_triangle_range(uint32_t begin, uint32_t end, int worker, void *
 
 /* ---- the corners around each vertex ------------------------------------------------------------- */
 
-/* Each part of the vertices (one per worker) scans all corners for its own, so that the lists
- * come out in ascending corner order, as the reference visits them, with no merging. */
+/* A counting sort of the corners by welded vertex, in the triangle slices of
+ * init_triangle_range: v's list holds slice 0's corners at v, then slice 1's, and so on, each
+ * slice's ascending, so the whole list is ascending, as the reference visits the corners. Each
+ * slice fills its own part of every list, from its end down, with star_count[p][v] as its
+ * cursor; star_count[0] is star_start, which so ends at each list's first entry. */
 typedef struct star_lists {
     mikk *m;
-    uint32_t parts;
-    uint32_t total[MAX_WORKERS];
-    uint32_t largest[MAX_WORKERS];
+    uint32_t slices;          /* the triangle slices */
+    uint32_t total[MAX_WORKERS], largest[MAX_WORKERS]; /* per vertex slice */
     uint32_t base[MAX_WORKERS];
 } star_lists;
 
-/* star_start[v] = the end of v's entries counted from its part's first vertex. */
-static void count_star_part(star_lists *s, uint32_t part)
+static void sum_star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    const mikk *m = s->m;
-    uint32_t first, end;
-    part_span(m->in->vertex_count, s->parts, part, &first, &end);
-    uint32_t span = end - first, *count = m->star_start;
-    for (uint32_t v = first; v < end; v++) {
-        count[v] = 0;
-    }
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        if (m->flags[t] & FLAG_DEGENERATE) {
-            continue;
+    star_lists *s = user;
+    uint32_t *const *count = s->m->star_count;
+    uint32_t total = 0, largest = 0;
+    for (uint32_t v = begin; v < end; v++) {
+        uint32_t entries = 0;
+        for (uint32_t p = 0; p < s->slices; p++) {
+            entries += count[p][v];
         }
-        for (int c = 0; c < 3; c++) {
-            uint32_t v = m->welded[3 * t + c];
-            if (v - first < span) {
-                count[v]++;
-            }
-        }
+        total += entries;
+        largest = entries > largest ? entries : largest;
     }
-    uint32_t running = 0, largest = 0;
-    for (uint32_t v = first; v < end; v++) {
-        largest = count[v] > largest ? count[v] : largest;
-        running += count[v];
-        count[v] = running;
-    }
-    s->total[part] = running;
-    s->largest[part] = largest;
+    s->total[worker] = total;
+    s->largest[worker] = largest;
 }
 
-/* Fills the part's lists from their ends, corners descending, so that each comes out ascending
- * and star_start[v] ends at v's first entry. */
-static void fill_star_part(star_lists *s, uint32_t part)
+/* count[p][v] becomes the end of slice p's entries in v's list. */
+static void cursor_star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    const mikk *m = s->m;
-    uint32_t first, end;
-    part_span(m->in->vertex_count, s->parts, part, &first, &end);
-    uint32_t span = end - first, *cursor = m->star_start;
-    for (uint32_t v = first; v < end; v++) {
-        cursor[v] += s->base[part];
-    }
-    for (uint32_t t = m->triangle_count; t-- > 0;) {
-        if (m->flags[t] & FLAG_DEGENERATE) {
-            continue;
+    star_lists *s = user;
+    uint32_t *const *count = s->m->star_count;
+    uint32_t running = s->base[worker];
+    for (uint32_t v = begin; v < end; v++) {
+        for (uint32_t p = 0; p < s->slices; p++) {
+            running += count[p][v];
+            count[p][v] = running;
         }
-        for (uint32_t c = 3; c-- > 0;) {
-            uint32_t v = m->welded[3 * t + c];
-            if (v - first < span) {
-                m->star[--cursor[v]] = 3 * t + c;
-            }
-        }
-    }
-}
-
-static void count_star_range(uint32_t begin, uint32_t end, int worker, void *user)
-{
-    (void)worker;
-    for (uint32_t part = begin; part < end; part++) {
-        count_star_part(user, part);
     }
 }
 
 static void fill_star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    (void)worker;
-    for (uint32_t part = begin; part < end; part++) {
-        fill_star_part(user, part);
+    mikk *m = user;
+    uint32_t *cursor = m->star_count[worker], *star = m->star;
+    const uint32_t *welded = m->welded;
+    for (uint32_t t = end; t-- > begin;) {
+        if (m->flags[t] & FLAG_DEGENERATE) {
+            continue;
+        }
+        for (uint32_t c = 3; c-- > 0;) {
+            star[--cursor[welded[3 * t + c]]] = 3 * t + c;
+        }
     }
 }
 
 static void build_stars(mikk *m)
 {
     uint32_t n = m->in->vertex_count;
-    star_lists s = {.m = m, .parts = m->workers < n ? m->workers : 1};
-    bvi_parallel_for(s.parts, (int)s.parts, count_star_range, &s);
+    star_lists s = {.m = m, .slices = m->slices};
+    uint32_t vertex_slices = (uint32_t)bvi_thread_count(m->threads);
+    vertex_slices = vertex_slices < n ? vertex_slices : 1;
+    bvi_parallel_for(n, (int)vertex_slices, sum_star_range, &s);
     uint32_t total = 0;
-    for (uint32_t part = 0; part < s.parts; part++) {
-        s.base[part] = total;
-        total += s.total[part];
-        m->largest_star = s.largest[part] > m->largest_star ? s.largest[part] : m->largest_star;
+    for (uint32_t slice = 0; slice < vertex_slices; slice++) {
+        s.base[slice] = total;
+        total += s.total[slice];
+        m->largest_star = s.largest[slice] > m->largest_star ? s.largest[slice] : m->largest_star;
     }
+    bvi_parallel_for(n, (int)vertex_slices, cursor_star_range, &s);
     m->star_start[n] = total;
-    bvi_parallel_for(s.parts, (int)s.parts, fill_star_range, &s);
+    bvi_parallel_for(m->triangle_count, m->threads, fill_star_range, m);
 }
 
 /* ---- 4. a star: the corners at one vertex and the neighbours between them ------------------------ */
@@ -1167,7 +1261,7 @@ static void store_fallback(mikk *m, uint32_t k, int worker)
     if (m->defined) {
         m->defined[k] = 0;
     }
-    m->fallbacks[worker]++;
+    m->fallbacks[worker].count++;
 }
 
 /* Writes a tangent space into the output of the star's corner i (glTF's w is the reference's
@@ -1239,34 +1333,37 @@ static bool orient_of(const mikk *m, uint32_t corner)
 static void star_range(uint32_t begin, uint32_t end, int worker, void *user)
 {
     mikk *m = user;
-    star s;
-    if (!alloc_star(&s, m->largest_star, m->largest_star)) {
+    if (!m->scratch[worker].block && !alloc_star(&m->scratch[worker], m->largest_star, m->largest_star)) {
         m->failed[worker] = true;
+    }
+    if (m->failed[worker]) {
         return;
     }
+    /* A copy on this thread's stack: the star's fields change at every vertex, and the workers'
+     * scratch structs lie side by side, sharing cache lines. */
+    star local = m->scratch[worker], *s = &local;
     uint32_t groups = 0;
     for (uint32_t v = begin; v < end; v++) {
         if (m->star_start[v] == m->star_start[v + 1]) {
             continue;
         }
-        if (gather_star(m, v, &s)) {
+        if (gather_star(m, v, s)) {
             m->star_with_any[v] = 1;
             continue;
         }
-        link_star(&s);
-        prepare_star(m, &s);
-        memset(s.grouped, 0, s.count);
-        for (uint32_t i = 0; i < s.count; i++) {
-            if (!s.grouped[i]) {
-                bool orient = (s.flags[i] & FLAG_ORIENT_PRESERVING) != 0;
-                uint32_t count = flood_group(m, &s, i, orient);
-                eval_group(m, &s, count, orient, worker);
+        link_star(s);
+        prepare_star(m, s);
+        memset(s->grouped, 0, s->count);
+        for (uint32_t i = 0; i < s->count; i++) {
+            if (!s->grouped[i]) {
+                bool orient = (s->flags[i] & FLAG_ORIENT_PRESERVING) != 0;
+                uint32_t count = flood_group(m, s, i, orient);
+                eval_group(m, s, count, orient, worker);
                 groups++;
             }
         }
     }
     m->groups[worker] += groups;
-    free_star(&s);
 }
 
 /* The corners at the stars left for later, where a group may start: those of triangles with a
@@ -1414,7 +1511,8 @@ static bool alloc_mikk(mikk *m, arena *a)
     size_t n = m->in->vertex_count, t = m->triangle_count;
     size_t weld_bytes = 2 * aligned_size(n * sizeof(uint32_t)) +
                         aligned_size(slot_bound(m->in->vertex_count, m->workers) * sizeof(uint64_t));
-    size_t star_bytes = aligned_size((n + 1) * sizeof(uint32_t)) + aligned_size(3 * t * sizeof(uint32_t));
+    size_t star_bytes = aligned_size((n + 1) * sizeof(uint32_t)) + aligned_size(3 * t * sizeof(uint32_t)) +
+                        (m->slices - 1) * aligned_size(n * sizeof(uint32_t));
     size_t shared = weld_bytes > star_bytes ? weld_bytes : star_bytes;
     size_t bytes = aligned_size(shared) + 3 * aligned_size(n) + aligned_size(t) +
                    aligned_size(t * sizeof(frame)) + aligned_size(3 * t * sizeof(uint32_t));
@@ -1427,6 +1525,11 @@ static bool alloc_mikk(mikk *m, arena *a)
     m->slots = (uint64_t *)(void *)(common + 2 * aligned_size(n * sizeof(uint32_t)));
     m->star_start = (uint32_t *)(void *)common;
     m->star = (uint32_t *)(void *)(common + aligned_size((n + 1) * sizeof(uint32_t)));
+    m->star_count[0] = m->star_start;
+    char *counts = (char *)m->star + aligned_size(3 * t * sizeof(uint32_t));
+    for (uint32_t p = 1; p < m->slices; p++) {
+        m->star_count[p] = (uint32_t *)(void *)(counts + (p - 1) * aligned_size(n * sizeof(uint32_t)));
+    }
     m->finite = arena_take(a, n);
     m->star_with_any = arena_take(a, n);
     m->first_defined = arena_take(a, n);
@@ -1444,13 +1547,16 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     /* Threads pay off only where starting them is small against the work. */
     m.threads = m.triangle_count < 20000 ? 1 : in->threads;
     m.workers = (uint32_t)bvi_thread_count(m.threads);
+    m.slices = m.workers < m.triangle_count ? m.workers : m.triangle_count;
     *stats = (bvi_mikk_stats){0};
     if (m.triangle_count == 0) {
         return BV_SUCCESS;
     }
     double clock = now_ms();
     arena a;
-    if (!alloc_mikk(&m, &a)) {
+    m.scratch = calloc(m.workers, sizeof *m.scratch);
+    if (!m.scratch || !alloc_mikk(&m, &a)) {
+        free(m.scratch);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
     }
     weld_mesh(&m);
@@ -1459,7 +1565,12 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     end_phase(stats, BVI_MIKK_TRIANGLES, &clock);
     build_stars(&m);
     end_phase(stats, BVI_MIKK_STARS, &clock);
-    bvi_parallel_for(m.in->vertex_count, m.threads, star_range, &m);
+    bvi_parallel_chunks(m.in->vertex_count, chunk_of(m.in->vertex_count, m.workers), m.threads,
+                        star_range, &m);
+    for (uint32_t w = 0; w < m.workers; w++) {
+        free_star(&m.scratch[w]);
+    }
+    free(m.scratch);
     bool ok = !any_failed(&m);
     end_phase(stats, BVI_MIKK_GROUPS, &clock);
     if (ok && sum_of(m.with_any, m.workers) > 0) {
@@ -1467,11 +1578,18 @@ bv_result bvi_mikktspace_corners(const bvi_mikk_input *in, float *corner_tangent
     }
     end_phase(stats, BVI_MIKK_WITH_ANY, &clock);
     if (ok) {
-        bvi_parallel_for(m.triangle_count, m.threads, degenerate_range, &m);
+        bvi_parallel_chunks(m.triangle_count, chunk_of(m.triangle_count, m.workers), m.threads,
+                            degenerate_range, &m);
         end_phase(stats, BVI_MIKK_DEGENERATE, &clock);
         stats->degenerate_triangles = sum_of(m.degenerate, m.workers);
-        stats->fallback_corners = sum_of(m.fallbacks, m.workers);
+        for (uint32_t w = 0; w < m.workers; w++) {
+            stats->fallback_corners += m.fallbacks[w].count;
+        }
         stats->groups = sum_of(m.groups, m.workers);
+    }
+    arena_release r;
+    if (plan_release(&a, m.workers, &r)) {
+        bvi_parallel_for(m.workers, m.threads, release_range, &r);
     }
     arena_close(&a);
     return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
