@@ -54,6 +54,7 @@ add_library(bumpview_glue OBJECT
     third_party_glue/batch_jobs.cpp
     third_party_glue/gltf_accessor.cpp
     third_party_glue/gltf_draco.cpp
+    third_party_glue/gltf_facts.cpp
     third_party_glue/gltf_fs.cpp
     third_party_glue/gltf_load.cpp
     third_party_glue/gltf_precheck.cpp
@@ -80,6 +81,16 @@ add_library(bumpview_core STATIC
     viewer/src/half_float.c
     viewer/src/image.c
     viewer/src/image_compare.c
+    viewer/src/inspect.c
+    viewer/src/inspect_extensions.c
+    viewer/src/inspect_findings.c
+    viewer/src/inspect_json.c
+    viewer/src/inspect_map.c
+    viewer/src/inspect_mesh.c
+    viewer/src/inspect_report.c
+    viewer/src/inspect_text.c
+    viewer/src/inspect_write.c
+    viewer/src/json_write.c
     viewer/src/large_alloc.c
     viewer/src/math3d.c
     viewer/src/normal_gpu_check.c
@@ -112,7 +123,8 @@ target_link_libraries(bumpview_core
     PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
 
 add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c
-    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)
+    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c
+    viewer/cli/inspect_command.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)

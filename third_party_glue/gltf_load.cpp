@@ -4,6 +4,7 @@
 #include "glue.h"
 #include "gltf_accessor.h"
 #include "gltf_draco.h"
+#include "gltf_facts_collect.h"
 #include "gltf_fs.h"
 #include "gltf_precheck.h"
 #include "gltf_ranges.h"
@@ -225,6 +226,9 @@ public:
         }
         if (result == BV_SUCCESS) {
             count_skipped();
+            if (options_.facts) {
+                collect_facts(*options_.facts);
+            }
             result = hand_over(out);
         }
         return result;
@@ -296,6 +300,7 @@ private:
         // data is decoded later, mesh by mesh, only for the meshes the drawn scene reaches.
         auto started = std::chrono::steady_clock::now();
         bool binary = is_binary(bytes);
+        binary_ = binary;
         bv_result result = check_before_parsing(bytes, binary);
         if (result == BV_SUCCESS) {
             result = parse_with_tinygltf(bytes, binary);
@@ -508,9 +513,11 @@ private:
         mesh_converted_.assign(model_.meshes.size(), false);
         material_map_.assign(model_.materials.size(), -1);
         image_map_.assign(model_.images.size(), -1);
+        texture_reached_.assign(model_.textures.size(), false);
         accessor_used_.assign(model_.accessors.size(), false);
         node_reached_.assign(model_.nodes.size(), false);
 
+        drawn_scene_ = scene;
         const tinygltf::Scene &drawn = model_.scenes[size_t(scene)];
         for (size_t i = 0; i < drawn.nodes.size(); i++) {
             int root = drawn.nodes[i];
@@ -696,6 +703,7 @@ private:
                 if (result == BV_SUCCESS && !skipped) {
                     mesh_primitives_[size_t(mesh_index)].push_back(uint32_t(primitives_.size()));
                     primitives_.push_back(primitive); // the loader owns its arrays from here
+                    primitive_sources_.push_back({mesh_index, int(p)});
                 }
             } catch (...) { // bad_alloc before that: they would leak
                 bvi_primitive_free(&primitive);
@@ -989,6 +997,7 @@ private:
         if (transform != extensions.end()) {
             read_texture_transform(transform->second, out);
         }
+        texture_reached_[size_t(texture_index)] = true;
         int &mapped = image_map_[size_t(texture.source)];
         if (mapped < 0) {
             mapped = int(images_.size());
@@ -1048,8 +1057,9 @@ private:
         auto started = std::chrono::steady_clock::now();
         int threads = int(std::max(1u, std::thread::hardware_concurrency()));
         std::string error;
+        image_tags_.resize(options_.facts ? sources.size() : 0);
         bool ok = bvi_decode_images(sources, sandbox_, options_.max_image_side, threads,
-                                    images_.data(), error);
+                                    images_.data(), error, options_.facts ? image_tags_.data() : nullptr);
         report_.image_decode_ms = elapsed_ms(started);
         report_.image_threads = std::min<int>(threads, int(sources.size()));
         if (!ok) {
@@ -1132,20 +1142,44 @@ private:
             if (image_map_[i] >= 0) {
                 continue;
             }
-            const tinygltf::Image &image = model_.images[i];
-            size_t size = image.as_is ? image.image.size() : 0;
-            if (image.bufferView >= 0 && size_t(image.bufferView) < model_.bufferViews.size()) {
-                // Its encoded size as the file gives it (the precheck has put it inside its buffer);
-                // its bytes may never have been read (see gltf_ranges.h).
-                size = model_.bufferViews[size_t(image.bufferView)].byteLength;
-            }
-            if (image.bufferView < 0 && !image.as_is) {
-                // Its encoded size, as the decoder would read it (under the same rules), unread.
-                size = size_t(bvi_sandbox_file_size(sandbox_, image_file_path(image)));
-            }
             report_.images.skipped++;
-            report_.images.skipped_bytes += size;
+            report_.images.skipped_bytes += encoded_size(model_.images[i]);
         }
+    }
+
+    // An image's encoded size as the file gives it, without reading it: a bufferView's length (the
+    // precheck has put it inside its buffer; its bytes may never have been read, see
+    // gltf_ranges.h), a data: URI's bytes, or an image file's size under the decoder's rules.
+    uint64_t encoded_size(const tinygltf::Image &image) const
+    {
+        if (image.bufferView >= 0 && size_t(image.bufferView) < model_.bufferViews.size()) {
+            return model_.bufferViews[size_t(image.bufferView)].byteLength;
+        }
+        if (image.as_is || image.bufferView >= 0) {
+            return image.image.size();
+        }
+        return bvi_sandbox_file_size(sandbox_, image_file_path(image));
+    }
+
+    void collect_facts(bvi_gltf_facts &facts) const
+    {
+        std::vector<uint64_t> image_bytes;
+        for (const tinygltf::Image &image : model_.images) {
+            image_bytes.push_back(encoded_size(image));
+        }
+        bvi_reach reach;
+        reach.binary = binary_;
+        reach.scene = drawn_scene_;
+        reach.nodes = &node_reached_;
+        reach.meshes = &mesh_converted_;
+        reach.textures = &texture_reached_;
+        reach.material_map = &material_map_;
+        reach.image_map = &image_map_;
+        reach.primitive_sources = &primitive_sources_;
+        reach.image_tags = &image_tags_;
+        reach.image_bytes = &image_bytes;
+        reach.supported = supported;
+        bvi_collect_facts(model_, reach, facts);
     }
 
     bv_result hand_over(bvi_scene_data &out)
@@ -1192,7 +1226,11 @@ private:
     std::vector<bvi_draco_primitive> draco_;
     tinygltf::Model model_;
     std::vector<int> parent_;
-    std::vector<bool> node_reached_, mesh_converted_, accessor_used_;
+    std::vector<bool> node_reached_, mesh_converted_, accessor_used_, texture_reached_;
+    std::vector<bvi_primitive_source> primitive_sources_;
+    std::vector<bvi_image_tags> image_tags_; // per scene image, with options_.facts
+    bool binary_ = false;
+    int drawn_scene_ = 0;
     std::vector<std::vector<uint32_t>> mesh_primitives_;
     std::vector<int> material_map_, image_map_, image_sources_;
     std::vector<bvi_primitive> primitives_;

@@ -4,6 +4,7 @@
 #define BV_GLUE_H
 
 #include "bumpview.h"
+#include "gltf_facts.h"
 #include "scene_data.h"
 
 #ifdef __cplusplus
@@ -23,6 +24,7 @@ typedef struct bvi_load_options {
     uint32_t max_image_side;
     bv_log_fn log; /* warnings; NULL: stderr */
     void *log_user_data;
+    bvi_gltf_facts *facts; /* NULL: none gathered; else filled on success (bv_inspect_file) */
 } bvi_load_options;
 
 /* Loads a .gltf or .glb file (gltf_load.cpp) into `out`, converting only what the drawn scene

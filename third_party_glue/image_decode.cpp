@@ -1,5 +1,6 @@
 #include "image_decode.h"
 
+#include "gltf_facts.h"
 #include "large_alloc.h"
 
 #include <OpenImageIO/filesystem.h>
@@ -46,11 +47,45 @@ uint32_t read_u32be(const unsigned char *p)
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
 }
 
+// The colour-space chunks of a PNG (PNG 1.2, 4.2.2): sRGB, gAMA (100000 / gamma; 100000 is
+// linear and claims nothing) and iCCP (a profile name, then the compressed profile).
+void note_png_chunk(const unsigned char *type, const unsigned char *data, uint32_t length,
+                    bvi_image_tags &tags)
+{
+    if (std::memcmp(type, "sRGB", 4) == 0) {
+        tags.color_tags |= BVI_TAG_SRGB;
+    } else if (std::memcmp(type, "gAMA", 4) == 0 && length == 4 && read_u32be(data) != 100000) {
+        tags.color_tags |= BVI_TAG_GAMMA;
+        tags.gamma_100000 = read_u32be(data);
+    } else if (std::memcmp(type, "iCCP", 4) == 0) {
+        tags.color_tags |= BVI_TAG_ICC;
+        const unsigned char *end = static_cast<const unsigned char *>(std::memchr(data, 0, std::min<uint32_t>(length, 80)));
+        tags.icc_name.assign(reinterpret_cast<const char *>(data), end ? size_t(end - data) : 0);
+    }
+}
+
+// A JPEG's ICC profile travels in APP2 segments that start "ICC_PROFILE\0" (ICC.1, B.4); the
+// markers up to the first scan are walked.
+void note_jpeg_segments(const unsigned char *bytes, size_t size, bvi_image_tags &tags)
+{
+    static const char icc[] = "ICC_PROFILE";
+    size_t at = 2;
+    while (at + 4 <= size && bytes[at] == 0xff && bytes[at + 1] != 0xda) {
+        size_t length = size_t(bytes[at + 2]) << 8 | bytes[at + 3];
+        if (bytes[at + 1] == 0xe2 && length >= 2 + sizeof icc && at + 2 + length <= size &&
+            std::memcmp(bytes + at + 4, icc, sizeof icc) == 0) {
+            tags.color_tags |= BVI_TAG_ICC;
+        }
+        at += 2 + length;
+    }
+}
+
 // The chunk layout of a PNG: the signature, then chunks (length, type, data, CRC) up to IEND,
 // each inside the file. OpenImageIO 2.4's libpng error handler returns to libpng, which then
 // prints "libpng error: ..." on stderr itself: a truncated file, the commonest damage, is caught
 // here instead. (Damage inside the compressed data still reaches libpng and its stray line.)
-bool check_png_chunks(const unsigned char *bytes, size_t size, std::string &problem)
+// With `tags`, the colour-space chunks are noted on the way.
+bool check_png_chunks(const unsigned char *bytes, size_t size, std::string &problem, bvi_image_tags *tags)
 {
     size_t at = 8;
     while (size >= at && size - at >= 12) {
@@ -62,6 +97,9 @@ bool check_png_chunks(const unsigned char *bytes, size_t size, std::string &prob
             problem = "truncated PNG: its " + type + " chunk at byte " + std::to_string(at) +
                       " runs past the end (" + std::to_string(size) + " bytes)";
             return false;
+        }
+        if (tags) {
+            note_png_chunk(bytes + at + 4, bytes + at + 8, length, *tags);
         }
         at += 12 + size_t(length);
         if (end) {
@@ -85,7 +123,7 @@ std::string one_line(std::string text)
 }
 
 bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint32_t max_side,
-                bvi_image &out, std::string &error)
+                bvi_image &out, std::string &error, bvi_image_tags *tags)
 {
     std::vector<unsigned char> file_bytes;
     const unsigned char *bytes = source.bytes;
@@ -109,9 +147,16 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
         return false;
     }
     std::string problem;
-    if (std::strcmp(format, "image.png") == 0 && !check_png_chunks(bytes, size, problem)) {
+    bool png = std::strcmp(format, "image.png") == 0;
+    if (png && !check_png_chunks(bytes, size, problem, tags)) {
         error = source.name + ": " + problem;
         return false;
+    }
+    if (tags) {
+        tags->format = png ? "PNG" : "JPEG";
+        if (!png) {
+            note_jpeg_segments(bytes, size, *tags);
+        }
     }
     OIIO::Filesystem::IOMemReader memory(bytes, size);
     // glTF's colours are not premultiplied, and OpenImageIO premultiplies PNG alpha unless told
@@ -173,7 +218,8 @@ bool bvi_read_pixels8(OIIO::ImageInput &input, int channels, uint8_t *pixels)
 
 
 bool bvi_decode_images(const std::vector<bvi_image_source> &sources, const bvi_sandbox &sandbox,
-                       uint32_t max_side, int max_threads, bvi_image *out, std::string &error)
+                       uint32_t max_side, int max_threads, bvi_image *out, std::string &error,
+                       bvi_image_tags *tags)
 {
     // Our threads split the images; OpenImageIO's own pool would only oversubscribe the cores.
     OIIO::attribute("threads", 1);
@@ -197,7 +243,7 @@ bool bvi_decode_images(const std::vector<bvi_image_source> &sources, const bvi_s
             std::string message;
             bool ok = false;
             try {
-                ok = decode_one(sources[i], sandbox, max_side, out[i], message);
+                ok = decode_one(sources[i], sandbox, max_side, out[i], message, tags ? &tags[i] : nullptr);
             } catch (const std::exception &exception) {
                 message = sources[i].name + ": " + exception.what();
             }

@@ -73,3 +73,27 @@ bool bvc_is_option(const char *arg, const char *name)
     size_t length = strlen(name);
     return strncmp(arg, name, length) == 0 && (arg[length] == '\0' || arg[length] == '=');
 }
+
+bool bvc_parse_loading_option(bvc_parser *p, const char *arg, bv_scene_desc *scene, bool *ok)
+{
+    const char *value = NULL;
+    int number = 0;
+    if (bvc_is_option(arg, "--scene")) {
+        scene->override_scene = true;
+        *ok = bvc_take_value(p, arg, "--scene", &value) &&
+              bvc_parse_int(p, "--scene", value, 0, 1 << 30, &scene->scene);
+    } else if (strcmp(arg, "--allow-outside-uris") == 0) {
+        scene->allow_outside_uris = true;
+    } else if (bvc_is_option(arg, "--max-buffer-size")) {
+        *ok = bvc_take_value(p, arg, "--max-buffer-size", &value) &&
+              bvc_parse_int(p, "--max-buffer-size", value, 1, 1 << 20, &number);
+        scene->max_buffer_bytes = (uint64_t)number << 20;
+    } else if (bvc_is_option(arg, "--max-image-size")) {
+        *ok = bvc_take_value(p, arg, "--max-image-size", &value) &&
+              bvc_parse_int(p, "--max-image-size", value, 1, 1 << 20, &number);
+        scene->max_image_side = (uint32_t)number;
+    } else {
+        return false;
+    }
+    return true;
+}

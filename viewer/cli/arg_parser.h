@@ -28,6 +28,10 @@ bool bvc_is_option(const char *arg, const char *name);
 bool bvc_take_value(bvc_parser *p, const char *arg, const char *name, const char **value);
 bool bvc_parse_float(bvc_parser *p, const char *name, const char *text, float *out);
 bool bvc_parse_int(bvc_parser *p, const char *name, const char *text, int min, int max, int *out);
+/* The options of how a file is loaded (--scene, --allow-outside-uris, --max-buffer-size,
+ * --max-image-size), into `scene`: true when `arg` is one of them, with *ok false on a usage
+ * error. */
+bool bvc_parse_loading_option(bvc_parser *p, const char *arg, bv_scene_desc *scene, bool *ok);
 /* --egl-platform: auto, device or surfaceless. */
 bool bvc_parse_platform(bvc_parser *p, const char *text, bv_platform *out);
 

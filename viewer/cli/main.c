@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "compare.h"
 #include "encode_command.h"
+#include "inspect_command.h"
 #include "options.h"
 
 #include <stdio.h>
@@ -17,6 +18,7 @@ static const char usage_text[] =
     "       bumpview batch JOBS.json [--summary SUMMARY.json] [--output-dir DIR] [-v]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
+    "       bumpview inspect FILE [--json] [--strict] [loading options]\n"
     "       bumpview --help | --version\n";
 
 static const char help_text[] =
@@ -31,6 +33,9 @@ static const char help_text[] =
     "  encode IMAGE --format F     encode a normal map in a storage format, measure its error\n"
     "                              against the float mip chain and its GPU cost; see\n"
     "                              'bumpview encode --help'\n"
+    "  inspect FILE                what is in a glTF file and what is wrong with it: counts,\n"
+    "                              GPU memory, UVs, normals, tangents, normal maps, extensions;\n"
+    "                              see 'bumpview inspect --help'\n"
     "\n"
     "shot options:\n"
     "  -o, --output PATH           image to write; the format follows the extension (.png, .jpg,\n"
@@ -351,6 +356,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(command, "encode") == 0) {
         return run_encode(argc - 2, argv + 2);
+    }
+    if (strcmp(command, "inspect") == 0) {
+        return run_inspect(argc - 2, argv + 2);
     }
     fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
     return EXIT_USAGE;

@@ -138,11 +138,6 @@ static bool parse_one(bvc_parser *p, const char *arg, shot_options *out)
         return bvc_take_value(p, arg, "--normal-format", &value) &&
                parse_normal_format(p, value, &out->view.normal_format);
     }
-    if (bvc_is_option(arg, "--scene")) {
-        out->scene.override_scene = true;
-        return bvc_take_value(p, arg, "--scene", &value) &&
-               bvc_parse_int(p, "--scene", value, 0, 1 << 30, &out->scene.scene);
-    }
     if (bvc_is_option(arg, "--tangents")) {
         if (!bvc_take_value(p, arg, "--tangents", &value)) {
             return false;
@@ -215,26 +210,12 @@ static bool parse_one(bvc_parser *p, const char *arg, shot_options *out)
         out->scene.generate_tangents = true;
         return true;
     }
-    if (strcmp(arg, "--allow-outside-uris") == 0) {
-        out->scene.allow_outside_uris = true;
-        return true;
-    }
-    if (bvc_is_option(arg, "--max-buffer-size")) {
-        int mib = 0;
-        bool ok = bvc_take_value(p, arg, "--max-buffer-size", &value) &&
-                  bvc_parse_int(p, "--max-buffer-size", value, 1, 1 << 20, &mib);
-        out->scene.max_buffer_bytes = (uint64_t)mib << 20;
-        return ok;
-    }
-    if (bvc_is_option(arg, "--max-image-size")) {
-        int side = 0;
-        bool ok = bvc_take_value(p, arg, "--max-image-size", &value) &&
-                  bvc_parse_int(p, "--max-image-size", value, 1, 1 << 20, &side);
-        out->scene.max_image_side = (uint32_t)side;
-        return ok;
-    }
     if (bvc_is_option(arg, "--egl-platform")) {
         return bvc_take_value(p, arg, "--egl-platform", &value) && bvc_parse_platform(p, value, &out->platform);
+    }
+    bool ok = true;
+    if (bvc_parse_loading_option(p, arg, &out->scene, &ok)) {
+        return ok;
     }
     if (arg[0] == '-' && arg[1] != '\0') {
         return bvc_usage_error(p, "unknown option '%s'", arg);

@@ -382,6 +382,201 @@ bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_rep
  * unknown name. */
 bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format);
 
+/* ---- inspection ---------------------------------------------------------------------------------- */
+
+/* What is in a glTF file and what is wrong with it, for artists (README, "Inspecting an asset"):
+ * counts and sizes, each normal-mapped primitive's UVs, normals and tangents (against MikkTSpace
+ * computed on the same mesh), each normal map's texels, colour tags and green-channel
+ * convention, and the extensions the renderer ignores. Problems are findings in the report, not
+ * failures: bv_inspect_file fails only when the file cannot be loaded at all. */
+
+typedef enum bv_green_convention {
+    BV_GREEN_UNDETERMINED = 0, /* the measurement does not decide (or the map is no normal map) */
+    BV_GREEN_OPENGL,           /* +Y: green points up the image (glTF's convention) */
+    BV_GREEN_DIRECTX,          /* -Y: green points down the image */
+} bv_green_convention;
+
+typedef enum bv_finding_severity {
+    BV_FINDING_NOTE = 0, /* worth knowing; renders as the file intends */
+    BV_FINDING_WARNING,  /* renders wrong, or breaks a rule of glTF */
+} bv_finding_severity;
+
+typedef enum bv_finding_code {
+    BV_FINDING_UNSUPPORTED_EXTENSION = 0, /* in extensionsUsed, ignored by the renderer */
+    BV_FINDING_IGNORED_CONTENT,      /* animations, skins, morph targets, points, lines */
+    BV_FINDING_MISSING_NORMALS,      /* no NORMAL: flat normals are drawn, TANGENT ignored */
+    BV_FINDING_BAD_NORMALS,          /* zero or not unit length */
+    BV_FINDING_DEGENERATE_TRIANGLES, /* no area in position space */
+    BV_FINDING_ZERO_UV_AREA,         /* area in space, none in the normal map's UVs */
+    BV_FINDING_MISSING_UVS,          /* normal-mapped without the coordinates the map needs */
+    BV_FINDING_MIRRORED_UV_ISLANDS,  /* islands laid out mirrored (tangent w = -1) */
+    BV_FINDING_TANGENTS_NOT_PERPENDICULAR,
+    BV_FINDING_TANGENTS_DISAGREE,    /* supplied tangents away from MikkTSpace's */
+    BV_FINDING_TANGENT_HANDEDNESS,   /* supplied w against the UV orientation */
+    BV_FINDING_BELOW_HORIZON,        /* normal-map texels with z < 0 */
+    BV_FINDING_NOT_UNIT_TEXELS,      /* normal-map texels whose 2c - 1 is far from unit length */
+    BV_FINDING_HEIGHT_MAP,           /* a grey image used as a normal map */
+    BV_FINDING_SRGB_TAGGED,          /* a normal map whose file claims a colour space */
+    BV_FINDING_GREEN_CONVENTION,     /* -Y (warning) or undetermined (note) */
+    BV_FINDING_CODE_COUNT
+} bv_finding_code;
+
+/* The code's name as the JSON spells it ("missing-normals", ...); NULL if none. */
+const char *bv_finding_code_name(bv_finding_code code);
+
+typedef struct bv_finding {
+    bv_finding_severity severity;
+    bv_finding_code code;
+    const char *subject; /* where: "meshes[0].primitives[1]", "images[3]", "extensionsUsed" */
+    const char *message; /* one line: what it is and what it means for the render */
+} bv_finding;
+
+/* How many the file has, and how many the drawn scene reaches (the rest is skipped). */
+typedef struct bv_inspect_count {
+    uint64_t in_file, used;
+} bv_inspect_count;
+
+typedef struct bv_inspect_counts {
+    bv_inspect_count scenes, nodes, meshes, primitives, triangles, materials, textures, images;
+    uint32_t draws;           /* node/primitive pairs drawn */
+    uint64_t triangles_drawn; /* over all draws: a mesh drawn twice counts twice */
+    uint32_t samplers, accessors, animations, skins, cameras, lights;
+} bv_inspect_counts;
+
+/* How the drawn scene's materials use an image. */
+typedef enum bv_image_use {
+    BV_IMAGE_USE_BASE_COLOR = 1u << 0,
+    BV_IMAGE_USE_METALLIC_ROUGHNESS = 1u << 1,
+    BV_IMAGE_USE_NORMAL = 1u << 2,
+    BV_IMAGE_USE_OCCLUSION = 1u << 3,
+    BV_IMAGE_USE_EMISSIVE = 1u << 4,
+} bv_image_use;
+
+typedef struct bv_inspect_image {
+    int index;           /* images[index] of the file */
+    const char *name;    /* its URI, "bufferView N" or "data: URI" */
+    const char *format;  /* "PNG" or "JPEG" by its bytes; "" when not decoded */
+    bool used;           /* by the drawn scene (only those are decoded) */
+    uint32_t uses;       /* bv_image_use bits */
+    uint32_t textures;   /* textures of the file that sample it */
+    int width, height, channels; /* 0 when not decoded */
+    uint64_t file_bytes; /* encoded, as stored */
+    /* GPU memory with the whole mip chain: as a colour texture (8 bits per channel as decoded;
+     * 0 when no colour slot uses it), and as a normal map in each storage format (0 when it is
+     * no normal map, and for BV_NORMAL_FORMAT_NONE). */
+    uint64_t color_gpu_bytes;
+    uint64_t normal_gpu_bytes[BV_NORMAL_FORMAT_COUNT];
+    int normal_map;      /* its entry in bv_inspect_report.normal_maps, -1 if none */
+} bv_inspect_image;
+
+typedef struct bv_inspect_primitive {
+    int mesh, primitive;   /* meshes[mesh].primitives[primitive] */
+    int material;          /* the file's material, -1: the default material */
+    uint32_t draws;        /* how often the drawn scene places it */
+    uint32_t vertices, triangles;
+    bool normal_mapped;    /* its material has a normalTexture (the fields below marked * are
+                              measured only then) */
+    bool normals_supplied; /* NORMAL in the file (else flat normals are drawn) */
+    bool tangents_supplied;/* TANGENT in the file */
+    bool tangents_used;    /* the renderer draws the supplied ones (else MikkTSpace's) */
+    bool uvs_present;      /* * the texture coordinates the normal map samples */
+    uint32_t degenerate_triangles;   /* no area in position space, or a repeated index */
+    uint32_t zero_uv_area_triangles; /* * of the others, no area in the normal map's UVs */
+    uint32_t uv_islands;             /* * edge-connected triangles of one UV orientation */
+    uint32_t mirrored_uv_islands;    /* * of those, laid out mirrored: negative UV area with
+                                      * v up (positive in glTF's v-down), tangent w = -1 */
+    uint32_t zero_normals, non_unit_normals;   /* vertices; non-unit: | |n| - 1 | > 1e-3 */
+    uint32_t non_perpendicular_tangents;       /* * vertices: supplied tangent over 5 degrees
+                                                * from perpendicular to the normal */
+    /* * Supplied tangents against MikkTSpace computed on the same mesh, corner by corner (only
+     * corners where MikkTSpace defines a tangent are compared). */
+    uint32_t compared_corners;
+    uint32_t tangent_angle_corners;  /* over bv_inspect_report.tangent_threshold_deg apart */
+    uint32_t tangent_w_corners;      /* w opposite to the UV orientation (MikkTSpace's w) */
+    float tangent_max_angle_deg;
+} bv_inspect_primitive;
+
+typedef struct bv_inspect_normal_map {
+    int image;                 /* images[image] of the file */
+    int width, height, channels;
+    uint64_t texels;
+    uint64_t below_horizon;    /* z < 0 */
+    uint64_t far_from_unit;    /* | |2c - 1| - 1 | > 0.1 */
+    uint64_t unit_as_unsigned_z; /* of those, the texels of unit length (within 0.1) with blue
+                                  * read as z = b / 255: a map written with unsigned z */
+    bool grey;                 /* r = g = b everywhere (or one channel) */
+    uint64_t near_grey;        /* texels whose channels are within 8 of each other */
+    bool height_map;           /* grey everywhere or nearly: a height map used by mistake */
+    uint32_t color_tags;       /* BV_COLOR_TAG_* bits: what its file claims */
+    const char *color_tag;     /* in words ("sRGB chunk", "gAMA 0.45455", ...); "" if none */
+    /* The green-channel convention by the curl of the implied gradient field (-x/z, -y/z): a map
+     * made from a height field integrates (has no curl) in its own convention only. */
+    bv_green_convention green;
+    double curl_as_stored;     /* curl energy read as +Y, relative to the gradient energy */
+    double curl_flipped;       /* the same with green flipped (read as -Y) */
+    double green_confidence;   /* |flipped - stored| / (flipped + stored), 0 to 1 */
+} bv_inspect_normal_map;
+
+#define BV_COLOR_TAG_SRGB 1u  /* PNG sRGB chunk */
+#define BV_COLOR_TAG_GAMMA 2u /* PNG gAMA chunk with a gamma other than 1 */
+#define BV_COLOR_TAG_ICC 4u   /* an ICC profile (PNG iCCP, JPEG APP2) */
+
+typedef struct bv_inspect_extension {
+    const char *name;
+    bool required, supported;
+    const char *effect;        /* what ignoring it means for the render; "" when supported */
+} bv_inspect_extension;
+
+typedef struct bv_inspect_report {
+    const char *path;
+    const char *version, *generator; /* the file's asset.version and asset.generator */
+    bool binary;                     /* GLB */
+    int scene;                       /* the scene drawn */
+    bv_inspect_counts counts;
+    bv_load_report load;             /* what loading took and skipped (bytes, times) */
+    bv_inspect_image *images;        /* every image of the file */
+    uint32_t image_count;
+    bv_inspect_primitive *primitives; /* every primitive the drawn scene reaches */
+    uint32_t primitive_count;
+    bv_inspect_normal_map *normal_maps; /* every image the drawn scene uses as a normal map */
+    uint32_t normal_map_count;
+    bv_inspect_extension *extensions;   /* extensionsUsed and extensionsRequired */
+    uint32_t extension_count;
+    bv_finding *findings;               /* warnings first, then notes, each in file order */
+    uint32_t finding_count, warning_count, note_count;
+    const char **load_messages;         /* the loader's own warnings, as it logged them */
+    uint32_t load_message_count;
+    float tangent_threshold_deg;        /* as used */
+    double green_min_confidence;        /* as used */
+    double inspect_ms;                  /* the whole of bv_inspect_file, loading included */
+} bv_inspect_report;
+
+typedef struct bv_inspect_desc {
+    /* The file and how to load it, as for bv_scene_create: path (required), scene, URI and size
+     * limits. generate_tangents and log are not used: loader warnings go into the report. */
+    bv_scene_desc scene;
+    float tangent_threshold_deg;  /* supplied against MikkTSpace tangents; 0: 10 degrees */
+    double green_min_confidence;  /* below it the green convention is undetermined; 0: 0.25 */
+    int threads;                  /* 0: one per core */
+} bv_inspect_desc;
+
+/* Loads and inspects the file. On success *out_report is the library's until
+ * bv_inspect_report_free; on failure it is NULL and bv_last_error() names the file. */
+bv_result bv_inspect_file(const bv_inspect_desc *desc, bv_inspect_report **out_report);
+void bv_inspect_report_free(bv_inspect_report *report);
+
+typedef enum bv_inspect_style {
+    BV_INSPECT_TEXT = 0, /* for people: what `bumpview inspect` prints */
+    BV_INSPECT_JSON,     /* one JSON object (README, "Inspecting an asset") */
+} bv_inspect_style;
+
+/* Receives the text in pieces, in order. */
+typedef void (*bv_write_fn)(const char *bytes, size_t length, void *user_data);
+
+/* Writes the report in `style` through `write`. */
+bv_result bv_inspect_report_write(const bv_inspect_report *report, bv_inspect_style style,
+                                  bv_write_fn write, void *user_data);
+
 #ifdef __cplusplus
 }
 #endif

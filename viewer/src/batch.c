@@ -5,6 +5,7 @@
 
 #include "error.h"
 #include "glue.h"
+#include "json_write.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -233,21 +234,6 @@ static void run_jobs(batch_state *state)
 
 /* ---- summary ----------------------------------------------------------------------------------------- */
 
-static void write_json_string(FILE *out, const char *text)
-{
-    fputc('"', out);
-    for (const unsigned char *c = (const unsigned char *)(text ? text : ""); *c; c++) {
-        if (*c == '"' || *c == '\\') {
-            fprintf(out, "\\%c", *c);
-        } else if (*c < 0x20) {
-            fprintf(out, "\\u%04x", *c);
-        } else {
-            fputc(*c, out);
-        }
-    }
-    fputc('"', out);
-}
-
 static const char *status_name(job_status status)
 {
     return status == JOB_SAME ? "ok" : status == JOB_DIFFERENT ? "different" : "error";
@@ -264,15 +250,15 @@ static bv_result write_summary(const batch_state *state, const char *path, const
         const bvi_batch_job *job = &state->file.jobs[i];
         const job_result *r = &state->results[i];
         fprintf(out, "    {\"name\": ");
-        write_json_string(out, job->name);
+        bvi_json_string(out, job->name);
         fprintf(out, ", \"asset\": ");
-        write_json_string(out, job->asset ? job->asset : "(built-in sample)");
+        bvi_json_string(out, job->asset ? job->asset : "(built-in sample)");
         fprintf(out, ", \"output\": ");
-        write_json_string(out, job->output);
+        bvi_json_string(out, job->output);
         fprintf(out, ", \"status\": \"%s\"", status_name(r->status));
         if (r->compared) {
             fprintf(out, ", \"reference\": ");
-            write_json_string(out, job->reference);
+            bvi_json_string(out, job->reference);
             if (isinf(r->psnr_db)) {
                 fprintf(out, ", \"psnr_db\": null, \"identical\": true");
             } else {
@@ -282,7 +268,7 @@ static bv_result write_summary(const batch_state *state, const char *path, const
         }
         if (r->status == JOB_FAILED) {
             fprintf(out, ", \"error\": ");
-            write_json_string(out, r->error);
+            bvi_json_string(out, r->error);
         }
         fprintf(out, ", \"ms\": {\"load\": %.3f, \"render\": %.3f, \"read\": %.3f, \"write\": %.3f, "
                      "\"compare\": %.3f}}%s\n",

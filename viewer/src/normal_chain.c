@@ -8,15 +8,20 @@
 #include "parallel.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* Work below this many texels is not worth a second thread. */
 #define PARALLEL_TEXELS (64u * 1024u)
 
 typedef struct row_stats {
-    uint32_t below_horizon, far_from_unit;
+    uint32_t below_horizon, far_from_unit, near_grey;
     bool grey;
 } row_stats;
+
+/* Channels this close count as "near grey": a height map saved as RGB JPEG is grey to within
+ * its chroma noise, a tangent-space normal map (blue near 255, red and green near 128) nowhere. */
+#define NEAR_GREY 8
 
 /* glTF samples .rgb: an image of one or two channels (grey, grey + alpha) reads as (L, L, L). */
 static void texel_vector(const uint8_t *texel, int channels, float out[3])
@@ -65,6 +70,9 @@ static void decode_rows(uint32_t begin, uint32_t end, int worker, void *user)
             stats.below_horizon += v[2] < 0.0f;
             stats.far_from_unit += fabsf(length - 1.0f) > 0.1f;
             stats.grey = stats.grey && (channels < 3 || (texel[0] == texel[1] && texel[1] == texel[2]));
+            stats.near_grey += channels < 3 || (abs(texel[0] - texel[1]) <= NEAR_GREY &&
+                                                abs(texel[1] - texel[2]) <= NEAR_GREY &&
+                                                abs(texel[0] - texel[2]) <= NEAR_GREY);
         }
         job->rows[y] = stats;
     }
@@ -164,6 +172,7 @@ static bv_result decode_level0(const bvi_image *source, int threads, bvi_normal_
     for (int y = 0; y < source->height; y++) {
         total.below_horizon += rows[y].below_horizon;
         total.far_from_unit += rows[y].far_from_unit;
+        total.near_grey += rows[y].near_grey;
         total.grey = total.grey && rows[y].grey;
     }
     bvi_large_free(rows);
@@ -196,8 +205,8 @@ static bv_result filter_level(bvi_normal_chain *chain, int index, const float *s
     return BV_SUCCESS;
 }
 
-bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_normal_chain *out,
-                                 bvi_normal_source_stats *stats)
+static bv_result build_chain(const bvi_image *source, int threads, int max_levels,
+                             bvi_normal_chain *out, bvi_normal_source_stats *stats)
 {
     *out = (bvi_normal_chain){0};
     if (!source->pixels || source->width < 1 || source->height < 1 || source->channels < 1 ||
@@ -215,6 +224,7 @@ bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_norma
     }
     out->level_count = 1;
     bv_result result = decode_level0(source, threads, out, stats);
+    levels = levels < max_levels ? levels : max_levels;
     /* Means of the level being made and of the one above; level 1 is the biggest needed. */
     size_t scratch_texels = (size_t)(source->width / 2 + 1) * (size_t)(source->height / 2 + 1);
     float *means[2] = {NULL, NULL};
@@ -238,6 +248,18 @@ bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_norma
         bvi_normal_chain_free(out);
     }
     return result;
+}
+
+bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_normal_chain *out,
+                                 bvi_normal_source_stats *stats)
+{
+    return build_chain(source, threads, BVI_MAX_MIP_LEVELS, out, stats);
+}
+
+bv_result bvi_normal_chain_build_levels(const bvi_image *source, int threads, int max_levels,
+                                        bvi_normal_chain *out, bvi_normal_source_stats *stats)
+{
+    return build_chain(source, threads, max_levels < 1 ? 1 : max_levels, out, stats);
 }
 
 void bvi_normal_chain_free(bvi_normal_chain *chain)

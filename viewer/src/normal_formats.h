@@ -40,12 +40,16 @@ typedef struct bvi_normal_source_stats {
     uint64_t below_horizon; /* z < 0 after 2c - 1 */
     uint64_t far_from_unit; /* | |n| - 1 | > 0.1 before normalizing */
     bool grey;              /* every texel has r == g == b (or one channel): a height map */
+    uint64_t near_grey;     /* texels whose channels are within 8 of each other */
 } bvi_normal_source_stats;
 
 /* Decodes `source` (1 to 4 channels of 8 bits, 2c - 1 per channel; glTF samples .rgb, so one
  * or two channels, grey or grey + alpha, read as (L, L, L)) and builds the chain. `threads`: 0 for one per core. Stats may be NULL. */
 bv_result bvi_normal_chain_build(const bvi_image *source, int threads, bvi_normal_chain *out,
                                  bvi_normal_source_stats *stats);
+/* The first `max_levels` levels only (at least 1), for measuring the map itself. */
+bv_result bvi_normal_chain_build_levels(const bvi_image *source, int threads, int max_levels,
+                                        bvi_normal_chain *out, bvi_normal_source_stats *stats);
 void bvi_normal_chain_free(bvi_normal_chain *chain);
 
 /* One encoded level: the bytes as uploaded (tightly packed rows; BC5: 16-byte blocks of 4x4

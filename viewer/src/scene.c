@@ -5,6 +5,7 @@
 #include "glue.h"
 #include "math3d.h"
 #include "sample_scene.h"
+#include "scene_load.h"
 #include "tangents.h"
 
 #include <float.h>
@@ -15,7 +16,8 @@
 #define DEFAULT_MAX_BUFFER_BYTES (1ull << 30)
 #define DEFAULT_MAX_IMAGE_SIDE 16384u
 
-static bv_result build_data(const bv_scene_desc *desc, bvi_scene_data *data, bv_load_report *report)
+bv_result bvi_scene_data_load(const bv_scene_desc *desc, bvi_scene_data *data,
+                              bv_load_report *report, bvi_gltf_facts *facts)
 {
     if (!desc->path) {
         return bvi_sample_scene_build(data);
@@ -28,6 +30,7 @@ static bv_result build_data(const bv_scene_desc *desc, bvi_scene_data *data, bv_
         .max_image_side = desc->max_image_side ? desc->max_image_side : DEFAULT_MAX_IMAGE_SIDE,
         .log = desc->log,
         .log_user_data = desc->log_user_data,
+        .facts = facts,
     };
     if (desc->override_scene && desc->scene < 0) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: scene %d does not exist", desc->path,
@@ -117,7 +120,7 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
     if (!scene) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
     }
-    bv_result result = build_data(desc, &scene->data, &scene->load_report);
+    bv_result result = bvi_scene_data_load(desc, &scene->data, &scene->load_report, NULL);
     if (result == BV_SUCCESS) {
         renormalize_tangents(&scene->data);
         result = add_missing_normals(&scene->data);

@@ -1,0 +1,46 @@
+#include "inspect_extensions.h"
+
+#include <string.h>
+
+typedef struct known_extension {
+    const char *name, *effect;
+} known_extension;
+
+/* The ratified Khronos extensions and the common EXT ones (github.com/KhronosGroup/glTF,
+ * extensions/), as far as a renderer without them draws differently. */
+static const known_extension known[] = {
+    {"KHR_materials_clearcoat", "the clear-coat layer (and its clearcoatNormalTexture) is not "
+                                "drawn: coated surfaces show their base layer only"},
+    {"KHR_materials_transmission", "transmission is not drawn: glass and thin plastic render opaque"},
+    {"KHR_materials_volume", "volume thickness and attenuation are not drawn"},
+    {"KHR_materials_ior", "the index of refraction stays glTF's 1.5"},
+    {"KHR_materials_specular", "specular strength and colour stay glTF's defaults"},
+    {"KHR_materials_sheen", "the sheen layer (cloth, velvet) is not drawn"},
+    {"KHR_materials_iridescence", "thin-film iridescence is not drawn"},
+    {"KHR_materials_anisotropy", "highlights stay isotropic"},
+    {"KHR_materials_dispersion", "dispersion is not drawn"},
+    {"KHR_materials_diffuse_transmission", "diffuse transmission is not drawn: thin leaves and "
+                                           "paper render opaque"},
+    {"KHR_materials_pbrSpecularGlossiness", "drawn with the material's metallic-roughness values "
+                                            "(or glTF's defaults), not its specular-glossiness ones"},
+    {"KHR_materials_variants", "only each primitive's default material is drawn"},
+    {"KHR_texture_basisu", "KTX2 textures are not read: materials use the fallback image, if any"},
+    {"EXT_texture_webp", "WebP textures are not read: materials use the fallback image, if any"},
+    {"EXT_texture_avif", "AVIF textures are not read: materials use the fallback image, if any"},
+    {"EXT_meshopt_compression", "meshopt-compressed buffers are not decoded: only the fallback "
+                                "data, if any, is drawn"},
+    {"EXT_mesh_gpu_instancing", "instances are not drawn: each node draws its mesh once"},
+    {"KHR_animation_pointer", "animations are not played (bumpview draws no animation)"},
+    {"KHR_xmp_json_ld", "metadata only: no effect on the render"},
+    {"KHR_xmp", "metadata only: no effect on the render"},
+};
+
+const char *bvi_extension_effect(const char *name)
+{
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++) {
+        if (strcmp(known[i].name, name) == 0) {
+            return known[i].effect;
+        }
+    }
+    return "unknown to bumpview: whatever it adds is not drawn";
+}
