@@ -133,5 +133,10 @@ add_executable(write_sample_glb samples/write_sample_glb.c)
 target_compile_options(write_sample_glb PRIVATE ${BV_WARNINGS})
 target_link_libraries(write_sample_glb PRIVATE bumpview_core)
 
+# The sample program of the C API: a file rendered headless to PNG with bumpview.h alone.
+add_executable(render_to_png samples/render_to_png.c)
+target_compile_options(render_to_png PRIVATE ${BV_WARNINGS})
+target_link_libraries(render_to_png PRIVATE bumpview_core)
+
 enable_testing()
 add_subdirectory(tests)

@@ -28,12 +28,21 @@ endforeach()
 # which ctest reports as skipped with the reason; .ci/run refuses to run without them.
 set(BV_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH "the shared Khronos sample models")
 
+# samples/render_to_png: its PNG against the golden of the same asset, size and (default) view.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME sample.render_to_png
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sample_render_check.py
+                 $<TARGET_FILE:render_to_png> $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden ${CMAKE_CURRENT_BINARY_DIR}/sample-render)
+set_tests_properties(sample.render_to_png PROPERTIES SKIP_RETURN_CODE 77)
+
 add_subdirectory(assets)
 add_subdirectory(corpus)
 add_subdirectory(formats)
 add_subdirectory(tangents)
 add_subdirectory(normals)
 add_subdirectory(encode)
+add_subdirectory(inspect)
 add_subdirectory(render)
 add_subdirectory(bench)
 

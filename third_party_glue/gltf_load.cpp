@@ -940,7 +940,7 @@ private:
              pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions,
              &out.metallic_roughness_texture, BVI_USE_LINEAR},
             {"normalTexture", m.normalTexture.index, m.normalTexture.texCoord, &m.normalTexture.extensions,
-             &out.normal_texture, BVI_USE_LINEAR},
+             &out.normal_texture, BVI_USE_LINEAR | BVI_USE_NORMAL},
             {"occlusionTexture", m.occlusionTexture.index, m.occlusionTexture.texCoord,
              &m.occlusionTexture.extensions, &out.occlusion_texture, BVI_USE_LINEAR},
             {"emissiveTexture", m.emissiveTexture.index, m.emissiveTexture.texCoord, &m.emissiveTexture.extensions,
@@ -1037,6 +1037,7 @@ private:
             int index = image_sources_[i];
             const tinygltf::Image &image = model_.images[size_t(index)];
             bvi_image_source &source = sources[i];
+            source.size_only = options_.normal_map_pixels_only && !(images_[i].uses & BVI_USE_NORMAL);
             if (image.bufferView >= 0) {
                 source.name = file_ + ": images[" + std::to_string(index) + "] (bufferView " +
                               std::to_string(image.bufferView) + ")";
@@ -1067,7 +1068,9 @@ private:
         }
         for (const bvi_image &image : images_) {
             report_.images.loaded++;
-            report_.images.loaded_bytes += uint64_t(image.width) * uint64_t(image.height) * uint64_t(image.channels);
+            if (image.pixels) {
+                report_.images.loaded_bytes += uint64_t(image.width) * uint64_t(image.height) * uint64_t(image.channels);
+            }
         }
         return BV_SUCCESS;
     }

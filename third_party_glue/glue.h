@@ -25,6 +25,9 @@ typedef struct bvi_load_options {
     bv_log_fn log; /* warnings; NULL: stderr */
     void *log_user_data;
     bvi_gltf_facts *facts; /* NULL: none gathered; else filled on success (bv_inspect_file) */
+    /* Decode only the images used as normal maps; of the others read the size alone
+     * (bv_inspect_file measures normal maps only: the rest would be decoded for nothing). */
+    bool normal_map_pixels_only;
 } bvi_load_options;
 
 /* Loads a .gltf or .glb file (gltf_load.cpp) into `out`, converting only what the drawn scene

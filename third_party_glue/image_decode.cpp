@@ -183,6 +183,12 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
         return false;
     }
     int channels = std::min(spec.nchannels, 4);
+    if (source.size_only) {
+        out.width = spec.width;
+        out.height = spec.height;
+        out.channels = channels;
+        return true;
+    }
     size_t bytes_out = size_t(spec.width) * size_t(spec.height) * size_t(channels);
     uint8_t *pixels = static_cast<uint8_t *>(bvi_large_alloc(bytes_out));
     if (!pixels) {

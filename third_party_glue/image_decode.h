@@ -15,6 +15,7 @@ struct bvi_image_source {
     std::string file_path; // an external file to read through the sandbox, or empty
     const unsigned char *bytes = nullptr; // else the encoded bytes in memory
     size_t size = 0;
+    bool size_only = false; // read the header alone: width, height and channels, no pixels
 };
 
 // Reads the first subimage's first `channels` channels as 8 bits: in one native read when the

@@ -15,9 +15,11 @@ extern "C" {
 typedef enum bvi_image_use {
     BVI_USE_SRGB = 1u << 0,   /* base colour, emissive */
     BVI_USE_LINEAR = 1u << 1, /* normal, metallic-roughness, occlusion */
+    BVI_USE_NORMAL = 1u << 2, /* as a normal map (with BVI_USE_LINEAR) */
 } bvi_image_use;
 
-/* An 8-bit image as decoded, top row first. */
+/* An 8-bit image as decoded, top row first (pixels NULL where only its size was read, see
+ * bvi_load_options.normal_map_pixels_only). */
 typedef struct bvi_image {
     int width, height, channels;
     uint8_t *pixels;

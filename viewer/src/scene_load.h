@@ -9,7 +9,8 @@
 #include "scene_data.h"
 
 /* The file of `desc` (or the built-in sample when its path is NULL, with `facts` untouched),
- * loaded as bv_scene_create loads it. With `facts`, they are filled too (files only). */
+ * loaded as bv_scene_create loads it. With `facts`, they are filled too (files only), and only
+ * the images used as normal maps are decoded: of the others only the size is read. */
 bv_result bvi_scene_data_load(const bv_scene_desc *desc, bvi_scene_data *data,
                               bv_load_report *report, bvi_gltf_facts *facts);
 
