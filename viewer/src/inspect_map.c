@@ -37,6 +37,23 @@ typedef struct curl_job {
     uint64_t cells[BVI_PARALLEL_MAX_THREADS];
 } curl_job;
 
+/* A texel's p = y / z and q = -x / z, or not usable (z at or under the floor). */
+typedef struct slope {
+    float p, q;
+    bool usable;
+} slope;
+
+static slope slope_of(const float *n)
+{
+    slope s = {.usable = n[2] > Z_FLOOR};
+    if (s.usable) {
+        float inverse = 1.0f / n[2];
+        s.p = n[1] * inverse;
+        s.q = -n[0] * inverse;
+    }
+    return s;
+}
+
 static void curl_rows(uint32_t begin, uint32_t end, int worker, void *user)
 {
     curl_job *job = user;
@@ -46,19 +63,20 @@ static void curl_rows(uint32_t begin, uint32_t end, int worker, void *user)
     uint64_t cells = 0;
     for (uint32_t r = begin; r < end; r++) {
         const float *row = &level->normals[3 * (size_t)r * width], *next = row + 3 * width;
+        /* The cell's left column is the previous cell's right one. */
+        slope left[2] = {slope_of(row), slope_of(next)};
         for (size_t c = 0; c + 1 < width; c++) {
-            const float *n00 = &row[3 * c], *n10 = n00 + 3, *n01 = &next[3 * c], *n11 = n01 + 3;
-            if (!(n00[2] > Z_FLOOR && n10[2] > Z_FLOOR && n01[2] > Z_FLOOR && n11[2] > Z_FLOOR)) {
-                continue;
+            slope right[2] = {slope_of(&row[3 * (c + 1)]), slope_of(&next[3 * (c + 1)])};
+            if (left[0].usable && left[1].usable && right[0].usable && right[1].usable) {
+                /* A = dp/dc and B = dq/dr over the cell, from its four corners. */
+                double a = 0.5 * ((double)(right[0].p + right[1].p) - (double)(left[0].p + left[1].p));
+                double b = 0.5 * ((double)(left[1].q + right[1].q) - (double)(left[0].q + right[0].q));
+                stored += (a - b) * (a - b);
+                flipped += (a + b) * (a + b);
+                cells++;
             }
-            /* p = y / z, q = -x / z at the four corners; A = dp/dc, B = dq/dr over the cell. */
-            float p00 = n00[1] / n00[2], p10 = n10[1] / n10[2], p01 = n01[1] / n01[2], p11 = n11[1] / n11[2];
-            float q00 = -n00[0] / n00[2], q10 = -n10[0] / n10[2], q01 = -n01[0] / n01[2], q11 = -n11[0] / n11[2];
-            double a = 0.5 * ((double)(p10 + p11) - (double)(p00 + p01));
-            double b = 0.5 * ((double)(q01 + q11) - (double)(q00 + q10));
-            stored += (a - b) * (a - b);
-            flipped += (a + b) * (a + b);
-            cells++;
+            left[0] = right[0];
+            left[1] = right[1];
         }
     }
     job->as_stored[worker] += stored;
@@ -125,9 +143,10 @@ static uint64_t count_unit_as_unsigned_z(const bvi_image *image)
         const uint8_t *t = &image->pixels[i * (size_t)image->channels];
         float x = t[0] / 127.5f - 1.0f, y = t[1] / 127.5f - 1.0f;
         float signed_z = t[2] / 127.5f - 1.0f, unsigned_z = t[2] / 255.0f;
-        float as_gltf = sqrtf(x * x + y * y + signed_z * signed_z);
-        float as_unsigned = sqrtf(x * x + y * y + unsigned_z * unsigned_z);
-        count += fabsf(as_gltf - 1.0f) > 0.1f && fabsf(as_unsigned - 1.0f) <= 0.1f;
+        /* | |v| - 1 | > 0.1 as |v|^2 outside [0.9^2, 1.1^2]. */
+        float as_gltf = x * x + y * y + signed_z * signed_z;
+        float as_unsigned = x * x + y * y + unsigned_z * unsigned_z;
+        count += (as_gltf < 0.81f || as_gltf > 1.21f) && as_unsigned >= 0.81f && as_unsigned <= 1.21f;
     }
     return count;
 }

@@ -4,6 +4,7 @@
 #include "angle_stats.h"
 #include "error.h"
 #include "mikk_tangents.h"
+#include "tangents.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -230,17 +231,8 @@ static bv_result compare_with_mikktspace(const bvi_primitive *p, const float *uv
         free(defined);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent comparison: out of memory");
     }
-    bvi_mikk_input input = {
-        .positions = p->positions,
-        .normals = p->normals,
-        .uvs = uvs,
-        .vertex_count = p->vertex_count,
-        .indices = p->indices,
-        .index_count = p->index_count,
-        .threads = threads,
-    };
     bvi_mikk_stats stats;
-    bv_result result = bvi_mikktspace_corners(&input, corners, defined, &stats);
+    bv_result result = bvi_primitive_mikk_corners(p, uvs, threads, corners, defined, &stats);
     for (uint32_t k = 0; result == BV_SUCCESS && k < p->index_count; k++) {
         if (!defined[k]) {
             continue;

@@ -133,6 +133,21 @@ float *bvi_tangent_uvs(const bvi_primitive *primitive, const bvi_texture_ref *re
     return out;
 }
 
+bv_result bvi_primitive_mikk_corners(const bvi_primitive *p, const float *uvs, int threads,
+                                     float *corner_tangents, uint8_t *corner_defined, bvi_mikk_stats *stats)
+{
+    bvi_mikk_input input = {
+        .positions = p->positions,
+        .normals = p->normals,
+        .uvs = uvs,
+        .vertex_count = p->vertex_count,
+        .indices = p->indices,
+        .index_count = p->index_count,
+        .threads = threads,
+    };
+    return bvi_mikktspace_corners(&input, corner_tangents, corner_defined, stats);
+}
+
 bv_result bvi_tangents_generate(bvi_primitive *p, const float *uvs, bvi_tangent_stats *stats)
 {
     *stats = (bvi_tangent_stats){0};
@@ -143,16 +158,8 @@ bv_result bvi_tangents_generate(bvi_primitive *p, const float *uvs, bvi_tangent_
     if (!corner_tangents) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
     }
-    bvi_mikk_input input = {
-        .positions = p->positions,
-        .normals = p->normals,
-        .uvs = uvs,
-        .vertex_count = p->vertex_count,
-        .indices = p->indices,
-        .index_count = p->index_count,
-    };
     bvi_mikk_stats mikk;
-    bv_result result = bvi_mikktspace_corners(&input, corner_tangents, NULL, &mikk);
+    bv_result result = bvi_primitive_mikk_corners(p, uvs, 0, corner_tangents, NULL, &mikk);
     if (result == BV_SUCCESS) {
         result = reindex(p, corner_tangents, &stats->split_vertices);
         p->tangents_generated = true;
