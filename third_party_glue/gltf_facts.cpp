@@ -98,7 +98,6 @@ void list_images(const tinygltf::Model &model, const bvi_reach &reach, bvi_gltf_
         bvi_image_facts &facts = out.images[i];
         facts.scene_image = (*reach.image_map)[i];
         facts.name = copy_string(image_name(model.images[i]));
-        facts.mime_type = copy_string(bvi_printable(model.images[i].mimeType));
         facts.encoded_bytes = (*reach.image_bytes)[i];
         facts.format = "";
         facts.icc_name = copy_string("");
@@ -200,7 +199,6 @@ extern "C" void bvi_gltf_facts_free(bvi_gltf_facts *facts)
 {
     for (uint32_t i = 0; facts->images && i < facts->image_count; i++) {
         std::free(facts->images[i].name);
-        std::free(facts->images[i].mime_type);
         std::free(facts->images[i].icc_name);
     }
     for (uint32_t i = 0; facts->extensions && i < facts->extension_count; i++) {

@@ -8,12 +8,14 @@
 #include "inspect_map.h"
 #include "inspect_mesh.h"
 #include "normal_formats.h"
+#include "unused_scene.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 static const char *assets;
+static const char *work_dir;
 
 /* ---- a hand-made mesh ----------------------------------------------------------------------------- */
 
@@ -323,6 +325,52 @@ static void test_api_on_asset(void)
     }
 }
 
+/* The generated file with parts the default scene does not reach (tests/assets/unused_scene.h):
+ * what is used and skipped, against what its writer says it wrote. */
+static void test_skipped_parts(void)
+{
+    bvt_unused_scene written;
+    if (!bvt_write_unused_scene(work_dir, "inspect_unused", true, &written)) {
+        CHECK(false, "cannot write the unused scene into %s", work_dir);
+        return;
+    }
+    for (int scene = 0; scene <= 1; scene++) {
+        bv_inspect_report *r = NULL;
+        bv_inspect_desc desc = {.scene = {.path = written.gltf_path, .override_scene = true, .scene = scene}};
+        CHECK(bv_inspect_file(&desc, &r) == BV_SUCCESS, "%s", bv_last_error());
+        if (!r) {
+            continue;
+        }
+        const bv_inspect_counts *c = &r->counts;
+        CHECK(c->meshes.in_file == 2 && c->meshes.used == (scene ? 2u : 1u), "scene %d: meshes %llu of %llu", scene,
+              (unsigned long long)c->meshes.used, (unsigned long long)c->meshes.in_file);
+        CHECK(c->triangles.in_file == 1 + (uint64_t)written.big_triangles &&
+                  c->triangles.used == (scene ? c->triangles.in_file : 1u),
+              "scene %d: triangles %llu of %llu (the grid has %u)", scene, (unsigned long long)c->triangles.used,
+              (unsigned long long)c->triangles.in_file, written.big_triangles);
+        CHECK(c->images.in_file == 3 && c->images.used == (scene ? 3u : 1u), "scene %d: images %llu of %llu", scene,
+              (unsigned long long)c->images.used, (unsigned long long)c->images.in_file);
+        uint64_t skipped_bytes = 0, small = 0;
+        for (uint32_t i = 0; i < r->image_count; i++) {
+            const bv_inspect_image *image = &r->images[i];
+            if (!image->used) {
+                CHECK(image->width == 0 && image->color_gpu_bytes == 0, "images[%u] skipped, not decoded", i);
+                skipped_bytes += image->file_bytes;
+            } else if (image->width == BVT_SMALL_IMAGE_SIDE) {
+                small = image->color_gpu_bytes;
+            }
+        }
+        if (scene == 0) {
+            CHECK(skipped_bytes == written.big_image_png_bytes + written.uri_image_png_bytes,
+                  "skipped images: %llu bytes, written %llu + %llu", (unsigned long long)skipped_bytes,
+                  (unsigned long long)written.big_image_png_bytes, (unsigned long long)written.uri_image_png_bytes);
+            /* 4x4, 2x2 and 1x1 RGB levels of the base colour: 63 bytes. */
+            CHECK(small == 3 * (16 + 4 + 1), "the small texture's colour bytes: %llu", (unsigned long long)small);
+        }
+        bv_inspect_report_free(r);
+    }
+}
+
 static void test_api_errors(void)
 {
     bv_inspect_report *r = (bv_inspect_report *)&r;
@@ -347,10 +395,12 @@ static void test_api_errors(void)
 int main(int argc, char **argv)
 {
     assets = argc > 1 ? argv[1] : "../shared/assets";
+    work_dir = argc > 2 ? argv[2] : ".";
     test_mesh_measures();
     test_curl();
     test_map_report();
     test_api_errors();
+    test_skipped_parts();
     char probe[4096];
     snprintf(probe, sizeof probe, "%s/INDEX.md", assets);
     FILE *f = fopen(probe, "r");

@@ -26,7 +26,6 @@ typedef enum bvi_color_tag {
 
 typedef struct bvi_image_facts {
     char *name;            /* its URI, "bufferView N" or "data: URI" */
-    char *mime_type;       /* as the file gives it, "" if none */
     const char *format;    /* "PNG" or "JPEG" by its bytes, "" when not decoded (static string) */
     uint64_t encoded_bytes;
     int scene_image;       /* its index in bvi_scene_data.images; -1: the drawn scene skips it */
