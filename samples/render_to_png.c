@@ -1,6 +1,6 @@
 /* A glTF file rendered headless to a PNG with bumpview's public API and nothing else:
  *
- *     render_to_png FILE OUT.png [WIDTH HEIGHT]
+ *     render_to_png FILE OUT.png [WIDTH HEIGHT [SAMPLES]]
  *
  * Every call returns a bv_result; bv_last_error() says what went wrong and names the file. */
 #include "bumpview.h"
@@ -16,15 +16,18 @@ static int fail(const char *what)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3 && argc != 5) {
-        fprintf(stderr, "usage: render_to_png FILE OUT.png [WIDTH HEIGHT]\n");
+    if (argc != 3 && argc != 5 && argc != 6) {
+        fprintf(stderr, "usage: render_to_png FILE OUT.png [WIDTH HEIGHT [SAMPLES]]\n");
         return 2;
     }
     /* Zero-initialised descriptors are complete: zero means the default everywhere. */
     bv_target_desc target_desc = {0};
-    if (argc == 5) {
+    if (argc >= 5) {
         target_desc.width = atoi(argv[3]);
         target_desc.height = atoi(argv[4]);
+    }
+    if (argc == 6) {
+        target_desc.samples = atoi(argv[5]); /* MSAA samples; 1: none */
     }
     bv_scene *scene = NULL;
     if (bv_scene_create(&(bv_scene_desc){.path = argv[1]}, &scene) != BV_SUCCESS) {

@@ -16,7 +16,7 @@ set(BV_CLI_CASES
     help version no_arguments unknown_command unknown_option bad_size missing_output
     shot_size shot_from_other_directory deterministic_files verbose_info platform_device
     platform_bad_environment unwritable_directory output_is_directory unknown_extension_no_partial
-    no_egl_vendor reference_same reference_different reference_size_mismatch reference_missing
+    oiio_only_when_needed no_egl_vendor reference_same reference_different reference_size_mismatch reference_missing
     diff_command batch_run batch_bad_jobs)
 foreach(case IN LISTS BV_CLI_CASES)
     add_test(NAME cli.${case}
@@ -52,3 +52,11 @@ add_test(NAME golden.batch
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh $<TARGET_FILE:bumpview>
                  ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-work)
 set_tests_properties(golden.batch PROPERTIES SKIP_RETURN_CODE 77)
+# The same goldens drawn by another rasterizer, Mesa's softpipe: the tolerance across drivers
+# that the 40 dB threshold must hold (single-sampled goldens: drivers place MSAA samples
+# differently, which alone cost 23 dB at 4x).
+add_test(NAME golden.other_rasterizer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh $<TARGET_FILE:bumpview>
+                 ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-softpipe-work)
+set_tests_properties(golden.other_rasterizer PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "GALLIUM_DRIVER=softpipe")

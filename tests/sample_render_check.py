@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """samples/render_to_png, run as a user would: sample_render_check.py RENDER_TO_PNG BUMPVIEW ASSETS
 GOLDEN_DIR WORK_DIR. Its PNG must be a 160x120 RGB image that `bumpview diff` finds within 40 dB of
-the golden of the same asset and view (both default), and a missing file must fail naming it."""
+the golden of the same asset and view (default, single-sampled as the goldens are), and a missing
+file must fail naming it."""
 import os
 import struct
 import subprocess
@@ -17,7 +18,7 @@ failures = []
 out = os.path.join(work, "helmet.png")
 if os.path.exists(out):
     os.remove(out)
-result = subprocess.run([render, asset, out, "160", "120"], capture_output=True, text=True)
+result = subprocess.run([render, asset, out, "160", "120", "1"], capture_output=True, text=True)
 if result.returncode != 0:
     failures.append("render_to_png: exit %d: %s" % (result.returncode, result.stderr))
 else:

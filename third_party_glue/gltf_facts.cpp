@@ -106,11 +106,11 @@ void list_images(const tinygltf::Model &model, const bvi_reach &reach, bvi_gltf_
         }
         out.counts.images.reached++;
         const bvi_image_tags &tags = (*reach.image_tags)[size_t(facts.scene_image)];
-        facts.format = tags.format;
+        facts.format = tags.format ? tags.format : "";
         facts.color_tags = tags.color_tags;
         facts.gamma_100000 = tags.gamma_100000;
         std::free(facts.icc_name);
-        facts.icc_name = copy_string(bvi_printable(tags.icc_name));
+        facts.icc_name = copy_string(bvi_printable(std::string(tags.icc_name)));
     }
 }
 

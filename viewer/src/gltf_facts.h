@@ -4,6 +4,8 @@
 #ifndef BV_GLTF_FACTS_H
 #define BV_GLTF_FACTS_H
 
+#include "image_tags.h"
+
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -16,20 +18,12 @@ typedef struct bvi_fact_count {
     uint64_t total, reached;
 } bvi_fact_count;
 
-/* What an image file says about its colour space. glTF ignores it (normal maps are linear
- * whatever they say), but image editors and other engines may act on it. */
-typedef enum bvi_color_tag {
-    BVI_TAG_SRGB = 1u << 0,  /* PNG sRGB chunk */
-    BVI_TAG_GAMMA = 1u << 1, /* PNG gAMA chunk with a gamma other than 1 */
-    BVI_TAG_ICC = 1u << 2,   /* PNG iCCP chunk, or a JPEG APP2 ICC_PROFILE segment */
-} bvi_color_tag;
-
 typedef struct bvi_image_facts {
     char *name;            /* its URI, "bufferView N" or "data: URI" */
     const char *format;    /* "PNG" or "JPEG" by its bytes, "" when not decoded (static string) */
     uint64_t encoded_bytes;
     int scene_image;       /* its index in bvi_scene_data.images; -1: the drawn scene skips it */
-    uint32_t color_tags;   /* bvi_color_tag bits; decoded images only */
+    uint32_t color_tags;   /* bvi_color_tag bits (image_tags.h); decoded images only */
     uint32_t gamma_100000; /* PNG gAMA's value (100000 / gamma), with BVI_TAG_GAMMA */
     char *icc_name;        /* PNG iCCP's profile name, "" if none */
 } bvi_image_facts;

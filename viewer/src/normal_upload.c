@@ -1,16 +1,10 @@
 #include "normal_upload.h"
 
+#include "clock.h"
 #include "error.h"
 #include "large_alloc.h"
 
 #include <time.h>
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 /* How each format's bytes are handed to OpenGL: the internal format, and for uncompressed data
  * its layout (format 0: the bytes are compressed blocks already). */
@@ -39,12 +33,13 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal map upload: no levels in format %d",
                         (int)map->format);
     }
-    double started = now_ms();
+    double started = bvi_now_ms();
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int i = 0; i < map->level_count; i++) {
+    /* Levels above the first stay unspecified; lambda is measured from the base level's size. */
+    for (int i = map->first_level; i < map->level_count; i++) {
         const bvi_encoded_level *level = &map->levels[i];
         if (layout.format) {
             glTexImage2D(GL_TEXTURE_2D, i, (GLint)layout.internal, level->width, level->height, 0,
@@ -54,11 +49,11 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
                                    level->height, 0, (GLsizei)level->bytes, level->data);
         }
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, map->first_level);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, map->level_count - 1);
     if (out_ms) {
         glFinish();
-        *out_ms = now_ms() - started;
+        *out_ms = bvi_now_ms() - started;
     }
     glBindTexture(GL_TEXTURE_2D, 0);
     GLenum error = glGetError();
@@ -109,7 +104,7 @@ bv_result bvi_normal_map_read_back_bc5(GLuint texture, const bvi_encoded_map *up
     return result;
 }
 
-bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
+bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, int first_level, GLuint *out_texture)
 {
     const bvi_normal_level *top = &chain->levels[0];
     uint8_t *bytes = bvi_large_alloc((size_t)top->width * (size_t)top->height);
@@ -120,7 +115,7 @@ bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int i = 0; i < chain->level_count; i++) {
+    for (int i = first_level; i < chain->level_count; i++) {
         const bvi_normal_level *level = &chain->levels[i];
         size_t texels = (size_t)level->width * (size_t)level->height;
         for (size_t t = 0; t < texels; t++) {
@@ -130,7 +125,7 @@ bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, GLuint *out_texture)
         glTexImage2D(GL_TEXTURE_2D, i, GL_R8, level->width, level->height, 0, GL_RED,
                      GL_UNSIGNED_BYTE, bytes);
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, first_level);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain->level_count - 1);
     glBindTexture(GL_TEXTURE_2D, 0);
     bvi_large_free(bytes);

@@ -1,9 +1,11 @@
 /* Drawing a view of a scene into a target: camera, lights, per-draw program choice, material
  * uniforms and textures, opaque then blended draws. */
+#include "clock.h"
 #include "error.h"
 #include "math3d.h"
 #include "programs.h"
 #include "scene.h"
+#include "texture_detail.h"
 #include "target.h"
 
 #include <math.h>
@@ -43,6 +45,7 @@ typedef struct light_uniforms {
 
 typedef struct view_setup {
     const bv_view_desc *desc;
+    bvi_detail_view detail; /* for desc->visible_texture_detail */
     float view[16], view_projection[16];
     float eye[3];
     float shininess, error_scale;
@@ -323,26 +326,56 @@ static void bind_sampled(GLuint texture, const bvi_texture_ref *ref, GLenum unit
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, ref->mag_filter ? ref->mag_filter : GL_LINEAR);
 }
 
-static bv_result bind_color_texture(bv_scene *scene, const bvi_texture_ref *ref,
+/* What a draw binds textures for: its primitive as placed, in its view. */
+typedef struct texture_use {
+    bv_scene *scene;
+    const bvi_draw *draw;
+    const bvi_material *material;
+    const view_setup *setup;
+} texture_use;
+
+/* The finest level of `ref`'s image that the draw can sample: 0 unless the view asks to skip. */
+static int first_level_for(const texture_use *use, const bvi_texture_ref *ref)
+{
+    if (!use->setup->desc->visible_texture_detail) {
+        return 0;
+    }
+    const bvi_scene_data *data = &use->scene->data;
+    const bvi_image *image = &data->images[ref->image];
+    const bvi_primitive *primitive = &data->primitives[use->draw->primitive];
+    /* As draw_one culls: back faces of single-sided materials, the winding flipped by a
+     * mirroring transform. */
+    bool double_sided = use->material->double_sided;
+    bool mirrored = bvi_mat4_determinant3(use->draw->world) < 0.0f;
+    bvi_detail_faces faces = double_sided ? BVI_DETAIL_BOTH_FACES
+                             : mirrored   ? BVI_DETAIL_CW_FACES
+                                          : BVI_DETAIL_CCW_FACES;
+    return bvi_texture_finest_level(primitive, use->draw->world, faces, &use->setup->detail, ref,
+                                    image->width, image->height);
+}
+
+static bv_result bind_color_texture(const texture_use *use, const bvi_texture_ref *ref,
                                     bvi_color_space space, GLenum unit)
 {
     GLuint texture = 0;
     glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
-    bv_result result = bvi_scene_texture(scene, ref->image, space, &texture);
+    bv_result result = bvi_scene_texture(use->scene, ref->image, space,
+                                         first_level_for(use, ref), &texture);
     if (result == BV_SUCCESS) {
         bind_sampled(texture, ref, unit);
     }
     return result;
 }
 
-static bv_result bind_normal_texture(bv_scene *scene, const bvi_texture_ref *ref,
-                                     const bv_view_desc *desc)
+static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_ref *ref)
 {
+    const bv_view_desc *desc = use->setup->desc;
     bvi_normal_request request = {.format = desc->normal_format, .toksvig = desc->toksvig,
-                                  .reference = desc->view == BV_VIEW_ERROR};
+                                  .reference = desc->view == BV_VIEW_ERROR,
+                                  .first_level = first_level_for(use, ref)};
     bvi_normal_textures textures;
     glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
-    bv_result result = bvi_scene_normal_texture(scene, ref->image, &request, &textures);
+    bv_result result = bvi_scene_normal_texture(use->scene, ref->image, &request, &textures);
     if (result == BV_SUCCESS) {
         bind_sampled(textures.normal, ref, BVI_UNIT_NORMAL);
         if (textures.toksvig) {
@@ -355,25 +388,25 @@ static bv_result bind_normal_texture(bv_scene *scene, const bvi_texture_ref *ref
     return result;
 }
 
-static bv_result bind_material_textures(bv_scene *scene, const bvi_material *m, uint32_t features,
-                                        const bv_view_desc *desc)
+static bv_result bind_material_textures(const texture_use *use, const bvi_material *m,
+                                        uint32_t features)
 {
     bv_result result = BV_SUCCESS;
     if (features & BVI_FEATURE_NORMAL_MAP) {
-        result = bind_normal_texture(scene, &m->normal_texture, desc);
+        result = bind_normal_texture(use, &m->normal_texture);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_BASE_COLOR_TEXTURE)) {
-        result = bind_color_texture(scene, &m->base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
+        result = bind_color_texture(use, &m->base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE)) {
-        result = bind_color_texture(scene, &m->metallic_roughness_texture, BVI_LINEAR,
+        result = bind_color_texture(use, &m->metallic_roughness_texture, BVI_LINEAR,
                                     BVI_UNIT_METALLIC_ROUGHNESS);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_OCCLUSION_TEXTURE)) {
-        result = bind_color_texture(scene, &m->occlusion_texture, BVI_LINEAR, BVI_UNIT_OCCLUSION);
+        result = bind_color_texture(use, &m->occlusion_texture, BVI_LINEAR, BVI_UNIT_OCCLUSION);
     }
     if (result == BV_SUCCESS && (features & BVI_FEATURE_EMISSIVE_TEXTURE)) {
-        result = bind_color_texture(scene, &m->emissive_texture, BVI_SRGB, BVI_UNIT_EMISSIVE);
+        result = bind_color_texture(use, &m->emissive_texture, BVI_SRGB, BVI_UNIT_EMISSIVE);
     }
     return result;
 }
@@ -445,13 +478,22 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     uint32_t features = draw_features(&material, primitive, setup->desc);
     const bvi_program *program = NULL;
     GLuint vertex_array = 0;
+    bv_render_stats *stats = &scene->render_stats;
+    double started = bvi_now_ms();
     bv_result result = bvi_program_get(scene->context, features, &program);
+    double programmed = bvi_now_ms();
+    stats->program_ms += programmed - started;
     if (result == BV_SUCCESS) {
         result = bvi_scene_primitive_vertex_array(scene, draw->primitive, &vertex_array);
     }
+    double uploaded = bvi_now_ms();
+    stats->geometry_upload_ms += uploaded - programmed;
     if (result == BV_SUCCESS) {
-        result = bind_material_textures(scene, &material, features, setup->desc);
+        texture_use use = {scene, draw, &material, setup};
+        result = bind_material_textures(&use, &material, features);
     }
+    /* Texture time less its CPU part is the upload; both are summed per draw. */
+    stats->texture_upload_ms += bvi_now_ms() - uploaded;
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -582,11 +624,22 @@ bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms)
     return BV_SUCCESS;
 }
 
+bv_result bv_target_get_render_stats(const bv_target *target, bv_render_stats *out_stats)
+{
+    if (!target || !out_stats || target->last_frame_ms < 0.0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "render stats: no target, or nothing rendered yet");
+    }
+    *out_stats = target->last_stats;
+    return BV_SUCCESS;
+}
+
 bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc)
 {
     if (!target || !scene || !desc) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_render: NULL argument");
     }
+    double started = bvi_now_ms();
+    scene->render_stats = (bv_render_stats){0};
     bv_result result = check_view(desc, scene);
     if (result == BV_SUCCESS) {
         result = bvi_context_make_current(target->context);
@@ -609,6 +662,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     } else {
         setup_orbit(scene, &desc->camera, aspect, &setup);
     }
+    setup.detail = (bvi_detail_view){setup.view_projection, target->width, target->height};
     /* The key light always leads (Blinn-Phong lights with light 0 only); PBR uses the file's
      * lights instead when it has any. */
     if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {
@@ -640,6 +694,12 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     GLuint64 elapsed_ns = 0;
     glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
     target->last_frame_ms = (double)elapsed_ns / 1e6;
+    bv_render_stats *stats = &scene->render_stats;
+    stats->total_ms = bvi_now_ms() - started;
+    stats->texture_upload_ms -= stats->texture_prepare_ms;
+    stats->draw_ms = stats->total_ms - stats->texture_prepare_ms - stats->texture_upload_ms -
+                     stats->geometry_upload_ms - stats->program_ms;
+    target->last_stats = *stats;
     GLenum error = glGetError();
     if (result == BV_SUCCESS && error != GL_NO_ERROR) {
         result = bvi_fail(BV_ERROR_GL, "rendering failed (GL error 0x%x)", error);
