@@ -69,6 +69,7 @@ add_library(bumpview_glue OBJECT
     third_party_glue/batch_jobs.cpp
     third_party_glue/gltf_accessor.cpp
     third_party_glue/gltf_draco.cpp
+    third_party_glue/gltf_facts.cpp
     third_party_glue/gltf_fs.cpp
     third_party_glue/gltf_load.cpp
     third_party_glue/gltf_precheck.cpp
@@ -96,10 +97,21 @@ add_library(bumpview_core STATIC
     viewer/src/image.c
     viewer/src/image_codec.c
     viewer/src/image_file.c
+    viewer/src/image_tags.c
     viewer/src/jpeg_codec.c
     viewer/src/oiio_loader.c
     viewer/src/png_codec.c
     viewer/src/image_compare.c
+    viewer/src/inspect.c
+    viewer/src/inspect_extensions.c
+    viewer/src/inspect_findings.c
+    viewer/src/inspect_json.c
+    viewer/src/inspect_map.c
+    viewer/src/inspect_mesh.c
+    viewer/src/inspect_report.c
+    viewer/src/inspect_text.c
+    viewer/src/inspect_write.c
+    viewer/src/json_write.c
     viewer/src/large_alloc.c
     viewer/src/math3d.c
     viewer/src/normal_gpu_check.c
@@ -138,7 +150,8 @@ add_dependencies(bumpview_core bumpview_oiio)
 
 add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c
     viewer/cli/huge_pages.c viewer/cli/options.c
-    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)
+    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c
+    viewer/cli/inspect_command.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)
@@ -146,6 +159,11 @@ target_link_libraries(bumpview PRIVATE bumpview_core)
 add_executable(write_sample_glb samples/write_sample_glb.c)
 target_compile_options(write_sample_glb PRIVATE ${BV_WARNINGS})
 target_link_libraries(write_sample_glb PRIVATE bumpview_core)
+
+# The sample program of the C API: a file rendered headless to PNG with bumpview.h alone.
+add_executable(render_to_png samples/render_to_png.c)
+target_compile_options(render_to_png PRIVATE ${BV_WARNINGS})
+target_link_libraries(render_to_png PRIVATE bumpview_core)
 
 enable_testing()
 add_subdirectory(tests)

@@ -14,7 +14,7 @@
 namespace {
 
 bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint32_t max_side,
-                bvi_image &out, std::string &error)
+                bvi_image &out, std::string &error, bvi_image_tags *tags)
 {
     std::vector<unsigned char> file_bytes;
     const unsigned char *bytes = source.bytes;
@@ -42,7 +42,11 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
         error = source.name + ": not a PNG or JPEG image (it starts with bytes " + start + ")";
         return false;
     }
-    bv_result result = bvi_image_decode(source.name.c_str(), bytes, size, max_side, &out);
+    if (tags) {
+        bvi_image_read_tags(bytes, size, tags);
+    }
+    bv_result result = source.size_only ? bvi_image_probe(source.name.c_str(), bytes, size, max_side, &out)
+                                        : bvi_image_decode(source.name.c_str(), bytes, size, max_side, &out);
     if (result == BV_ERROR_UNSUPPORTED) {
         error = source.name + ": a CMYK JPEG, which glTF does not allow";
         return false;
@@ -57,7 +61,8 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
 } // namespace
 
 bool bvi_decode_images(const std::vector<bvi_image_source> &sources, const bvi_sandbox &sandbox,
-                       uint32_t max_side, int max_threads, bvi_image *out, std::string &error)
+                       uint32_t max_side, int max_threads, bvi_image *out, std::string &error,
+                       bvi_image_tags *tags)
 {
     // Largest first: the encoded size predicts the decode time well enough, and starting the
     // longest job first keeps one slow image (a progressive JPEG) from finishing alone at the end.
@@ -79,7 +84,7 @@ bool bvi_decode_images(const std::vector<bvi_image_source> &sources, const bvi_s
             std::string message;
             bool ok = false;
             try {
-                ok = decode_one(sources[i], sandbox, max_side, out[i], message);
+                ok = decode_one(sources[i], sandbox, max_side, out[i], message, tags ? &tags[i] : nullptr);
             } catch (const std::exception &exception) {
                 message = sources[i].name + ": " + exception.what();
             }

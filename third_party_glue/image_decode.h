@@ -4,6 +4,7 @@
 #define BV_IMAGE_DECODE_H
 
 #include "gltf_fs.h"
+#include "image_tags.h"
 #include "scene_data.h"
 
 #include <string>
@@ -14,11 +15,14 @@ struct bvi_image_source {
     std::string file_path; // an external file to read through the sandbox, or empty
     const unsigned char *bytes = nullptr; // else the encoded bytes in memory
     size_t size = 0;
+    bool size_only = false; // the headers alone: width, height and channels, no pixels
 };
 
 // Decodes each source into `out[i]` (8 bits per channel, channels as stored), spreading the work
 // over up to `max_threads` threads. Returns false with `error` naming the first image that failed.
+// With `tags` (sized like `sources`), each image's colour-space tags are read too.
 bool bvi_decode_images(const std::vector<bvi_image_source> &sources, const bvi_sandbox &sandbox,
-                       uint32_t max_side, int max_threads, bvi_image *out, std::string &error);
+                       uint32_t max_side, int max_threads, bvi_image *out, std::string &error,
+                       bvi_image_tags *tags = nullptr);
 
 #endif
