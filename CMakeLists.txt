@@ -23,6 +23,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(draco CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(glfw3 3.3 CONFIG REQUIRED)
 
 set(BV_WARNINGS -Wall -Wextra -Wpedantic)
 if(BV_WERROR)
@@ -51,6 +52,7 @@ add_custom_command(
 # The C++ glue: tinygltf (with Draco) and OpenImageIO behind extern "C" functions.
 add_library(bumpview_glue OBJECT
     third_party_glue/tinygltf_impl.cpp
+    third_party_glue/asset_files.cpp
     third_party_glue/batch_jobs.cpp
     third_party_glue/gltf_accessor.cpp
     third_party_glue/gltf_draco.cpp
@@ -99,6 +101,11 @@ add_library(bumpview_core STATIC
     viewer/src/normal_encode.c
     viewer/src/tangents.c
     viewer/src/target.c
+    viewer/src/viewer_run.c
+    viewer/src/viewer_script.c
+    viewer/src/viewer_state.c
+    viewer/src/viewer_watch.c
+    viewer/src/window.c
     samples/sample_scene.c
     samples/sample_textures.c
     ${BV_SHADER_C}
@@ -109,10 +116,12 @@ target_include_directories(bumpview_core
 target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNINGS}>)
 target_link_libraries(bumpview_core
-    PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)
+    PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m
+    PRIVATE glfw)
 
 add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c viewer/cli/options.c
-    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c)
+    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c
+    viewer/cli/view_command.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)

@@ -36,6 +36,7 @@ add_subdirectory(normals)
 add_subdirectory(encode)
 add_subdirectory(render)
 add_subdirectory(bench)
+add_subdirectory(window)
 
 # Golden images of the shared assets and the sample, both shading models, several formats: one
 # batch (scripts/update-goldens regenerates them after an intentional change).

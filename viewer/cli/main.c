@@ -4,6 +4,7 @@
 #include "compare.h"
 #include "encode_command.h"
 #include "options.h"
+#include "view_command.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -17,6 +18,7 @@ static const char usage_text[] =
     "       bumpview batch JOBS.json [--summary SUMMARY.json] [--output-dir DIR] [-v]\n"
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
+    "       bumpview view [FILE] [options]   (or bumpview FILE): an interactive window\n"
     "       bumpview --help | --version\n";
 
 static const char help_text[] =
@@ -28,6 +30,9 @@ static const char help_text[] =
     "  export FILE --output OUT.glb  write the drawn scene back as binary glTF with TANGENTs:\n"
     "                              the file's where present, MikkTSpace's elsewhere (all of them\n"
     "                              MikkTSpace's with --generate-tangents)\n"
+    "  view [FILE]                 open a window: orbit, pan, zoom, switch formats, shading,\n"
+    "                              debug views and tangents with keys, reload on save; see\n"
+    "                              'bumpview view --help' (bumpview FILE does the same)\n"
     "  encode IMAGE --format F     encode a normal map in a storage format, measure its error\n"
     "                              against the float mip chain and its GPU cost; see\n"
     "                              'bumpview encode --help'\n"
@@ -351,6 +356,12 @@ int main(int argc, char **argv)
     }
     if (strcmp(command, "encode") == 0) {
         return run_encode(argc - 2, argv + 2);
+    }
+    if (strcmp(command, "view") == 0) {
+        return run_view(argc - 2, argv + 2);
+    }
+    if (is_view_shortcut(command)) {
+        return run_view(argc - 1, argv + 1);
     }
     fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
     return EXIT_USAGE;

@@ -87,7 +87,7 @@ static bool parse_view(bvc_parser *p, const char *text, bv_debug_view *out)
 
 
 
-static bool parse_one(bvc_parser *p, const char *arg, shot_options *out)
+bool parse_shot_option(bvc_parser *p, const char *arg, shot_options *out)
 {
     const char *value = NULL;
     bv_camera *camera = &out->view.camera;
@@ -252,7 +252,7 @@ bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, s
     *out = (shot_options){0};
     while (p.next < argc) {
         const char *arg = argv[p.next++];
-        if (!parse_one(&p, arg, out)) {
+        if (!parse_shot_option(&p, arg, out)) {
             return false;
         }
     }

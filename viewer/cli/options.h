@@ -2,6 +2,7 @@
 #ifndef BV_CLI_OPTIONS_H
 #define BV_CLI_OPTIONS_H
 
+#include "arg_parser.h"
 #include "bumpview.h"
 #include "compare.h"
 
@@ -19,6 +20,9 @@ typedef struct shot_options {
     bool timings;
 } shot_options;
 
+/* One option (or the input file) of those after "shot", `arg` taken from the parser already;
+ * false on a usage error. The view command reads the same options. */
+bool parse_shot_option(bvc_parser *p, const char *arg, shot_options *out);
 /* Parses the arguments after "shot". On a usage error returns false with a message in `error`. */
 bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, size_t error_size);
 

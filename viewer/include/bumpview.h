@@ -9,7 +9,7 @@
  *    names the file and the problem (thread-local, valid until the next failing call);
  *  - plain structs owned by the library are freed by one call (bv_image_free).
  *
- * A context owns an OpenGL context (headless, through EGL). Scenes are CPU data until their first
+ * A context owns an OpenGL context (headless through EGL, or a window's: bv_window). Scenes are CPU data until their first
  * render, which uploads them to that context. Destroy targets and scenes before their context.
  */
 #ifndef BUMPVIEW_H
@@ -70,7 +70,7 @@ typedef struct bv_context_desc {
 typedef struct bv_context bv_context;
 
 typedef struct bv_context_info {
-    const char *platform;    /* "device" or "surfaceless" */
+    const char *platform;    /* "device", "surfaceless" or "window" */
     const char *egl_vendor;
     const char *gl_version;  /* GL_VERSION */
     const char *gl_renderer; /* GL_RENDERER */
@@ -195,7 +195,15 @@ typedef struct bv_camera {
     /* The file's camera number `file_camera - 1` (as placed in the drawn scene) instead of the
      * orbit: 0 orbits. */
     int file_camera;
+    /* Where the orbit's centre is, from the centre of the drawn scene's bounds, in world units
+     * (panning); all zero: the bounds' centre. */
+    float center_offset[3];
 } bv_camera;
+
+/* The distance that bv_render uses for this orbit camera when its distance is 0: every corner of
+ * the drawn scene's bounds inside the view, for a viewport of `aspect` = width / height. Ignores
+ * `distance` and `file_camera`; 1 for an empty scene. */
+float bv_camera_framing_distance(const bv_scene *scene, const bv_camera *camera, float aspect);
 
 typedef enum bv_shading {
     BV_SHADING_PBR = 0, /* glTF metallic-roughness (spec Appendix B), punctual lights, tone mapped */
@@ -267,6 +275,74 @@ bv_result bv_image_write(const bv_image *image, const char *path);
 /* Reads an image file as 8 bits per channel, keeping its channel count. */
 bv_result bv_image_read(const char *path, bv_image *out_image);
 void bv_image_free(bv_image *image);
+
+/* ---- window ------------------------------------------------------------------------------------ */
+
+/* A window on the desktop (GLFW, OpenGL 3.3+ core) with a context of its own: the same
+ * bv_target, bv_scene and bv_render calls draw for it, and bv_window_present shows a target in
+ * it. GLFW wants its windows made, polled and destroyed on the main thread. Destroy the scenes
+ * and targets rendered in the window's context before the window. */
+typedef struct bv_window bv_window;
+
+typedef struct bv_window_desc {
+    int width, height;  /* client area in screen coordinates; 0: 960 x 720 */
+    const char *title;  /* NULL: "bumpview" */
+    bool no_vsync;      /* swap without waiting for the display's refresh */
+    bool hidden;        /* never shown (a window to read back from) */
+    bv_log_fn log;      /* warnings of the context; NULL: to stderr */
+    void *log_user_data;
+} bv_window_desc;
+
+/* BV_ERROR_NO_DISPLAY when there is no display to open a window on (DISPLAY unset, ...). */
+bv_result bv_window_create(const bv_window_desc *desc, bv_window **out_window);
+void bv_window_destroy(bv_window *window);
+/* The window's context: targets and renders for the window are made in it. */
+bv_context *bv_window_get_context(bv_window *window);
+/* The size of the window's framebuffer in pixels (the size a target for it should have). */
+void bv_window_get_framebuffer_size(const bv_window *window, int *out_width, int *out_height);
+/* The GLFWwindow, for a caller that handles the window's events itself. */
+void *bv_window_get_glfw_window(bv_window *window);
+/* Resolves the target into the window's back buffer (scaled if the sizes differ), byte for byte
+ * the pixels bv_target_read_image gives, and swaps it to the screen. With `out_shown`, also
+ * reads back what was put in the window before the swap (free it with bv_image_free). */
+bv_result bv_window_present(bv_window *window, bv_target *target, bv_image *out_shown);
+
+/* ---- interactive viewer ------------------------------------------------------------------------ */
+
+/* `bumpview view`: a window on a scene, orbited, panned and zoomed with the mouse, its normal
+ * format, shading, debug view and tangent source switched with keys (bv_viewer_help_text), the
+ * scene reloaded when its files change on disk (keeping the camera; a broken file keeps the last
+ * good scene and shows the error), a dropped file opened. Nothing is drawn while nothing
+ * changes. Returns when the window is closed. */
+typedef struct bv_viewer_desc {
+    bv_scene_desc scene;        /* the first scene (path NULL: the built-in sample) */
+    bv_view_desc view;          /* the first view; the keys change it from there */
+    bv_window_desc window;
+    /* Input from a file instead of (before) the user's (README, "Viewing"): each line one key,
+     * drag, scroll, drop, shot, sleep or quit, run in order; the window closes at its end.
+     * Read whole before the window opens: a bad line fails with the window never shown. */
+    const char *script_path;
+    const char *screenshot_dir; /* where the screenshot key saves; NULL: "." */
+    int poll_ms;                /* how often the scene's files are checked; 0: 250 */
+    int samples;                /* MSAA samples of each frame; 0: 4 (as bv_target_desc) */
+    bool print_frame_times;     /* each frame's render and present times, as info messages */
+    bv_log_fn log;              /* info (saved screenshots, reloads, the key table) and warnings
+                                 * (failed reloads); NULL: info to stdout, warnings to stderr */
+    void *log_user_data;
+} bv_viewer_desc;
+
+typedef struct bv_viewer_report {
+    uint32_t frames;            /* frames drawn */
+    uint32_t reloads, failed_reloads;
+    uint32_t screenshots;
+    double last_frame_ms;       /* render and present of the last frame */
+} bv_viewer_report;
+
+/* Fails (before any window opens) for a bad first scene or script, or when no window can be had;
+ * `out_report` may be NULL. */
+bv_result bv_viewer_run(const bv_viewer_desc *desc, bv_viewer_report *out_report);
+/* The keys and mouse actions of the viewer, one per line: what `?` prints. */
+const char *bv_viewer_help_text(void);
 
 /* ---- image comparison ---------------------------------------------------------------------------- */
 

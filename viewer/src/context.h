@@ -10,7 +10,10 @@
 
 #define BVI_MAX_PROGRAMS 64
 
+struct GLFWwindow;
+
 struct bv_context {
+    struct GLFWwindow *window; /* a window's context (window.c): no EGL objects then */
     EGLDisplay display;
     EGLContext egl_context;
     bv_platform platform;
@@ -28,6 +31,11 @@ struct bv_context {
 
 /* Makes the context current on this thread (each call of the API may come from another). */
 bv_result bvi_context_make_current(bv_context *context);
+/* Reads the version, renderer and limits of the current context into `context`; fails below
+ * OpenGL 3.3. egl_vendor is the caller's. */
+bv_result bvi_context_read_gl_info(bv_context *context);
+/* The window side of a context (window.c). */
+bv_result bvi_window_make_current(bv_context *context);
 void bvi_log(const bv_context *context, bv_log_level level, const char *format, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))

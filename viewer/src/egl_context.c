@@ -160,14 +160,12 @@ static void copy_string(char *destination, size_t size, const char *source)
     snprintf(destination, size, "%s", source ? source : "(unknown)");
 }
 
-static bv_result read_gl_info(bv_context *context)
+bv_result bvi_context_read_gl_info(bv_context *context)
 {
     copy_string(context->gl_version, sizeof context->gl_version,
                 (const char *)glGetString(GL_VERSION));
     copy_string(context->gl_renderer, sizeof context->gl_renderer,
                 (const char *)glGetString(GL_RENDERER));
-    copy_string(context->egl_vendor, sizeof context->egl_vendor,
-                eglQueryString(context->display, EGL_VENDOR));
     glGetIntegerv(GL_MAJOR_VERSION, &context->gl_major);
     glGetIntegerv(GL_MINOR_VERSION, &context->gl_minor);
     glGetIntegerv(GL_MAX_SAMPLES, &context->max_samples);
@@ -228,7 +226,9 @@ bv_result bv_context_create(const bv_context_desc *desc, bv_context **out_contex
         bv_context_destroy(context);
         return result;
     }
-    result = read_gl_info(context);
+    copy_string(context->egl_vendor, sizeof context->egl_vendor,
+                eglQueryString(context->display, EGL_VENDOR));
+    result = bvi_context_read_gl_info(context);
     if (result != BV_SUCCESS) {
         bv_context_destroy(context);
         return result;
@@ -242,7 +242,12 @@ void bv_context_destroy(bv_context *context)
     if (!context) {
         return;
     }
-    if (context->egl_context != EGL_NO_CONTEXT) {
+    if (context->window) {
+        /* The window is its owner's (bv_window_destroy), and so is its context. */
+        if (bvi_context_make_current(context) == BV_SUCCESS) {
+            bvi_programs_destroy(context);
+        }
+    } else if (context->egl_context != EGL_NO_CONTEXT) {
         if (bvi_context_make_current(context) == BV_SUCCESS) {
             bvi_programs_destroy(context);
         }
@@ -258,7 +263,9 @@ void bv_context_destroy(bv_context *context)
 void bv_context_get_info(const bv_context *context, bv_context_info *out_info)
 {
     *out_info = (bv_context_info){
-        .platform = context->platform == BV_PLATFORM_DEVICE ? "device" : "surfaceless",
+        .platform = context->window                          ? "window"
+                    : context->platform == BV_PLATFORM_DEVICE ? "device"
+                                                              : "surfaceless",
         .egl_vendor = context->egl_vendor,
         .gl_version = context->gl_version,
         .gl_renderer = context->gl_renderer,
@@ -270,6 +277,9 @@ void bv_context_get_info(const bv_context *context, bv_context_info *out_info)
 
 bv_result bvi_context_make_current(bv_context *context)
 {
+    if (context->window) {
+        return bvi_window_make_current(context);
+    }
     if (eglGetCurrentContext() == context->egl_context) {
         return BV_SUCCESS;
     }

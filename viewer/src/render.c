@@ -3,6 +3,7 @@
 #include "error.h"
 #include "math3d.h"
 #include "programs.h"
+#include "render_defaults.h"
 #include "scene.h"
 #include "target.h"
 
@@ -10,7 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEFAULT_FOV_DEG 45.0f
 #define DEFAULT_SHININESS 16.0f
 #define DEFAULT_ERROR_SCALE_DEG 2.0f
 #define PHONG_AMBIENT 0.06f
@@ -21,7 +21,7 @@
 #define DEG_TO_RAD 0.017453292519943295f
 
 /* The key light when the view gives none: from the upper left, in front of the scene. */
-static const float default_light_direction[3] = {-0.45f, 0.55f, 0.70f};
+const float bvi_default_light_direction[3] = {-0.45f, 0.55f, 0.70f};
 /* Clear colour (sRGB): a dark grey that neither black nor white objects vanish into. */
 static const float default_background[3] = {0.21f, 0.22f, 0.25f};
 
@@ -53,9 +53,12 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
 {
     const bv_camera *camera = &desc->camera;
     if (!isfinite(camera->yaw_deg) || !isfinite(camera->pitch_deg) ||
-        !(camera->distance >= 0.0f) || !isfinite(camera->distance)) {
+        !(camera->distance >= 0.0f) || !isfinite(camera->distance) ||
+        !isfinite(camera->center_offset[0]) || !isfinite(camera->center_offset[1]) ||
+        !isfinite(camera->center_offset[2])) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
-                        "camera: yaw and pitch must be finite and distance finite and >= 0");
+                        "camera: yaw, pitch and centre offset must be finite and distance finite "
+                        "and >= 0");
     }
     if (camera->fov_deg != 0.0f && !(camera->fov_deg > 0.0f && camera->fov_deg < 180.0f)) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "camera field of view %g: must be in (0, 180)",
@@ -101,12 +104,20 @@ static orbit_frame orbit_about_bounds(const bv_scene *scene, const bv_camera *ca
     bv_scene_get_info(scene, &info);
     orbit_frame o;
     float radius_sq = 0.0f;
+    float offset_sq = 0.0f;
     for (int axis = 0; axis < 3; axis++) {
         o.center[axis] = 0.5f * (info.bounds_min[axis] + info.bounds_max[axis]);
         float half = 0.5f * (info.bounds_max[axis] - info.bounds_min[axis]);
         radius_sq += half * half;
+        offset_sq += camera->center_offset[axis] * camera->center_offset[axis];
     }
     o.radius = radius_sq > 0.0f ? sqrtf(radius_sq) : 1.0f;
+    /* A panned centre: the bounds still lie within `radius` of the bounds' centre, so within
+     * radius + |offset| of the new one (the clip planes need that). */
+    o.radius += sqrtf(offset_sq);
+    for (int axis = 0; axis < 3; axis++) {
+        o.center[axis] += camera->center_offset[axis];
+    }
     /* Just short of the poles, where "up" would be undefined. */
     float pitch = fmaxf(-89.5f, fminf(89.5f, camera->pitch_deg)) * DEG_TO_RAD;
     float yaw = camera->yaw_deg * DEG_TO_RAD;
@@ -162,19 +173,30 @@ static float framing_half_height(const bv_scene *scene, const orbit_frame *o, fl
     return half > 0.0f ? half * 1.06f : 1.0f;
 }
 
+static float orbit_distance(const bv_scene *scene, const bv_camera *camera, const orbit_frame *o,
+                            float aspect)
+{
+    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+    float tan_half_y = tanf(fov * 0.5f), tan_half_x = tan_half_y * aspect;
+    float distance = camera->orthographic ? 2.0f * o->radius
+                                          : framing_distance(scene, o, tan_half_x, tan_half_y);
+    return distance > 0.0f ? distance : 1.0f; /* 1: an empty or point-like scene */
+}
+
+float bv_camera_framing_distance(const bv_scene *scene, const bv_camera *camera, float aspect)
+{
+    if (!scene || !camera || !(aspect > 0.0f)) {
+        return 1.0f;
+    }
+    orbit_frame o = orbit_about_bounds(scene, camera);
+    return orbit_distance(scene, camera, &o, aspect);
+}
+
 static void setup_orbit(const bv_scene *scene, const bv_camera *camera, float aspect, view_setup *setup)
 {
     orbit_frame o = orbit_about_bounds(scene, camera);
-    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : DEFAULT_FOV_DEG) * DEG_TO_RAD;
-    float tan_half_y = tanf(fov * 0.5f), tan_half_x = tan_half_y * aspect;
-    float distance = camera->distance;
-    if (!(distance > 0.0f)) {
-        distance = camera->orthographic ? 2.0f * o.radius
-                                        : framing_distance(scene, &o, tan_half_x, tan_half_y);
-    }
-    if (!(distance > 0.0f)) {
-        distance = 1.0f; /* an empty or point-like scene */
-    }
+    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+    float distance = camera->distance > 0.0f ? camera->distance : orbit_distance(scene, camera, &o, aspect);
     for (int axis = 0; axis < 3; axis++) {
         setup->eye[axis] = o.center[axis] + distance * o.toward[axis];
     }
@@ -218,7 +240,7 @@ static void add_key_light(const bv_view_desc *desc, light_uniforms *lights)
     bool given = light[0] != 0.0f || light[1] != 0.0f || light[2] != 0.0f;
     int i = lights->count++;
     lights->type[i] = BVI_LIGHT_DIRECTIONAL;
-    memcpy(lights->direction[i], given ? light : default_light_direction, sizeof lights->direction[i]);
+    memcpy(lights->direction[i], given ? light : bvi_default_light_direction, sizeof lights->direction[i]);
     bvi_vec3_normalize(lights->direction[i]);
     float intensity = desc->shading == BV_SHADING_PBR ? KEY_LIGHT_INTENSITY : 1.0f;
     for (int c = 0; c < 3; c++) {

@@ -116,6 +116,47 @@ void bv_target_destroy(bv_target *target)
     free(target);
 }
 
+bv_result bvi_read_framebuffer(int width, int height, const char *what, bv_image *out_image)
+{
+    size_t row_bytes = (size_t)width * 3;
+    uint8_t *pixels = bvi_large_alloc(row_bytes * (size_t)height);
+    uint8_t *swap = malloc(row_bytes);
+    if (!pixels || !swap) {
+        bvi_large_free(pixels);
+        free(swap);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s of %dx%d pixels: out of memory", what, width,
+                        height);
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        bvi_large_free(pixels);
+        free(swap);
+        return bvi_fail(BV_ERROR_GL, "%s of %dx%d pixels failed (GL error 0x%x)", what, width,
+                        height, error);
+    }
+    /* OpenGL's first row is the bottom one; image files start at the top. */
+    for (int top = 0, bottom = height - 1; top < bottom; top++, bottom--) {
+        memcpy(swap, pixels + (size_t)top * row_bytes, row_bytes);
+        memcpy(pixels + (size_t)top * row_bytes, pixels + (size_t)bottom * row_bytes, row_bytes);
+        memcpy(pixels + (size_t)bottom * row_bytes, swap, row_bytes);
+    }
+    free(swap);
+    *out_image = (bv_image){.width = width, .height = height, .channels = 3, .pixels = pixels};
+    return BV_SUCCESS;
+}
+
+void bvi_target_resolve(bv_target *target)
+{
+    int w = target->width, h = target->height;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->draw_framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target->resolve_framebuffer);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->resolve_framebuffer);
+}
+
 bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
 {
     if (!target || !out_image) {
@@ -126,37 +167,8 @@ bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
     if (result != BV_SUCCESS) {
         return result;
     }
-    int w = target->width, h = target->height;
-    size_t row_bytes = (size_t)w * 3;
-    uint8_t *pixels = bvi_large_alloc(row_bytes * (size_t)h);
-    if (!pixels) {
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "read-back of %dx%d pixels: out of memory", w, h);
-    }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->draw_framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target->resolve_framebuffer);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->resolve_framebuffer);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    bvi_target_resolve(target);
+    result = bvi_read_framebuffer(target->width, target->height, "read-back", out_image);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    GLenum error = glGetError();
-    if (error != GL_NO_ERROR) {
-        bvi_large_free(pixels);
-        return bvi_fail(BV_ERROR_GL, "read-back of %dx%d pixels failed (GL error 0x%x)", w, h,
-                        error);
-    }
-    /* OpenGL's first row is the bottom one; image files start at the top. */
-    uint8_t *swap = malloc(row_bytes);
-    if (!swap) {
-        bvi_large_free(pixels);
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "read-back: out of memory");
-    }
-    for (int top = 0, bottom = h - 1; top < bottom; top++, bottom--) {
-        memcpy(swap, pixels + (size_t)top * row_bytes, row_bytes);
-        memcpy(pixels + (size_t)top * row_bytes, pixels + (size_t)bottom * row_bytes, row_bytes);
-        memcpy(pixels + (size_t)bottom * row_bytes, swap, row_bytes);
-    }
-    free(swap);
-    *out_image = (bv_image){.width = w, .height = h, .channels = 3, .pixels = pixels};
-    return BV_SUCCESS;
+    return result;
 }

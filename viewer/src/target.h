@@ -15,4 +15,11 @@ struct bv_target {
     double last_frame_ms;     /* its result; negative before the first render */
 };
 
+/* Resolves the multisampled draw framebuffer into the resolve one, which is left bound for
+ * reading. */
+void bvi_target_resolve(bv_target *target);
+/* Reads the bound read framebuffer (0, 0, width, height) as RGB, top row first; `what` names the
+ * read in errors. */
+bv_result bvi_read_framebuffer(int width, int height, const char *what, bv_image *out_image);
+
 #endif
