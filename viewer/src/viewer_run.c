@@ -171,6 +171,12 @@ static bv_result load_scene(const viewer *v, const char *path, bv_scene **out)
 static bv_result open_scene(viewer *v, const char *path, bool keep_camera)
 {
     double started = now_s();
+    bool same_file = path && v->path ? strcmp(path, v->path) == 0 : path == v->path; /* or both the sample */
+    if (same_file) {
+        /* What is about to be read: should the load fail, a change made meanwhile (the rest of
+         * a file being written) still shows at the next poll. */
+        bvi_watch_restamp(&v->watch);
+    }
     bvi_watch watch = {0};
     char *path_copy = path ? strdup(path) : NULL;
     bv_result result = (path && !path_copy) ? bvi_fail(BV_ERROR_OUT_OF_MEMORY, "out of memory") : BV_SUCCESS;
@@ -200,14 +206,10 @@ static bv_result open_scene(viewer *v, const char *path, bool keep_camera)
             bv_scene_destroy(scene);
         }
     }
-    bool same_file = path && v->path && strcmp(path, v->path) == 0;
     if (result != BV_SUCCESS) {
         snprintf(v->error, sizeof v->error, "%s", bv_last_error());
         viewer_log(v, BV_LOG_WARNING, "error: %s; keeping the last good scene (%s)", v->error, asset_name(v));
         v->report.failed_reloads++;
-        if (same_file) {
-            bvi_watch_restamp(&v->watch);
-        }
         bvi_watch_free(&watch);
         free(path_copy);
         v->dirty = true;
@@ -273,7 +275,8 @@ static void apply(viewer *v, unsigned effect)
         save_screenshot(v, NULL);
     }
     if (effect & BVI_INPUT_HELP) {
-        viewer_log(v, BV_LOG_INFO, "%s", bv_viewer_help_text());
+        const char *help = bv_viewer_help_text();
+        viewer_log(v, BV_LOG_INFO, "%.*s", (int)strlen(help) - 1, help); /* the log adds the newline */
     }
     if (effect & BVI_INPUT_QUIT) {
         v->quit = true;
@@ -387,7 +390,7 @@ static void resize_callback(GLFWwindow *window, int width, int height)
     viewer_of(window)->dirty = true;
 }
 
-static void listen(viewer *v)
+static void listen_to_window(viewer *v)
 {
     glfwSetWindowUserPointer(v->glfw, v);
     glfwSetKeyCallback(v->glfw, key_callback);
@@ -531,7 +534,7 @@ bv_result bv_viewer_run(const bv_viewer_desc *desc, bv_viewer_report *out_report
     }
     if (result == BV_SUCCESS) {
         v.glfw = bv_window_get_glfw_window(v.window);
-        listen(&v);
+        listen_to_window(&v);
         int width = 0, height = 0;
         bv_window_get_framebuffer_size(v.window, &width, &height);
         float aspect = height > 0 ? (float)width / (float)height : 1.0f;
