@@ -281,7 +281,8 @@ void bv_image_free(bv_image *image);
 /* A window on the desktop (GLFW, OpenGL 3.3+ core) with a context of its own: the same
  * bv_target, bv_scene and bv_render calls draw for it, and bv_window_present shows a target in
  * it. GLFW wants its windows made, polled and destroyed on the main thread. Destroy the scenes
- * and targets rendered in the window's context before the window. */
+ * and targets rendered in the window's context before the window. GLFW stays initialised after
+ * the last window (it is the whole process's, as an EGL display is): never glfwTerminate'd here. */
 typedef struct bv_window bv_window;
 
 typedef struct bv_window_desc {

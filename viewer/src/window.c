@@ -20,9 +20,9 @@ struct bv_window {
     bool srgb_framebuffer; /* the window's colour buffer stores sRGB-encoded values */
 };
 
-/* GLFW reports errors through a callback; the last one goes into our messages. */
+/* GLFW reports errors through a callback, set while a window is made (and the caller's put back
+ * after); the last error goes into our messages. */
 static char glfw_error[512];
-static int window_count; /* GLFW is initialised while any window lives */
 
 static void record_glfw_error(int code, const char *description)
 {
@@ -34,13 +34,11 @@ static const char *last_glfw_error(void)
     return glfw_error[0] ? glfw_error : "no reason given";
 }
 
+/* GLFW stays initialised once it is: like an EGL display it belongs to the whole process (a
+ * host application's own windows would die with glfwTerminate), and its X connection keeps
+ * Mesa's driver loaded, which a second window then reuses. glfwInit again is a no-op. */
 static bv_result init_glfw(void)
 {
-    if (window_count > 0) {
-        return BV_SUCCESS;
-    }
-    glfw_error[0] = '\0';
-    glfwSetErrorCallback(record_glfw_error);
     if (!glfwInit()) {
         return bvi_fail(BV_ERROR_NO_DISPLAY,
                         "cannot open a window: %s; a window needs a display (an X server: DISPLAY), "
@@ -48,13 +46,6 @@ static bv_result init_glfw(void)
                         last_glfw_error());
     }
     return BV_SUCCESS;
-}
-
-static void release_glfw(void)
-{
-    if (window_count == 0) {
-        glfwTerminate();
-    }
 }
 
 static GLFWwindow *open_glfw_window(const bv_window_desc *desc)
@@ -117,26 +108,21 @@ bv_result bv_window_create(const bv_window_desc *desc, bv_window **out_window)
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "window size %dx%d: must be positive",
                         desc->width, desc->height);
     }
-    bv_result result = init_glfw();
-    if (result != BV_SUCCESS) {
-        return result;
-    }
     bv_window *window = calloc(1, sizeof *window);
     if (!window) {
-        release_glfw();
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_window_create: out of memory");
     }
-    window_count++;
     glfw_error[0] = '\0';
-    window->glfw = open_glfw_window(desc);
-    if (!window->glfw) {
-        result = bvi_fail(BV_ERROR_NO_DISPLAY,
-                          "cannot open a window with an OpenGL 3.3 core context: %s",
+    GLFWerrorfun callers_callback = glfwSetErrorCallback(record_glfw_error);
+    bv_result result = init_glfw();
+    if (result == BV_SUCCESS && !(window->glfw = open_glfw_window(desc))) {
+        result = bvi_fail(BV_ERROR_NO_DISPLAY, "cannot open a window with an OpenGL 3.3 core context: %s",
                           last_glfw_error());
-        bv_window_destroy(window);
-        return result;
     }
-    result = make_context(window, desc);
+    if (result == BV_SUCCESS) {
+        result = make_context(window, desc);
+    }
+    glfwSetErrorCallback(callers_callback);
     if (result != BV_SUCCESS) {
         bv_window_destroy(window);
         return result;
@@ -158,8 +144,6 @@ void bv_window_destroy(bv_window *window)
         glfwDestroyWindow(window->glfw);
     }
     free(window);
-    window_count--;
-    release_glfw();
 }
 
 bv_context *bv_window_get_context(bv_window *window)
@@ -185,11 +169,9 @@ void *bv_window_get_glfw_window(bv_window *window)
 bv_result bvi_window_make_current(bv_context *context)
 {
     if (glfwGetCurrentContext() != context->window) {
-        glfw_error[0] = '\0';
         glfwMakeContextCurrent(context->window);
         if (glfwGetCurrentContext() != context->window) {
-            return bvi_fail(BV_ERROR_GL, "cannot make the window's context current: %s",
-                            last_glfw_error());
+            return bvi_fail(BV_ERROR_GL, "cannot make the window's context current");
         }
     }
     return BV_SUCCESS;
