@@ -47,3 +47,9 @@ add_executable(frame_bench frame_bench.c)
 target_compile_options(frame_bench PRIVATE ${BV_WARNINGS})
 target_compile_definitions(frame_bench PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(frame_bench PRIVATE bumpview_core)
+
+# The headless baseline of the window's frame time (tests/bench/view_bench.sh).
+add_executable(orbit_bench orbit_bench.c)
+target_compile_options(orbit_bench PRIVATE ${BV_WARNINGS})
+target_compile_definitions(orbit_bench PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(orbit_bench PRIVATE bumpview_core)

@@ -4,8 +4,8 @@
 #  - Frame time: a script orbits the model FRAMES times, one frame a step; the medians of the
 #    render (bv_render, which ends in glFinish), the present (resolve, blit to the window, swap)
 #    and their sum, after 5 warm-up frames. The baseline measured in the same run is the same
-#    renders headless: a `bumpview batch` of FRAMES jobs at the same size and yaws (EGL
-#    surfaceless), the median of its per-job render times.
+#    orbit rendered headless into an EGL target (tests/bench/orbit_bench.c), the median of
+#    bv_render's wall time.
 #  - Idle CPU: the viewer left alone, the CPU time of all its threads over 5 s, RUNS times.
 # usage: tests/bench/view_bench.sh [BUMPVIEW] [FRAMES] [SIZE] [ASSETS] [RUNS]
 set -euo pipefail
@@ -15,6 +15,7 @@ size=${3:-960x720}
 assets=$(realpath "${4:-../shared/assets}")
 runs=${5:-3}
 here=$(cd "$(dirname "$0")" && pwd)
+orbit_bench=$(dirname "$bumpview")/tests/bench/orbit_bench
 if [ -z "${DISPLAY:-}" ] || [ "${BV_VIEW_BENCH_INNER:-}" != 1 ]; then
     BV_VIEW_BENCH_INNER=1 exec bash "$here/../window/with_xvfb.sh" bash "$0" "$bumpview" "$frames" "$size" "$assets" "$runs"
 fi
@@ -29,14 +30,11 @@ echo "machine: $(nproc) cores, $(uname -m); load average $(cut -d' ' -f1-3 /proc
 printf '%-18s %12s %12s %12s %14s %10s %10s\n' model "render ms" "present ms" "frame ms" "headless ms" "frame/hl" "render/hl"
 for model in sample DamagedHelmet; do
     file=""
-    asset_json=""
     if [ "$model" != sample ]; then
         file="$assets/DamagedHelmet/glTF-Binary/DamagedHelmet.glb"
-        asset_json="\"asset\": \"$file\", "
     fi
     # One orbit step of 10 pixels (4 degrees) a frame, back and forth.
     : >steps.txt
-    : >jobs.txt
     for ((i = 0; i < frames + warm; i++)); do
         if (( (i / 10) % 2 == 0 )); then echo "drag left 100 100 110 100" >>steps.txt; else echo "drag left 110 100 100 100" >>steps.txt; fi
     done
@@ -45,16 +43,8 @@ for model in sample DamagedHelmet; do
     awk -v w="$warm" '$1 == "frame" && $2 + 0 > w + 1 { print $4 }' view.log | median >render.m
     awk -v w="$warm" '$1 == "frame" && $2 + 0 > w + 1 { print $7 }' view.log | median >present.m
     awk -v w="$warm" '$1 == "frame" && $2 + 0 > w + 1 { print $4 + $7 }' view.log | median >frame.m
-    # The headless baseline: the same yaws as jobs of one batch.
-    {
-        echo "{\"output_dir\": \"out\", \"defaults\": {\"size\": \"$size\"}, \"jobs\": ["
-        for ((i = 0; i < frames + warm; i++)); do
-            echo "  {${asset_json}\"name\": \"f$i\", \"yaw\": $(( -4 * (i % 10) ))}$([ $i -lt $((frames + warm - 1)) ] && echo ,)"
-        done
-        echo "]}"
-    } >jobs.json
-    "$bumpview" batch jobs.json --summary summary.json >/dev/null
-    grep -o '"render": [0-9.]*' summary.json | awk -v w="$warm" 'NR > w { print $2 }' | median >headless.m
+    # The headless baseline: the same orbit rendered into an EGL target (orbit_bench.c).
+    "$orbit_bench" "${file:--}" "$frames" "$size" >headless.m
     awk -v m="$model" -v r="$(cat render.m)" -v p="$(cat present.m)" -v f="$(cat frame.m)" -v h="$(cat headless.m)" \
         'BEGIN { printf "%-18s %12.2f %12.2f %12.2f %14.2f %10.2f %10.2f\n", m, r, p, f, h, f / h, r / h }'
 done
