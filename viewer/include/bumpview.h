@@ -297,7 +297,8 @@ typedef struct bv_window_desc {
 /* BV_ERROR_NO_DISPLAY when there is no display to open a window on (DISPLAY unset, ...). */
 bv_result bv_window_create(const bv_window_desc *desc, bv_window **out_window);
 void bv_window_destroy(bv_window *window);
-/* The window's context: targets and renders for the window are made in it. */
+/* The window's context: targets and renders for the window are made in it. The window owns it
+ * (bv_window_destroy frees it): never bv_context_destroy it. */
 bv_context *bv_window_get_context(bv_window *window);
 /* The size of the window's framebuffer in pixels (the size a target for it should have). */
 void bv_window_get_framebuffer_size(const bv_window *window, int *out_width, int *out_height);
