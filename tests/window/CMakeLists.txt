@@ -24,11 +24,17 @@ add_test(NAME window.api
                  $<TARGET_FILE:test_window> ${CMAKE_CURRENT_BINARY_DIR}/api-work)
 set_tests_properties(window.api PROPERTIES SKIP_RETURN_CODE 77)
 
+# window.script's references: the sample's views rendered headless in one process.
+add_executable(headless_views headless_views.c)
+target_compile_options(headless_views PRIVATE ${BV_WARNINGS})
+target_link_libraries(headless_views PRIVATE bumpview_core)
+
 foreach(case keys script reload idle resize bad_input)
     add_test(NAME window.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh
                      bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh ${case} $<TARGET_FILE:bumpview>
-                     ${CMAKE_CURRENT_BINARY_DIR}/window-work ${BV_ASSETS_DIR})
+                     ${CMAKE_CURRENT_BINARY_DIR}/window-work ${BV_ASSETS_DIR}
+                     $<TARGET_FILE:headless_views>)
     set_tests_properties(window.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 # The idle CPU figure is taken while nothing else of this suite runs beside it.

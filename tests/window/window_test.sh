@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The interactive viewer in a real window: window_test.sh CASE BUMPVIEW WORK_DIR ASSETS_DIR, run by
+# The interactive viewer in a real window: window_test.sh CASE BUMPVIEW WORK_DIR ASSETS_DIR
+# HEADLESS_VIEWS (tests/window/headless_views.c), run by
 # with_xvfb.sh (a virtual X server, Mesa's llvmpipe). Keys and the mouse come from xdotool (real
 # X input events through the server) or from a --script; screenshots are compared with
 # `bumpview diff` against each other and against `bumpview shot` renders of the same settings.
@@ -8,6 +9,7 @@ case_name=$1
 bumpview=$2
 work=$3/$case_name
 assets=$4
+headless_views=$5
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"
 mkdir -p "$work/shots"
@@ -125,6 +127,7 @@ key v
 shot $2normal.png
 key V
 key t
+shot $2generate.png
 key t
 shot $2derivative.png
 key t
@@ -152,7 +155,8 @@ keys)
     xdotool key n; screenshot; same "$shot" e-rg8.png "next format (n)"
     xdotool key shift+n p; screenshot; same "$shot" e-phong.png "back (N), phong (p)"
     xdotool key p v; screenshot; same "$shot" e-normal.png "pbr (p), normal view (v)"
-    xdotool key shift+v t t; screenshot; same "$shot" e-derivative.png "lit (V), tangents generate, derivative (t t)"
+    xdotool key shift+v t; screenshot; same "$shot" e-generate.png "lit (V), tangents generated (t)"
+    xdotool key t; screenshot; same "$shot" e-derivative.png "tangents from derivatives (t)"
     xdotool key t; screenshot; same "$shot" e-ignored.png "tangents ignored (t)"
     xdotool key t; screenshot; same "$shot" "$base" "the file's tangents again (t)"
     drag 160 120 220 150; screenshot; orbit=$shot; differ "$base" "$orbit" "orbit (left drag)"
@@ -199,14 +203,19 @@ EOF
     fi
     "$bumpview" view --size 320x240 --script steps.txt >out.log 2>err.log; rc=$?
     [ "$rc" -eq 0 ] || fail "script run: exit $rc: $(cat err.log)"
+    # The command's own headless render of the first view, then every view headless in one
+    # process, each set in the view descriptor directly.
     same s-base.png "$(reference base)" "the first frame"
-    same s-flip.png "$(reference flip --flip-green)" "g"
-    same s-off.png "$(reference off --normal-format none)" "m"
-    same s-rg8.png "$(reference rg8 --normal-format rg8)" "n"
-    same s-phong.png "$(reference phong --shading phong)" "N p"
-    same s-normal.png "$(reference normal --view normal)" "p v"
-    same s-derivative.png "$(reference derivative --tangents derivative)" "V t t"
-    same s-ignored.png "$(reference ignored --ignore-tangents)" "t"
+    mkdir refs && "$headless_views" refs 320x240 || fail "headless_views failed"
+    same s-base.png refs/base.png "the first frame"
+    same s-flip.png refs/flip.png "g"
+    same s-off.png refs/off.png "m"
+    same s-rg8.png refs/rg8.png "n"
+    same s-phong.png refs/phong.png "N p"
+    same s-normal.png refs/normal.png "p v"
+    same s-generate.png refs/generate.png "V t"
+    same s-derivative.png refs/derivative.png "t"
+    same s-ignored.png refs/ignored.png "t"
     differ s-base.png s-orbit.png "orbit"
     same s-base.png s-back.png "orbit and back"
     differ s-base.png s-moved.png "pan, zoom and light"
