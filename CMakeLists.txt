@@ -25,6 +25,7 @@ find_package(JPEG REQUIRED)
 find_package(draco CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(glfw3 3.3 CONFIG REQUIRED)
 
 set(BV_WARNINGS -Wall -Wextra -Wpedantic)
 if(BV_WERROR)
@@ -66,6 +67,7 @@ set_source_files_properties(${BV_OIIO_BLOB_C} PROPERTIES OBJECT_DEPENDS ${BV_OII
 # The C++ glue: tinygltf (with Draco) behind extern "C" functions.
 add_library(bumpview_glue OBJECT
     third_party_glue/tinygltf_impl.cpp
+    third_party_glue/asset_files.cpp
     third_party_glue/batch_jobs.cpp
     third_party_glue/gltf_accessor.cpp
     third_party_glue/gltf_draco.cpp
@@ -133,6 +135,11 @@ add_library(bumpview_core STATIC
     viewer/src/tangents.c
     viewer/src/target.c
     viewer/src/texture_detail.c
+    viewer/src/viewer_run.c
+    viewer/src/viewer_script.c
+    viewer/src/viewer_state.c
+    viewer/src/viewer_watch.c
+    viewer/src/window.c
     samples/sample_scene.c
     samples/sample_textures.c
     ${BV_SHADER_C}
@@ -145,13 +152,14 @@ target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNINGS}>)
 target_link_libraries(bumpview_core
     PUBLIC OpenGL::OpenGL OpenGL::EGL PNG::PNG JPEG::JPEG draco::draco Threads::Threads m
-           ${CMAKE_DL_LIBS})
+           ${CMAKE_DL_LIBS}
+    PRIVATE glfw)
 add_dependencies(bumpview_core bumpview_oiio)
 
 add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c
     viewer/cli/huge_pages.c viewer/cli/options.c
     viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c
-    viewer/cli/inspect_command.c)
+    viewer/cli/inspect_command.c viewer/cli/view_command.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)

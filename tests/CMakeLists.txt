@@ -45,6 +45,7 @@ add_subdirectory(encode)
 add_subdirectory(inspect)
 add_subdirectory(render)
 add_subdirectory(bench)
+add_subdirectory(window)
 
 # Golden images of the shared assets and the sample, both shading models, several formats: one
 # batch (scripts/update-goldens regenerates them after an intentional change).

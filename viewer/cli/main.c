@@ -6,6 +6,7 @@
 #include "huge_pages.h"
 #include "inspect_command.h"
 #include "options.h"
+#include "view_command.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -20,6 +21,7 @@ static const char usage_text[] =
     "       bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n"
     "       bumpview encode IMAGE --format F [--output OUT.dds] [--json] [--threads N]\n"
     "       bumpview inspect FILE [--json] [--strict] [loading options]\n"
+    "       bumpview view [FILE] [options]   (or bumpview FILE): an interactive window\n"
     "       bumpview --help | --version\n";
 
 static const char help_text[] =
@@ -31,13 +33,19 @@ static const char help_text[] =
     "  export FILE --output OUT.glb  write the drawn scene back as binary glTF with TANGENTs:\n"
     "                              the file's where present, MikkTSpace's elsewhere (all of them\n"
     "                              MikkTSpace's with --generate-tangents)\n"
+    "  view [FILE]                 open a window: orbit, pan, zoom, switch formats, shading,\n"
+    "                              debug views and tangents with keys, reload on save; see\n"
+    "                              'bumpview view --help' (bumpview FILE does the same)\n"
     "  encode IMAGE --format F     encode a normal map in a storage format, measure its error\n"
     "                              against the float mip chain and its GPU cost; see\n"
     "                              'bumpview encode --help'\n"
     "  inspect FILE                what is in a glTF file and what is wrong with it: counts,\n"
     "                              GPU memory, UVs, normals, tangents, normal maps, extensions;\n"
     "                              see 'bumpview inspect --help'\n"
-    "\n"
+    "\n";
+
+/* C guarantees string literals of 4095 characters only: the help is in parts. */
+static const char help_text_shot[] =
     "shot options:\n"
     "  -o, --output PATH           image to write; the format follows the extension (.png, .jpg,\n"
     "                              .tif, .exr, ...); written whole or not at all\n"
@@ -79,7 +87,6 @@ static const char help_text[] =
     "\n"
     "";
 
-/* In two parts: C guarantees string literals of 4095 characters only. */
 static const char help_text_comparison[] =
     "comparison (shot --reference, diff):\n"
     "  --reference REF             compare the render with REF; exit 1 when it differs\n"
@@ -376,7 +383,7 @@ int main(int argc, char **argv)
     }
     const char *command = argv[1];
     if (strcmp(command, "--help") == 0 || strcmp(command, "-h") == 0 || strcmp(command, "help") == 0) {
-        printf("%s%s", help_text, help_text_comparison);
+        printf("%s%s%s", help_text, help_text_shot, help_text_comparison);
         return EXIT_OK;
     }
     if (strcmp(command, "--version") == 0) {
@@ -401,6 +408,12 @@ int main(int argc, char **argv)
     }
     if (strcmp(command, "inspect") == 0) {
         return run_inspect(argc - 2, argv + 2);
+    }
+    if (strcmp(command, "view") == 0) {
+        return run_view(argc - 2, argv + 2);
+    }
+    if (is_view_shortcut(command)) {
+        return run_view(argc - 1, argv + 1);
     }
     fprintf(stderr, "bumpview: unknown command '%s'\n%s", command, usage_text);
     return EXIT_USAGE;
