@@ -2,10 +2,15 @@
  * the min/max-endpoint baseline and, on 256x256 crops only, the exhaustive optimum.
  *
  * For each image: on the whole image, each encoder's per-channel PSNR, the mean angular error of
- * the decoded normal and megapixels per second (median of RUNS runs; ours on 1 and 2 threads, the
- * others on one). Then the same quality figures on the image's most detailed 256x256 tile (of
- * those on a 256-pixel grid, the one whose 4x4 blocks have the largest sum of red and green
- * ranges), where the exhaustive optimum is affordable, with each encoder's gap to it.
+ * the decoded normal and megapixels per second, the median of RUNS runs taken in turns (run r of
+ * every encoder, then run r + 1), so that a change of load touches them alike: ours on the fastest
+ * path (AVX2 where the processor has it) on 1 and 2 threads and on the baseline path (SSE2) on
+ * one, the others on one. Each one-thread run is timed twice: by the wall clock and by the CPU
+ * time of the thread (what one core spent on it, less sensitive to other processes on a loaded
+ * machine). Then the same quality figures on the image's most detailed 256x256 tile (of those on
+ * a 256-pixel grid, the one whose 4x4 blocks have the largest sum of red and green ranges), where
+ * the exhaustive optimum is affordable, with each encoder's gap to it; and a summary of ours
+ * against stb_dxt.
  *
  * Every encoder's blocks are decoded by bvi_bc5_decode_image (palette entries as exact
  * fractions, Khronos Data Format Specification, BC4 unsigned). The normal of a texel is
@@ -35,6 +40,7 @@ typedef struct rg_image {
 
 typedef enum encoder {
     OURS,
+    OURS_BASELINE,
     OURS_2_THREADS,
     SQUISH,
     STB,
@@ -43,20 +49,22 @@ typedef enum encoder {
     ENCODER_COUNT
 } encoder;
 
-static const char *encoder_names[ENCODER_COUNT] = {"ours", "ours, 2 threads", "libsquish", "stb_dxt",
-                                                   "min/max", "exhaustive"};
+static const char *encoder_names[ENCODER_COUNT] = {"ours",      "ours, SSE2", "ours, 2 threads", "libsquish",
+                                                   "stb_dxt",   "min/max",    "exhaustive"};
 
 typedef struct quality {
     double psnr[2];
     double angle_degrees;
 } quality;
 
-static double now_ms(void)
+static double clock_ms(clockid_t clock)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(clock, &t);
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
 }
+
+static double now_ms(void) { return clock_ms(CLOCK_MONOTONIC); }
 
 static int compare_doubles(const void *a, const void *b)
 {
@@ -124,6 +132,11 @@ static void encode(encoder which, const rg_image *image, const uint8_t *rgba, ui
 {
     switch (which) {
     case OURS: bvi_bc5_encode_image(image->pixels, image->width, image->height, image->channels, blocks, 1); break;
+    case OURS_BASELINE:
+        bvi_bc5_select_path(BVI_BC5_PATH_BASELINE);
+        bvi_bc5_encode_image(image->pixels, image->width, image->height, image->channels, blocks, 1);
+        bvi_bc5_select_path(BVI_BC5_PATH_BEST);
+        break;
     case OURS_2_THREADS:
         bvi_bc5_encode_image(image->pixels, image->width, image->height, image->channels, blocks, 2);
         break;
@@ -173,18 +186,39 @@ static quality measure(const rg_image *image, const uint8_t *blocks, float *rg)
 
 /* ---- timing ------------------------------------------------------------------------------------- */
 
-static double median_mpix_per_s(encoder which, const rg_image *image, const uint8_t *rgba, uint8_t *blocks, int runs)
+static double median_of(double *values, int count)
 {
-    double times[MAX_RUNS];
-    encode(which, image, rgba, blocks); /* warm-up */
-    for (int r = 0; r < runs; r++) {
-        double started = now_ms();
-        encode(which, image, rgba, blocks);
-        times[r] = now_ms() - started;
+    qsort(values, (size_t)count, sizeof values[0], compare_doubles);
+    return count % 2 ? values[count / 2] : 0.5 * (values[count / 2 - 1] + values[count / 2]);
+}
+
+/* Megapixels per second, by the wall clock and by the thread's CPU time, of the timed encoders
+ * (OURS .. MINMAX), their runs in turns after a warm-up of each. */
+typedef struct speeds {
+    double wall[ENCODER_COUNT], cpu[ENCODER_COUNT];
+} speeds;
+
+static speeds time_encoders(const rg_image *image, const uint8_t *rgba, uint8_t *blocks, int runs)
+{
+    static double wall[ENCODER_COUNT][MAX_RUNS], cpu[ENCODER_COUNT][MAX_RUNS];
+    for (int e = OURS; e < EXHAUSTIVE; e++) {
+        encode((encoder)e, image, rgba, blocks);
     }
-    qsort(times, (size_t)runs, sizeof times[0], compare_doubles);
-    double median = runs % 2 ? times[runs / 2] : 0.5 * (times[runs / 2 - 1] + times[runs / 2]);
-    return (double)image->width * image->height / (median * 1e3);
+    for (int r = 0; r < runs; r++) {
+        for (int e = OURS; e < EXHAUSTIVE; e++) {
+            double started = now_ms(), started_cpu = clock_ms(CLOCK_THREAD_CPUTIME_ID);
+            encode((encoder)e, image, rgba, blocks);
+            cpu[e][r] = clock_ms(CLOCK_THREAD_CPUTIME_ID) - started_cpu;
+            wall[e][r] = now_ms() - started;
+        }
+    }
+    speeds out;
+    double megapixels = (double)image->width * image->height * 1e-6;
+    for (int e = OURS; e < EXHAUSTIVE; e++) {
+        out.wall[e] = megapixels / (median_of(wall[e], runs) * 1e-3);
+        out.cpu[e] = megapixels / (median_of(cpu[e], runs) * 1e-3);
+    }
+    return out;
 }
 
 /* ---- crops -------------------------------------------------------------------------------------- */
@@ -239,24 +273,30 @@ static uint8_t *crop_of(const rg_image *image, rg_image *crop, uint32_t *x_out, 
 
 static void print_rule(void)
 {
-    printf("|------------------------------------------|-----------------|---------|---------|---------|----------|\n");
+    printf("|------------------------------------------|-----------------|---------|---------|---------|----------|----------|\n");
 }
 
-static void bench_whole(const char *name, const rg_image *image, int runs)
+static speeds bench_whole(const char *name, const rg_image *image, int runs)
 {
     uint8_t *blocks = checked_malloc(block_bytes(image));
     uint8_t *rgba = rgba_of(image);
     float *rg = checked_malloc((size_t)image->width * image->height * 2 * sizeof(float));
     char label[64];
     snprintf(label, sizeof label, "%s %ux%u", name, image->width, image->height);
+    speeds timed = time_encoders(image, rgba, blocks, runs);
     for (int e = OURS; e < EXHAUSTIVE; e++) {
-        double mpix = median_mpix_per_s((encoder)e, image, rgba, blocks, runs);
+        encode((encoder)e, image, rgba, blocks);
         quality q = measure(image, blocks, rg);
-        printf("| %-40s | %-15s | %7.2f | %7.2f | %7.3f | %8.1f |\n", e == OURS ? label : "", encoder_names[e],
-               q.psnr[0], q.psnr[1], q.angle_degrees, mpix);
+        char cpu[16] = "-";
+        if (e != OURS_2_THREADS) {
+            snprintf(cpu, sizeof cpu, "%.1f", timed.cpu[e]);
+        }
+        printf("| %-40s | %-15s | %7.2f | %7.2f | %7.3f | %8.1f | %8s |\n", e == OURS ? label : "", encoder_names[e],
+               q.psnr[0], q.psnr[1], q.angle_degrees, timed.wall[e], cpu);
         fflush(stdout);
     }
     free(rg), free(rgba), free(blocks);
+    return timed;
 }
 
 /* Quality on the crop; returns the gaps of ours to the exhaustive optimum (dB, per channel). */
@@ -333,13 +373,16 @@ int main(int argc, char **argv)
     }
 
     printf("BC5 on normal maps, whole images: PSNR per channel (dB), mean angular error of the decoded\n"
-           "normal (degrees), megapixels per second (median of %d runs; one thread unless said)\n\n", runs);
-    printf("| %-40s | %-15s | %7s | %7s | %7s | %8s |\n", "image", "encoder", "R dB", "G dB", "angle", "Mpix/s");
+           "normal (degrees), megapixels per second by the wall clock and per CPU second of the encoding\n"
+           "thread (medians of %d runs in turns; one thread unless said)\n\n", runs);
+    printf("| %-40s | %-15s | %7s | %7s | %7s | %8s | %8s |\n", "image", "encoder", "R dB", "G dB", "angle", "Mpix/s",
+           "CPU");
     print_rule();
+    static speeds timed[32];
     for (int i = 0; i < count; i++) {
         const bv_image *b = &images[i].image;
         rg_image image = {(uint32_t)b->width, (uint32_t)b->height, (uint32_t)b->channels, b->pixels};
-        bench_whole(images[i].name, &image, runs);
+        timed[i] = bench_whole(images[i].name, &image, runs);
     }
 
     printf("\nThe most detailed 256x256 tile of each (origin after @): gap = PSNR - exhaustive PSNR (dB);\n"
@@ -362,6 +405,18 @@ int main(int argc, char **argv)
         printf("\nours against the exhaustive optimum on the crops: worst gap %.3f dB, mean gap %.3f dB "
                "(target: within 0.1 dB)\n", worst, sum / (2.0 * count));
     }
+    printf("\nSpeed on one thread, megapixels per CPU second (target: 50 for ours), and ours / stb_dxt\n\n");
+    printf("| %-40s | %8s | %10s | %8s | %9s | %13s |\n", "image", "ours", "ours, SSE2", "stb_dxt", "libsquish",
+           "ours/stb_dxt");
+    printf("|------------------------------------------|----------|------------|----------|-----------|---------------|\n");
+    double slowest = INFINITY;
+    for (int i = 0; i < count; i++) {
+        const speeds *t = &timed[i];
+        printf("| %-40s | %8.1f | %10.1f | %8.1f | %9.1f | %13.2f |\n", images[i].name, t->cpu[OURS],
+               t->cpu[OURS_BASELINE], t->cpu[STB], t->cpu[SQUISH], t->cpu[OURS] / t->cpu[STB]);
+        slowest = fmin(slowest, t->cpu[OURS]);
+    }
+    printf("\nslowest map for ours: %.1f Mpix/s per CPU second on one thread (target: at least 50)\n", slowest);
     for (int i = 0; i < count; i++) {
         bv_image_free(&images[i].image);
     }

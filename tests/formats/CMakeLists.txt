@@ -23,6 +23,9 @@ foreach(group IN ITEMS known_answers decoder never_worse image)
 endforeach()
 add_test(NAME formats.bc5_assets COMMAND test_bc5 assets ${BV_ASSETS_DIR})
 set_tests_properties(formats.bc5_assets PROPERTIES SKIP_RETURN_CODE 77)
-# Both paths encode every block alike, bit for bit.
+# The SSE2 and AVX2 builds in one binary encode every block alike (skipped without AVX2).
+add_test(NAME formats.bc5_paths_match COMMAND test_bc5 paths ${BV_ASSETS_DIR})
+set_tests_properties(formats.bc5_paths_match PROPERTIES SKIP_RETURN_CODE 77)
+# The scalar and SSE2 builds encode every block alike, bit for bit.
 add_test(NAME formats.bc5_scalar_matches
          COMMAND bash -c "test \"$($0 digest)\" = \"$($1 digest)\"" $<TARGET_FILE:test_bc5> $<TARGET_FILE:test_bc5_scalar>)

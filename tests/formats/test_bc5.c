@@ -3,9 +3,11 @@
  * normal maps.
  *
  * usage: test_bc5 GROUP [ASSETS_DIR]
- *   GROUP: known_answers | decoder | never_worse | image | assets | digest
+ *   GROUP: known_answers | decoder | never_worse | image | assets | digest | paths
  * digest prints a hash of the encodings of 100,000 random blocks: formats.bc5_scalar_matches
- * requires the SSE2 and scalar builds to print the same.
+ * requires the SSE2 and scalar builds to print the same. paths compares the SSE2 and AVX2 builds
+ * of the search in this binary (exit 77, skipped, without AVX2), on those blocks and on three of
+ * the shared normal maps where ASSETS_DIR has them.
  * assets exits 77 (ctest: skipped) when ASSETS_DIR is absent. Built a second time with
  * BV_BC5_SCALAR (bc5.c without its SSE2 path, and without the image reading of the core library),
  * where assets is left out. */
@@ -526,9 +528,10 @@ static void assets(const char *dir)
 }
 #endif
 
-static void digest(void)
+static uint64_t digest_of_blocks(void)
 {
     uint64_t hash = 1469598103934665603u; /* FNV-1a */
+    random_state = 2463534242u;
     for (int n = 0; n < 100000; n++) {
         uint8_t values[16], block[8];
         random_block((block_kind)(n % KIND_COUNT), values);
@@ -537,8 +540,48 @@ static void digest(void)
             hash = (hash ^ block[b]) * 1099511628211u;
         }
     }
-    printf("%016llx\n", (unsigned long long)hash);
+    return hash;
 }
+
+static void digest(void) { printf("%016llx\n", (unsigned long long)digest_of_blocks()); }
+
+#ifndef BV_BC5_SCALAR
+/* The baseline (SSE2) and AVX2 builds of the search: the same blocks for 100,000 random blocks and
+ * for the shared normal maps' images. Returns false (skipped) where the processor lacks AVX2. */
+static bool paths(const char *dir)
+{
+    if (!bvi_bc5_select_path(BVI_BC5_PATH_AVX2)) {
+        return false;
+    }
+    uint64_t avx2 = digest_of_blocks();
+    bvi_bc5_select_path(BVI_BC5_PATH_BASELINE);
+    uint64_t baseline = digest_of_blocks();
+    CHECK(avx2 == baseline, "random blocks: AVX2 %016llx, baseline %016llx", (unsigned long long)avx2,
+          (unsigned long long)baseline);
+    static const char *maps[] = {"TextureTransformMultiTest/glTF/TestMap_Normal.png",
+                                 "ClearCoatTest/glTF/PlasticWrap_normals.jpg", "ClearCoatTest/glTF/RibsNormal.png"};
+    for (size_t m = 0; dir && m < sizeof maps / sizeof maps[0]; m++) {
+        char path[2048];
+        snprintf(path, sizeof path, "%s/%s", dir, maps[m]);
+        bv_image image;
+        if (bv_image_read(path, &image) != BV_SUCCESS) {
+            continue; /* the assets group checks that they read */
+        }
+        uint32_t w = (uint32_t)image.width, h = (uint32_t)image.height, ch = (uint32_t)image.channels;
+        size_t bytes = (size_t)((w + 3) / 4) * ((h + 3) / 4) * 16;
+        uint8_t *one = malloc(bytes), *other = malloc(bytes);
+        bvi_bc5_select_path(BVI_BC5_PATH_AVX2);
+        bvi_bc5_encode_image(image.pixels, w, h, ch, one, 2);
+        bvi_bc5_select_path(BVI_BC5_PATH_BASELINE);
+        bvi_bc5_encode_image(image.pixels, w, h, ch, other, 1);
+        CHECK(memcmp(one, other, bytes) == 0, "%s: the AVX2 and baseline blocks differ", maps[m]);
+        free(other), free(one);
+        bv_image_free(&image);
+    }
+    bvi_bc5_select_path(BVI_BC5_PATH_BEST);
+    return true;
+}
+#endif
 
 int main(int argc, char **argv)
 {
@@ -559,6 +602,12 @@ int main(int argc, char **argv)
         digest();
         return 0;
 #ifndef BV_BC5_SCALAR
+    } else if (strcmp(group, "paths") == 0) {
+        struct stat info;
+        if (!paths(argc > 2 && stat(argv[2], &info) == 0 && S_ISDIR(info.st_mode) ? argv[2] : NULL)) {
+            printf("SKIP: this processor has no AVX2, so there is one path only\n");
+            return SKIP_CODE;
+        }
     } else if (strcmp(group, "assets") == 0) {
         struct stat info;
         if (argc < 3 || stat(argv[2], &info) != 0 || !S_ISDIR(info.st_mode)) {
@@ -569,7 +618,7 @@ int main(int argc, char **argv)
         assets(argv[2]);
 #endif
     } else {
-        fprintf(stderr, "usage: test_bc5 known_answers|decoder|never_worse|image|assets|digest [ASSETS_DIR]\n");
+        fprintf(stderr, "usage: test_bc5 known_answers|decoder|never_worse|image|assets|digest|paths [ASSETS_DIR]\n");
         return 2;
     }
     return check_exit_code();

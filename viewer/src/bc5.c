@@ -114,16 +114,39 @@ typedef struct image_job {
     uint8_t *blocks;
 } image_job;
 
+static inline void gather_inside(const uint8_t *row, size_t stride, uint32_t channels, uint32_t green_channel,
+                                 uint8_t red[16], uint8_t green[16])
+{
+    for (uint32_t y = 0; y < 4; y++, row += stride) {
+        for (uint32_t x = 0; x < 4; x++) {
+            red[4 * y + x] = row[x * channels];
+            green[4 * y + x] = row[x * channels + green_channel];
+        }
+    }
+}
+
 /* The two channels of the block at (bx, by), edges replicating the last row and column. */
 static void gather_block(const image_job *job, uint32_t bx, uint32_t by, uint8_t red[16], uint8_t green[16])
 {
-    uint32_t green_channel = job->channels > 1 ? 1 : 0;
+    uint32_t channels = job->channels, green_channel = channels > 1 ? 1 : 0;
+    size_t stride = (size_t)job->width * channels;
+    if (bx * 4 + 4 <= job->width && by * 4 + 4 <= job->height) {
+        /* Inside the image: no edge to replicate; the usual channel counts as constants. */
+        const uint8_t *row = job->pixels + (size_t)by * 4 * stride + (size_t)bx * 4 * channels;
+        switch (channels) {
+        case 2: gather_inside(row, stride, 2, 1, red, green); break;
+        case 3: gather_inside(row, stride, 3, 1, red, green); break;
+        case 4: gather_inside(row, stride, 4, 1, red, green); break;
+        default: gather_inside(row, stride, channels, green_channel, red, green); break;
+        }
+        return;
+    }
     for (uint32_t y = 0; y < 4; y++) {
         uint32_t sy = by * 4 + y < job->height ? by * 4 + y : job->height - 1;
-        const uint8_t *row = job->pixels + (size_t)sy * job->width * job->channels;
+        const uint8_t *row = job->pixels + (size_t)sy * stride;
         for (uint32_t x = 0; x < 4; x++) {
             uint32_t sx = bx * 4 + x < job->width ? bx * 4 + x : job->width - 1;
-            const uint8_t *texel = row + (size_t)sx * job->channels;
+            const uint8_t *texel = row + (size_t)sx * channels;
             red[4 * y + x] = texel[0];
             green[4 * y + x] = texel[green_channel];
         }

@@ -647,10 +647,11 @@ static bc4_fit search_8(const search *b)
     return best;
 }
 
-/* The 6-value mode without its explicit entries, for values of few distinct levels (a palette of
- * 6 steps on an 8-value mode's spacing cannot fall between integers the same way): the uniform
- * seeds u = 3..5 (all values interpolated), the best fitted, measured and descended. */
-static bc4_fit search_6(const search *b)
+/* The 6-value mode without its explicit entries, for values of few distinct levels (its palette's
+ * entries fall between integers otherwise than the 8-value mode's): the uniform seeds u = 3..5
+ * (all values interpolated), the best fitted and measured, and descended where it comes within
+ * 25% of best_8, the 8-value mode's error. */
+static bc4_fit search_6(const search *b, uint32_t best_8)
 {
     const uint8_t *v = b->sorted;
     seed best_seed = {.c2 = 0, .t = 1};
@@ -665,7 +666,9 @@ static bc4_fit search_6(const search *b)
     if (best_seed.c2 > 0 &&
         fit_pair(&best_seed.m, 16, LEVELS_6, 0, 16 * b->svv5 - (int64_t)b->sv5 * b->sv5, &lo, &hi) != INT64_MAX) {
         best = (bc4_fit){MODE_6, lo, hi, error_6(&b->s, lo, hi) * SCALE_6_TO_35};
-        descend(b, &best);
+        if ((uint64_t)best.error * 4 < (uint64_t)best_8 * 5) {
+            descend(b, &best); /* only where the 6-value pair is near the 8-value one already */
+        }
     }
     return best;
 }
@@ -771,7 +774,7 @@ static bc4_fit search_block(const uint8_t values[16])
     }
     bc4_fit best = search_8(&b);
     if (best.error > 0 && b.bound_count < DISTINCT_FOR_6) {
-        bc4_fit six = search_6(&b);
+        bc4_fit six = search_6(&b, best.error);
         best = six.error < best.error ? six : best;
     }
     if (best.error > 0 && explicit_ends_may_help(b.sorted[0], b.sorted[15], best.error)) {
@@ -794,21 +797,16 @@ static inline uint64_t pack_eight(uint64_t x)
 
 static inline uint64_t load_eight(const uint8_t *p)
 {
-    uint64_t x = 0;
-    for (int i = 7; i >= 0; i--) {
-        x = x << 8 | p[i];
-    }
-    return x;
+    return (uint64_t)p[0] | (uint64_t)p[1] << 8 | (uint64_t)p[2] << 16 | (uint64_t)p[3] << 24 | (uint64_t)p[4] << 32 |
+           (uint64_t)p[5] << 40 | (uint64_t)p[6] << 48 | (uint64_t)p[7] << 56;
 }
 
-static void pack_block(uint8_t e0, uint8_t e1, const uint8_t codes[16], uint8_t out[8])
+static inline void pack_block(uint8_t e0, uint8_t e1, const uint8_t codes[16], uint8_t out[8])
 {
     uint64_t bits = pack_eight(load_eight(codes)) | pack_eight(load_eight(codes + 8)) << 24;
-    out[0] = e0;
-    out[1] = e1;
-    for (int b = 0; b < 6; b++) {
-        out[2 + b] = (uint8_t)(bits >> (8 * b));
-    }
+    out[0] = e0, out[1] = e1;
+    out[2] = (uint8_t)bits, out[3] = (uint8_t)(bits >> 8), out[4] = (uint8_t)(bits >> 16);
+    out[5] = (uint8_t)(bits >> 24), out[6] = (uint8_t)(bits >> 32), out[7] = (uint8_t)(bits >> 40);
 }
 
 /* The 8-value mode's code of each step k from lo (e0 = hi, e1 = lo): code 1 at k = 0, code 0 at
