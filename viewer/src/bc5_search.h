@@ -579,14 +579,20 @@ static void descend(const search *b, bc4_fit *best)
     }
     int32_t lo = best->lo, hi = best->hi;
     if (best->mode == MODE_8) {
-        uint32_t errors[8];
+        uint32_t errors[8], best_error = best->error;
         neighbour_errors_8(&b->s, lo, hi, errors);
+        /* The pairs out of range: lo - 1 below 0, hi + 1 above 255, or lo and hi meeting. */
+        bool low = lo > 0, high = hi < 255, apart = hi - lo > 1, far = hi - lo > 2;
+        bool valid[8] = {low, apart, apart, high, low, high, low && high, far};
+        int pick = -1;
         for (int i = 0; i < 8; i++) {
-            int32_t l = lo + NEIGHBOURS[i][0], h = hi + NEIGHBOURS[i][1];
             uint32_t e = errors[i] * SCALE_8_TO_35;
-            if (l >= 0 && h <= 255 && l < h && e < best->error) {
-                best->lo = l, best->hi = h, best->error = e;
-            }
+            bool better = valid[i] & (e < best_error);
+            best_error = better ? e : best_error;
+            pick = better ? i : pick;
+        }
+        if (pick >= 0) {
+            best->lo = lo + NEIGHBOURS[pick][0], best->hi = hi + NEIGHBOURS[pick][1], best->error = best_error;
         }
         return;
     }
@@ -795,18 +801,38 @@ static inline uint64_t pack_eight(uint64_t x)
     return (x | x >> 20) & 0xFFFFFFull;
 }
 
+/* Little-endian loads and stores of 8 bytes (one instruction where the byte order allows). */
 static inline uint64_t load_eight(const uint8_t *p)
 {
-    return (uint64_t)p[0] | (uint64_t)p[1] << 8 | (uint64_t)p[2] << 16 | (uint64_t)p[3] << 24 | (uint64_t)p[4] << 32 |
-           (uint64_t)p[5] << 40 | (uint64_t)p[6] << 48 | (uint64_t)p[7] << 56;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    uint64_t x;
+    memcpy(&x, p, 8);
+    return x;
+#else
+    uint64_t x = 0;
+    for (int i = 7; i >= 0; i--) {
+        x = x << 8 | p[i];
+    }
+    return x;
+#endif
 }
 
+static inline void store_eight(uint8_t *p, uint64_t x)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    memcpy(p, &x, 8);
+#else
+    for (int i = 0; i < 8; i++, x >>= 8) {
+        p[i] = (uint8_t)x;
+    }
+#endif
+}
+
+/* The block: e0, e1, then the 16 codes of 3 bits, texel 0 lowest. */
 static inline void pack_block(uint8_t e0, uint8_t e1, const uint8_t codes[16], uint8_t out[8])
 {
     uint64_t bits = pack_eight(load_eight(codes)) | pack_eight(load_eight(codes + 8)) << 24;
-    out[0] = e0, out[1] = e1;
-    out[2] = (uint8_t)bits, out[3] = (uint8_t)(bits >> 8), out[4] = (uint8_t)(bits >> 16);
-    out[5] = (uint8_t)(bits >> 24), out[6] = (uint8_t)(bits >> 32), out[7] = (uint8_t)(bits >> 40);
+    store_eight(out, (uint64_t)e0 | (uint64_t)e1 << 8 | bits << 16);
 }
 
 /* The 8-value mode's code of each step k from lo (e0 = hi, e1 = lo): code 1 at k = 0, code 0 at
