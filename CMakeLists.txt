@@ -110,7 +110,7 @@ target_include_directories(bumpview_core
 target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
 # The BC5 encoder's AVX2 build: that one file with -mavx2, called only where the processor has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    set_source_files_properties(viewer/src/bc5_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-O3")
+    set_source_files_properties(viewer/src/bc5_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
     set_source_files_properties(viewer/src/bc5.c PROPERTIES COMPILE_DEFINITIONS BV_BC5_HAVE_AVX2)
 endif()
 target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNINGS}>)
