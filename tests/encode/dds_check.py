@@ -110,16 +110,30 @@ def read_dds(path):
             "levels": levels}
 
 
+def fixed_point_entry(r0, r1, k, steps):
+    """Entry k of `steps` (7 or 5) from r0 toward r1 as a decoder in 16- and 8-bit integers may
+    compute it (llvmpipe's does; its GPU check figure matches this to 1e-5 degrees): a weight
+    floor(floor(255 * 64 / steps) * k / 64), about 255 k / steps, times r1 - r0 taken modulo
+    2^16, the high byte of the 16-bit product, added to r0 modulo 256: off the exact value by less
+    than 1.6 (of 255)."""
+    weight = ((255 * 64) // steps * k) >> 6
+    return (r0 + ((((r1 - r0) & 0xFFFF) * weight & 0xFFFF) >> 8)) & 0xFF
+
+
 def bc4_block(block, to_8_bits=None):
     """The 16 values of one BC4 (RGTC1 unsigned) block as fractions in [0, 1], texel y*4+x.
-    `to_8_bits` ("floor" or "round") models a decoder that keeps interpolated values in 8 bits."""
+    `to_8_bits` ("floor", "round" or "fixed") models a decoder that keeps interpolated values in
+    8 bits: the exact value truncated, rounded, or as fixed_point_entry computes it."""
     r0, r1 = block[0], block[1]
     bits = int.from_bytes(block[2:8], "little")
-    if r0 > r1:
-        palette = [r0, r1] + [((7 - k) * r0 + k * r1) / 7 for k in range(1, 7)]
+    steps = 7 if r0 > r1 else 5
+    if to_8_bits == "fixed":
+        palette = [r0, r1] + [fixed_point_entry(r0, r1, k, steps) for k in range(1, steps)]
     else:
-        palette = [r0, r1] + [((5 - k) * r0 + k * r1) / 5 for k in range(1, 5)] + [0, 255]
-    if to_8_bits:
+        palette = [r0, r1] + [((steps - k) * r0 + k * r1) / steps for k in range(1, steps)]
+    if steps == 5:
+        palette += [0, 255]
+    if to_8_bits in ("floor", "round"):
         palette = [math.floor(p) if to_8_bits == "floor" else math.floor(p + 0.5) for p in palette]
     return [palette[(bits >> (3 * i)) & 7] / 255 for i in range(16)]
 
@@ -187,12 +201,13 @@ def angle_deg(a, b):
 
 def bc5_8_bit_deviation(path):
     """The largest angle between the exact decode of a BC5 file and one that keeps the palette in
-    8 bits (truncated or rounded): how far a GPU's decode may fairly stray from the exact one."""
+    8 bits (truncated, rounded, or in fixed point as fixed_point_entry): how far a GPU's decode may
+    fairly stray from the exact one."""
     dds = read_dds(path)
     worst = 0.0
     for (w, h, data) in dds["levels"]:
         exact = decode_raw("bc5", w, h, data)
-        for mode in ("floor", "round"):
+        for mode in ("floor", "round", "fixed"):
             coarse = decode_raw("bc5", w, h, data, mode)
             worst = max([worst] + [angle_deg(normalize(a), normalize(b)) for a, b in zip(exact, coarse)])
     return worst

@@ -109,7 +109,8 @@ def case_dds(fmt):
 
 def case_gpu_check():
     """The GPU decodes the uncompressed formats as the CPU does (1e-3 degrees); for BC5 it may
-    keep the palette in 8 bits (llvmpipe truncates), so it may stray as far as that model does."""
+    keep the palette in 8 bits (llvmpipe does, in fixed point), so it may stray as far as those
+    models of a decoder do."""
     path, *_ = make_maps()["bumps64x48"]
     for fmt in FORMATS:
         out = "gpu.%s.dds" % fmt
