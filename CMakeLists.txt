@@ -108,11 +108,16 @@ target_include_directories(bumpview_core
     PUBLIC viewer/include
     PRIVATE viewer/src third_party_glue samples)
 target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
-# The BC5 encoder's AVX2 build: that one file with -mavx2, called only where the processor has it.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    set_source_files_properties(viewer/src/bc5_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
-    set_source_files_properties(viewer/src/bc5.c PROPERTIES COMPILE_DEFINITIONS BV_BC5_HAVE_AVX2)
-endif()
+# The BC5 encoder's AVX2 build: that one file with -mavx2, called only where the processor has it
+# (bc5.c dispatches). Source properties hold in the directory that sets them: every directory
+# whose targets compile these files calls this.
+function(bv_bc5_source_flags)
+    if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+        set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/src/bc5_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
+        set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/src/bc5.c PROPERTIES COMPILE_DEFINITIONS BV_BC5_HAVE_AVX2)
+    endif()
+endfunction()
+bv_bc5_source_flags()
 target_compile_options(bumpview_core PRIVATE $<$<COMPILE_LANGUAGE:C>:${BV_WARNINGS}>)
 target_link_libraries(bumpview_core
     PUBLIC OpenGL::OpenGL OpenGL::EGL PkgConfig::OIIO draco::draco Threads::Threads m)

@@ -40,6 +40,16 @@ target_compile_definitions(bc5_bench PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SO
 target_include_directories(bc5_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${PROJECT_SOURCE_DIR}/third_party_glue
                            ${BV_SQUISH_INCLUDE_DIR} ${BV_STB_INCLUDE_DIR})
 target_link_libraries(bc5_bench PRIVATE bumpview_core ${BV_SQUISH_LIBRARY} m)
+# Instruction counts of one encoding under callgrind (tests/bench/bc5_bench.sh ... count): our
+# encoder's files and stb_dxt without the core library, images read by stb_image.
+add_executable(bc5_count bc5_count.c bc5_count_image.c bc5_stb.c ${PROJECT_SOURCE_DIR}/viewer/src/bc5.c
+               ${PROJECT_SOURCE_DIR}/viewer/src/bc5_avx2.c ${PROJECT_SOURCE_DIR}/viewer/src/parallel.c)
+bv_bc5_source_flags()
+set_source_files_properties(bc5_count_image.c PROPERTIES COMPILE_OPTIONS "-w")
+target_compile_options(bc5_count PRIVATE ${BV_WARNINGS})
+target_compile_definitions(bc5_count PRIVATE _POSIX_C_SOURCE=200809L)
+target_include_directories(bc5_count PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${BV_STB_INCLUDE_DIR})
+target_link_libraries(bc5_count PRIVATE Threads::Threads m)
 
 # Frame time of the renderer per model, shading model, normal-map format and debug view
 # (tests/bench/frame_bench.sh).
