@@ -60,15 +60,15 @@ void bvi_bc4_encode_block_minmax(const uint8_t values[16], uint8_t out[8])
 
 void bvi_bc4_encode_block_exhaustive(const uint8_t values[16], uint8_t out[8])
 {
-    search b;
-    scale_values(values, &b.s);
+    scaled_values s;
+    scale_values(values, &s);
     bc4_fit best = {MODE_8, 0, 0, UINT32_MAX};
     for (int32_t e0 = 0; e0 < 256 && best.error > 0; e0++) {
         for (int32_t e1 = 0; e1 < 256; e1++) {
             bool eight = e0 > e1;
             bc4_mode mode = eight ? MODE_8 : MODE_6;
             int32_t l = eight ? e1 : e0, h = eight ? e0 : e1;
-            uint32_t e = eight ? error_8(&b.s, l, h) * SCALE_8_TO_35 : error_6(&b.s, l, h) * SCALE_6_TO_35;
+            uint32_t e = eight ? error_8(&s, l, h) * SCALE_8_TO_35 : error_6(&s, l, h) * SCALE_6_TO_35;
             if (e < best.error) {
                 best = (bc4_fit){mode, l, h, e};
             }
