@@ -144,15 +144,30 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     glGenTextures(1, texture);
     glBindTexture(GL_TEXTURE_2D, *texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    /* Levels above the first stay unspecified: OpenGL needs only base to max for completeness,
-     * and measures lambda from the base level's size, so sampling is unchanged from there. */
+    /* Levels above the first are left out. OpenGL measures lambda from the base level's size,
+     * so a texture whose base is level `first` samples from there exactly as the whole chain
+     * does. With immutable storage (OpenGL 4.2) the driver allocates the chain once; level by
+     * level, Mesa allocates each and then copies them all into one chain when first drawn. */
+    const bvi_color_level *base = &chain.levels[chain.first_level];
+    bool storage = scene->context->gl_major > 4 ||
+                   (scene->context->gl_major == 4 && scene->context->gl_minor >= 2);
+    if (storage) {
+        glTexStorage2D(GL_TEXTURE_2D, chain.level_count - chain.first_level, internal,
+                       base->width, base->height);
+    }
     for (int i = chain.first_level; i < chain.level_count; i++) {
         const bvi_color_level *level = &chain.levels[i];
-        glTexImage2D(GL_TEXTURE_2D, i, (GLint)internal, level->width, level->height, 0, format,
-                     GL_UNSIGNED_BYTE, level->pixels);
+        if (storage) {
+            glTexSubImage2D(GL_TEXTURE_2D, i - chain.first_level, 0, 0, level->width,
+                            level->height, format, GL_UNSIGNED_BYTE, level->pixels);
+        } else {
+            glTexImage2D(GL_TEXTURE_2D, i, (GLint)internal, level->width, level->height, 0,
+                         format, GL_UNSIGNED_BYTE, level->pixels);
+        }
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, chain.first_level);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain.level_count - 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, storage ? 0 : chain.first_level);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL,
+                    storage ? chain.level_count - chain.first_level - 1 : chain.level_count - 1);
     glBindTexture(GL_TEXTURE_2D, 0);
     gpu->color_first[space] = chain.first_level;
     bvi_color_chain_free(&chain);
