@@ -3,6 +3,7 @@
  * normal-map storage format, then each debug view's cost as a ratio to the lit view.
  *
  * Usage: frame_bench ASSETS_DIR [FRAMES] [WIDTHxHEIGHT]   (tests/bench/frame_bench.sh runs it) */
+#include "bench_util.h"
 #include "bumpview.h"
 
 #include <stdio.h>
@@ -23,23 +24,10 @@ static const bv_normal_format formats[] = {
 };
 #define FORMAT_COUNT (int)(sizeof formats / sizeof formats[0])
 
-static int compare_doubles(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 static double median(double *values, int n)
 {
     qsort(values, (size_t)n, sizeof *values, compare_doubles);
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
 typedef struct frame_time {

@@ -9,6 +9,7 @@
  *        load_bench --generate DIR   writes DIR/skip_with.gltf (a triangle beside a large unused
  *          mesh and large unused images), DIR/skip_without.gltf (the triangle alone) and
  *          DIR/skipglb_with.glb (skip_with as a GLB) */
+#include "bench_util.h"
 #include "bumpview.h"
 #include "unused_scene.h"
 
@@ -18,19 +19,6 @@
 #include <time.h>
 
 #define DEFAULT_RUNS 9
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
-
-static int compare_doubles(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static double median(double *values, int count)
 {

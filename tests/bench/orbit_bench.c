@@ -2,6 +2,7 @@
  * degrees of yaw a frame, back and forth), rendered into an EGL target, and the median wall time
  * of bv_render (it ends in glFinish) over FRAMES frames after 5 warm-up renders.
  * usage: orbit_bench [FILE|-] FRAMES WIDTHxHEIGHT   (- : the built-in sample) */
+#include "bench_util.h"
 #include "bumpview.h"
 
 #include <stdio.h>
@@ -10,19 +11,6 @@
 #include <time.h>
 
 #define WARM_UP 5
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
-static int compare_doubles(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 int main(int argc, char **argv)
 {

@@ -2,6 +2,7 @@
  * anonymous mapping, what malloc returns for big blocks) against bvi_large_alloc's block advised
  * as transparent huge pages. The figures behind viewer/src/large_alloc.h. */
 #define _DEFAULT_SOURCE
+#include "bench_util.h"
 #include "large_alloc.h"
 
 #include <stdio.h>
@@ -12,13 +13,6 @@
 #define BLOCK_MIB 64
 #define RUNS 7
 
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
 static double touch_ms(volatile unsigned char *block, size_t size)
 {
     double start = now_ms();
@@ -26,12 +20,6 @@ static double touch_ms(volatile unsigned char *block, size_t size)
         block[at] = 1;
     }
     return now_ms() - start;
-}
-
-static int compare_doubles(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
 }
 
 int main(void)

@@ -17,6 +17,7 @@
 #if defined(__linux__)
 #define _GNU_SOURCE /* pthread_setaffinity_np, sched_getcpu: for --hold */
 #endif
+#include "bench_util.h"
 #include "meshes.h"
 #include "mikk_tangents.h"
 #include "parallel.h"
@@ -31,19 +32,6 @@
 #include <pthread.h>
 #include <sched.h>
 #endif
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
-static int compare_doubles(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static double median_of(double *values, int count)
 {

@@ -16,8 +16,8 @@
 #include <strings.h>
 #include <sys/stat.h>
 
-/* Reads a whole file; NULL with the error recorded when it cannot. */
-static uint8_t *read_whole_file(const char *path, size_t *size)
+/* Reads a whole file; NULL with the error recorded (and its code in `failure`) when it cannot. */
+static uint8_t *read_whole_file(const char *path, size_t *size, bv_result *failure)
 {
     FILE *file = fopen(path, "rb");
     struct stat info;
@@ -27,15 +27,15 @@ static uint8_t *read_whole_file(const char *path, size_t *size)
             fclose(file);
         }
         /* A missing or unreadable input is bad input (as for a scene file), not a system error. */
-        bvi_fail(BV_ERROR_INVALID_FILE, "%s: cannot read image: %s", path,
-                 error == ENOENT ? "no such file" : strerror(error));
+        *failure = bvi_fail(BV_ERROR_INVALID_FILE, "%s: cannot read image: %s", path,
+                            error == ENOENT ? "no such file" : strerror(error));
         return NULL;
     }
     *size = (size_t)info.st_size;
     uint8_t *bytes = malloc(*size ? *size : 1);
     if (!bytes || fread(bytes, 1, *size, file) != *size) {
-        bvi_fail(bytes ? BV_ERROR_INVALID_FILE : BV_ERROR_OUT_OF_MEMORY, "%s: cannot read image",
-                 path);
+        *failure = bvi_fail(bytes ? BV_ERROR_INVALID_FILE : BV_ERROR_OUT_OF_MEMORY,
+                            "%s: cannot read image", path);
         free(bytes);
         bytes = NULL;
     }
@@ -65,9 +65,10 @@ static bv_result read_through_oiio(const char *path, bvi_image *out)
 bv_result bvi_image_read_file(const char *path, bvi_image *out)
 {
     size_t size = 0;
-    uint8_t *bytes = read_whole_file(path, &size);
+    bv_result failure = BV_ERROR_INVALID_FILE;
+    uint8_t *bytes = read_whole_file(path, &size, &failure);
     if (!bytes) {
-        return BV_ERROR_INVALID_FILE;
+        return failure;
     }
     bv_result result = BV_ERROR_UNSUPPORTED;
     if (bvi_codec_sniff(bytes, size) != BVI_CODEC_UNKNOWN) {
