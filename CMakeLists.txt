@@ -132,10 +132,12 @@ add_library(bumpview_core STATIC
     viewer/src/mikk_tangents.c
     viewer/src/mip_taps.c
     viewer/src/normal_chain.c
+    viewer/src/normal_direct.c
     viewer/src/normal_encode.c
     viewer/src/tangents.c
     viewer/src/target.c
     viewer/src/texture_detail.c
+    viewer/src/texture_upload.c
     viewer/src/viewer_run.c
     viewer/src/viewer_script.c
     viewer/src/viewer_state.c
@@ -168,7 +170,7 @@ target_link_libraries(bumpview_core
 add_dependencies(bumpview_core bumpview_oiio)
 
 add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c
-    viewer/cli/huge_pages.c viewer/cli/options.c
+    viewer/cli/context_start.c viewer/cli/huge_pages.c viewer/cli/options.c
     viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c
     viewer/cli/inspect_command.c viewer/cli/view_command.c)
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)

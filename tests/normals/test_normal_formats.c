@@ -195,10 +195,121 @@ static void test_odd_inputs(void)
     }
 }
 
+/* The renderer's direct encoder (bvi_normal_maps_encode) against the float chain and
+ * bvi_normal_map_encode_from: the same bytes at every level from the first asked for, the same
+ * Toksvig lengths and the same source counts, for every format, channel count, odd and even
+ * sides (the 2x2 path and the general taps), one thread and two, and several first levels. */
+static void check_same_map(const bvi_encoded_map *direct, const bvi_encoded_map *reference,
+                           const char *what)
+{
+    CHECK(direct->level_count == reference->level_count && direct->first_level == reference->first_level,
+          "%s: levels %d from %d, reference %d from %d", what, direct->level_count,
+          direct->first_level, reference->level_count, reference->first_level);
+    for (int i = reference->first_level; i < reference->level_count && i < direct->level_count; i++) {
+        const bvi_encoded_level *a = &direct->levels[i], *b = &reference->levels[i];
+        /* `bytes` is the size on the GPU; before upload bc5-driver data is its RG8 */
+        size_t data_bytes = reference->format == BV_NORMAL_FORMAT_BC5
+                                ? b->bytes
+                                : (size_t)b->width * (size_t)b->height * bvi_normal_texel_bytes(reference->format);
+        bool same = a->width == b->width && a->height == b->height && a->bytes == b->bytes &&
+                    memcmp(a->data, b->data, data_bytes) == 0;
+        CHECK(same, "%s level %d: %dx%d, %zu bytes differ from the chain's", what, i, a->width,
+              a->height, a->bytes);
+    }
+}
+
+static void check_same_toksvig(const bvi_encoded_map *lengths, const bvi_normal_chain *chain,
+                               const char *what)
+{
+    for (int i = lengths->first_level; i < chain->level_count; i++) {
+        const bvi_normal_level *level = &chain->levels[i];
+        size_t n = (size_t)level->width * (size_t)level->height;
+        size_t differ = 0;
+        for (size_t t = 0; t < n; t++) {
+            float length = !level->lengths ? 1.0f : level->lengths[t] < 1.0f ? level->lengths[t] : 1.0f;
+            differ += lengths->levels[i].data[t] != (uint8_t)(length * 255.0f + 0.5f);
+        }
+        CHECK(differ == 0, "%s: Toksvig level %d: %zu of %zu lengths differ", what, i, differ, n);
+    }
+}
+
+static void test_direct_matches_chain(void)
+{
+    const int sizes[][2] = {{1, 1}, {3, 5}, {7, 1}, {2, 64}, {64, 64}, {66, 34}, {37, 20}, {1024, 512}};
+    const int first_levels[] = {0, 2, 99};
+    for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+        for (int channels = 1; channels <= 4; channels++) {
+            int w = sizes[s][0], h = sizes[s][1];
+            size_t n = (size_t)w * (size_t)h * (size_t)channels;
+            bvi_image image = {w, h, channels, malloc(n), 0};
+            uint32_t state = 12345u + (uint32_t)(w * 31 + h * 7 + channels);
+            for (size_t i = 0; i < n; i++) {
+                state = state * 1664525u + 1013904223u;
+                /* mostly a tangent-space map, some texels anywhere (below the horizon, grey) */
+                int c = (int)(i % (size_t)channels);
+                uint8_t noise = (uint8_t)(state >> 24);
+                image.pixels[i] = (state >> 8) % 8 == 0 ? noise : c == 2 ? (uint8_t)(200 + noise % 56)
+                                                                        : (uint8_t)(96 + noise % 64);
+            }
+            bvi_normal_chain chain;
+            bvi_normal_source_stats stats;
+            CHECK(bvi_normal_chain_build(&image, 0, &chain, &stats) == BV_SUCCESS, "chain: %s",
+                  bv_last_error());
+            for (int f = 0; f < BV_NORMAL_FORMAT_COUNT; f++) {
+                if (f == BV_NORMAL_FORMAT_NONE) {
+                    continue;
+                }
+                for (size_t l = 0; l < sizeof first_levels / sizeof first_levels[0]; l++) {
+                    int threads = (int)l % 2; /* 0: every core, 1: one */
+                    bvi_normal_encode_desc desc = {
+                        .formats = {(bv_normal_format)f, BV_NORMAL_FORMAT_RGB16F},
+                        .format_count = f == BV_NORMAL_FORMAT_RGB16F ? 1 : 2,
+                        .toksvig = true, .first_level = first_levels[l], .threads = threads};
+                    bvi_normal_encoded direct;
+                    char what[128];
+                    snprintf(what, sizeof what, "%s %dx%dx%d from level %d, %d threads",
+                             bvi_normal_format_name((bv_normal_format)f), w, h, channels,
+                             first_levels[l], threads);
+                    if (bvi_normal_maps_encode(&image, &desc, &direct) != BV_SUCCESS) {
+                        CHECK(false, "%s: %s", what, bv_last_error());
+                        continue;
+                    }
+                    for (int k = 0; k < desc.format_count; k++) {
+                        bvi_encoded_map reference;
+                        CHECK(bvi_normal_map_encode_from(&image, &chain, desc.formats[k], first_levels[l],
+                                                         threads, &reference) == BV_SUCCESS,
+                              "%s: %s", what, bv_last_error());
+                        check_same_map(&direct.maps[k], &reference, what);
+                        bvi_encoded_map_free(&reference);
+                    }
+                    check_same_toksvig(&direct.toksvig, &chain, what);
+                    CHECK(memcmp(&direct.stats, &stats, sizeof stats) == 0 ||
+                          (direct.stats.texels == stats.texels && direct.stats.grey == stats.grey &&
+                           direct.stats.below_horizon == stats.below_horizon &&
+                           direct.stats.far_from_unit == stats.far_from_unit &&
+                           direct.stats.near_grey == stats.near_grey),
+                          "%s: source counts differ (below horizon %llu / %llu, off unit %llu / "
+                          "%llu, near grey %llu / %llu)", what,
+                          (unsigned long long)direct.stats.below_horizon,
+                          (unsigned long long)stats.below_horizon,
+                          (unsigned long long)direct.stats.far_from_unit,
+                          (unsigned long long)stats.far_from_unit,
+                          (unsigned long long)direct.stats.near_grey,
+                          (unsigned long long)stats.near_grey);
+                    bvi_normal_encoded_free(&direct);
+                }
+            }
+            bvi_normal_chain_free(&chain);
+            free(image.pixels);
+        }
+    }
+}
+
 int main(void)
 {
     test_error_bounds();
     test_mips_renormalized();
     test_odd_inputs();
+    test_direct_matches_chain();
     return check_exit_code();
 }

@@ -2,6 +2,7 @@
 #include "bumpview.h"
 #include "cli.h"
 #include "compare.h"
+#include "context_start.h"
 #include "encode_command.h"
 #include "huge_pages.h"
 #include "inspect_command.h"
@@ -148,12 +149,15 @@ static void print_render_stats(const phase_clock *clock, const bv_target *target
             s.texture_levels_uploaded, s.texture_levels_left_out);
 }
 
-/* Prints the time since the previous phase ended. */
+/* Prints the time since the previous phase ended, and the peak memory so far: where it grew. */
 static void phase_done(phase_clock *clock, const char *phase)
 {
     double now = now_ms();
     if (clock->enabled) {
-        fprintf(stderr, "timing: %-10s %9.3f ms\n", phase, now - clock->started);
+        struct rusage usage;
+        getrusage(RUSAGE_SELF, &usage);
+        fprintf(stderr, "timing: %-10s %9.3f ms   peak %7.1f MiB\n", phase, now - clock->started,
+                (double)usage.ru_maxrss / 1024.0);
     }
     clock->started = now;
 }
@@ -281,27 +285,36 @@ static int run_shot(int argc, char **argv)
     double start = clock.started;
 
     int compare_code = EXIT_OK;
-    /* The scene first: a bad input file is reported without paying for an OpenGL context. */
+    /* The context is made on another thread while this one loads the scene. A bad input file
+     * is still reported first, and alone. */
+    bvc_context_start context_start;
+    bv_context_desc context_desc = {
+        .platform = options.platform, .log = print_log, .log_user_data = &options.verbose};
+    bvc_context_start_begin(&context_start, &context_desc);
     bv_scene *scene = NULL;
     bv_result result = load_scene(&options, &scene);
+    bv_context *context = NULL;
+    bv_result context_result = bvc_context_start_finish(&context_start, &context);
     if (result != BV_SUCCESS) {
         bv_scene_destroy(scene);
+        bv_context_destroy(context);
         return bvc_fail(result);
     }
     phase_done(&clock, "scene");
     print_load_parts(&clock, scene);
-
-    bv_context *context = NULL;
-    bv_context_desc context_desc = {
-        .platform = options.platform, .log = print_log, .log_user_data = &options.verbose};
-    result = bv_context_create(&context_desc, &context);
-    if (result == BV_SUCCESS) {
-        phase_done(&clock, "context");
-        if (options.verbose) {
-            print_context(context);
-        }
-        result = render_and_write(&options, context, scene, &clock, &compare_code);
+    if (context_result != BV_SUCCESS) {
+        fprintf(stderr, "bumpview: error: %s\n", context_start.error);
+        bv_scene_destroy(scene);
+        return bvc_exit_code_for(context_result);
     }
+    if (options.timings) {
+        fprintf(stderr, "timing:   %-24s %9.3f ms (its own thread, during the scene)\n",
+                "context", context_start.ms);
+    }
+    if (options.verbose) {
+        print_context(context);
+    }
+    result = render_and_write(&options, context, scene, &clock, &compare_code);
     int code = (result == BV_SUCCESS) ? compare_code : bvc_fail(result);
     bv_scene_destroy(scene);
     bv_context_destroy(context);

@@ -80,6 +80,11 @@ typedef struct bv_context_info {
 
 bv_result bv_context_create(const bv_context_desc *desc, bv_context **out_context);
 void bv_context_destroy(bv_context *context);
+/* A context is current on one thread at a time; each call that uses it makes it current on the
+ * calling thread, which fails while another thread still holds it. This lets the calling thread
+ * go, so that the next call may come from another: create the context on one thread (it takes
+ * tens of milliseconds) while another loads a scene, then detach it and join. */
+void bv_context_detach(bv_context *context);
 /* Strings stay valid while the context lives. */
 void bv_context_get_info(const bv_context *context, bv_context_info *out_info);
 

@@ -23,6 +23,7 @@ struct bv_context {
     char gl_version[256];
     char gl_renderer[256];
     int gl_major, gl_minor;
+    bool texture_storage; /* glTexStorage2D: OpenGL 4.2 */
     int max_samples;
     const char *glsl_version_line; /* "#version 450 core\n" or "#version 330 core\n" */
     bvi_program programs[BVI_MAX_PROGRAMS];
@@ -36,6 +37,7 @@ bv_result bvi_context_make_current(bv_context *context);
 bv_result bvi_context_read_gl_info(bv_context *context);
 /* The window side of a context (window.c). */
 bv_result bvi_window_make_current(bv_context *context);
+void bvi_window_detach(bv_context *context);
 void bvi_log(const bv_context *context, bv_log_level level, const char *format, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))

@@ -173,6 +173,7 @@ bv_result bvi_context_read_gl_info(bv_context *context)
         return bvi_fail(BV_ERROR_NO_DISPLAY, "OpenGL %d.%d (%s): bumpview needs OpenGL 3.3 core",
                         context->gl_major, context->gl_minor, context->gl_renderer);
     }
+    context->texture_storage = context->gl_major * 10 + context->gl_minor >= 42;
     context->glsl_version_line = (context->gl_major * 10 + context->gl_minor >= 45)
                                      ? "#version 450 core\n"
                                      : "#version 330 core\n";
@@ -273,6 +274,18 @@ void bv_context_get_info(const bv_context *context, bv_context_info *out_info)
         .gl_minor = context->gl_minor,
         .max_samples = context->max_samples,
     };
+}
+
+void bv_context_detach(bv_context *context)
+{
+    if (!context) {
+        return;
+    }
+    if (context->window) {
+        bvi_window_detach(context);
+    } else if (eglGetCurrentContext() == context->egl_context) {
+        eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
 }
 
 bv_result bvi_context_make_current(bv_context *context)

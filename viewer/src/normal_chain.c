@@ -6,6 +6,7 @@
 #include "error.h"
 #include "large_alloc.h"
 #include "mip_taps.h"
+#include "normal_filter.h"
 #include "parallel.h"
 
 #include <math.h>
@@ -15,72 +16,30 @@
 /* Work below this many texels is not worth a second thread. */
 #define PARALLEL_TEXELS (64u * 1024u)
 
-typedef struct row_stats {
-    uint32_t below_horizon, far_from_unit, near_grey;
-    bool grey;
-} row_stats;
-
-/* Channels this close count as "near grey": a height map saved as RGB JPEG is grey to within
- * its chroma noise, a tangent-space normal map (blue near 255, red and green near 128) nowhere. */
-#define NEAR_GREY 8
-
-/* glTF samples .rgb: an image of one or two channels (grey, grey + alpha) reads as (L, L, L). */
-static void texel_vector(const uint8_t *texel, int channels, float out[3])
-{
-    const float to_signed = 2.0f / 255.0f;
-    for (int c = 0; c < 3; c++) {
-        out[c] = (float)texel[channels >= 3 ? c : 0] * to_signed - 1.0f;
-    }
-}
-
-static void store_unit(const float v[3], float *normal, float *length)
-{
-    float len = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (len > 1e-12f) {
-        float inverse = 1.0f / len;
-        normal[0] = v[0] * inverse;
-        normal[1] = v[1] * inverse;
-        normal[2] = v[2] * inverse;
-    } else {
-        normal[0] = normal[1] = 0.0f; /* no direction: the unperturbed surface normal */
-        normal[2] = 1.0f;
-    }
-    *length = len;
-}
-
 typedef struct decode_job {
     const bvi_image *source;
     bvi_normal_level *level;
-    row_stats *rows;
+    bvi_normal_source_stats *stats; /* one per worker */
 } decode_job;
 
 static void decode_rows(uint32_t begin, uint32_t end, int worker, void *user)
 {
-    (void)worker;
     const decode_job *job = user;
     const bvi_image *image = job->source;
     int channels = image->channels;
-    for (uint32_t y = begin; y < end; y++) {
-        row_stats stats = {.grey = true};
-        size_t first = (size_t)y * (size_t)image->width;
-        for (size_t i = first; i < first + (size_t)image->width; i++) {
-            const uint8_t *texel = &image->pixels[i * (size_t)channels];
-            float v[3], length;
-            texel_vector(texel, channels, v);
-            store_unit(v, &job->level->normals[3 * i], &length);
-            stats.below_horizon += v[2] < 0.0f;
-            stats.far_from_unit += fabsf(length - 1.0f) > 0.1f;
-            stats.grey = stats.grey && (channels < 3 || (texel[0] == texel[1] && texel[1] == texel[2]));
-            stats.near_grey += channels < 3 || (abs(texel[0] - texel[1]) <= NEAR_GREY &&
-                                                abs(texel[1] - texel[2]) <= NEAR_GREY &&
-                                                abs(texel[0] - texel[2]) <= NEAR_GREY);
-        }
-        job->rows[y] = stats;
+    bvi_normal_source_stats counts = {.grey = true}; /* in registers, not through a pointer */
+    size_t first = (size_t)begin * (size_t)image->width, last = (size_t)end * (size_t)image->width;
+    for (size_t i = first; i < last; i++) {
+        const uint8_t *texel = &image->pixels[i * (size_t)channels];
+        float v[3], length;
+        bvi_normal_texel_vector(texel, channels, v);
+        bvi_normal_store_unit(v, &job->level->normals[3 * i], &length);
+        bvi_normal_stats_add(&counts, texel, channels, v, length);
     }
+    bvi_normal_stats_merge(&job->stats[worker], &counts);
 }
 
-/* The source texels one destination texel covers along an axis, with their share of it. A level
- * halves and rounds down, so a texel covers 2 to 3 source texels: at most 4 partly. */
+/* A level from the means of the level above, through the taps of mip_taps.h. */
 typedef struct filter_job {
     const float *source_means; /* 3 floats per texel of the level above */
     int source_width;
@@ -98,20 +57,11 @@ static void filter_rows(uint32_t begin, uint32_t end, int worker, void *user)
         const bvi_axis_taps *ty = &job->taps_y[y];
         for (int x = 0; x < width; x++) {
             const bvi_axis_taps *tx = &job->taps_x[x];
-            float sum[3] = {0.0f, 0.0f, 0.0f};
-            for (int j = 0; j < ty->count; j++) {
-                const float *row = &job->source_means[3 * ((size_t)(ty->first + (uint32_t)j) * (size_t)job->source_width)];
-                for (int i = 0; i < tx->count; i++) {
-                    const float *m = &row[3 * (tx->first + (uint32_t)i)];
-                    float w = ty->weight[j] * tx->weight[i];
-                    sum[0] += w * m[0];
-                    sum[1] += w * m[1];
-                    sum[2] += w * m[2];
-                }
-            }
+            float sum[3];
+            bvi_normal_filter_texel(job->source_means, (size_t)job->source_width, tx, ty, sum);
             size_t at = (size_t)y * (size_t)width + (size_t)x;
             memcpy(&job->means[3 * at], sum, sizeof sum);
-            store_unit(sum, &job->level->normals[3 * at], &job->level->lengths[at]);
+            bvi_normal_store_unit(sum, &job->level->normals[3 * at], &job->level->lengths[at]);
         }
     }
 }
@@ -135,25 +85,23 @@ static bv_result decode_level0(const bvi_image *source, int threads, bvi_normal_
                                bvi_normal_source_stats *stats)
 {
     bvi_normal_level *level = &chain->levels[0];
-    row_stats *rows = bvi_large_alloc((size_t)source->height * sizeof *rows);
-    if (!allocate_level(level, source->width, source->height, false) || !rows) {
-        bvi_large_free(rows);
+    if (!allocate_level(level, source->width, source->height, false)) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map of %dx%d: out of memory",
                         source->width, source->height);
     }
-    decode_job job = {source, level, rows};
+    bvi_normal_source_stats counts[BVI_PARALLEL_MAX_THREADS];
+    for (int i = 0; i < BVI_PARALLEL_MAX_THREADS; i++) {
+        counts[i] = (bvi_normal_source_stats){.grey = true};
+    }
+    decode_job job = {source, level, counts};
     bvi_parallel_for((uint32_t)source->height,
                      threads_for(threads, (size_t)source->width * (size_t)source->height),
                      decode_rows, &job);
     bvi_normal_source_stats total = {.texels = (uint64_t)source->width * (uint64_t)source->height,
                                      .grey = true};
-    for (int y = 0; y < source->height; y++) {
-        total.below_horizon += rows[y].below_horizon;
-        total.far_from_unit += rows[y].far_from_unit;
-        total.near_grey += rows[y].near_grey;
-        total.grey = total.grey && rows[y].grey;
+    for (int i = 0; i < BVI_PARALLEL_MAX_THREADS; i++) {
+        bvi_normal_stats_merge(&total, &counts[i]);
     }
-    bvi_large_free(rows);
     if (stats) {
         *stats = total;
     }

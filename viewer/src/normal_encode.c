@@ -107,8 +107,7 @@ typedef struct encode_job {
     uint8_t *out;
 } encode_job;
 
-/* The first `kept` channels of the stored texels (grey ones repeat their one channel). */
-static void copy_stored(const bvi_image *source, size_t first, size_t count, int kept, uint8_t *out)
+void bvi_normal_copy_stored(const bvi_image *source, size_t first, size_t count, int kept, uint8_t *out)
 {
     int channels = source->channels;
     const uint8_t *in = &source->pixels[first * (size_t)channels];
@@ -123,7 +122,7 @@ static void copy_stored(const bvi_image *source, size_t first, size_t count, int
     }
 }
 
-static void encode_texels(bv_normal_format format, const float *normals, size_t count, uint8_t *out)
+void bvi_normal_encode_texels(bv_normal_format format, const float *normals, size_t count, uint8_t *out)
 {
     switch (format) {
     case BV_NORMAL_FORMAT_RGB8:
@@ -153,7 +152,7 @@ static void encode_texels(bv_normal_format format, const float *normals, size_t 
     }
 }
 
-static size_t texel_bytes(bv_normal_format format)
+size_t bvi_normal_texel_bytes(bv_normal_format format)
 {
     return format == BV_NORMAL_FORMAT_RGB8     ? 3
            : format == BV_NORMAL_FORMAT_RGB16F ? 6
@@ -165,14 +164,14 @@ static void encode_rows(uint32_t begin, uint32_t end, int worker, void *user)
 {
     (void)worker;
     const encode_job *job = user;
-    size_t width = (size_t)job->level->width, bytes = texel_bytes(job->format);
+    size_t width = (size_t)job->level->width, bytes = bvi_normal_texel_bytes(job->format);
     for (uint32_t y = begin; y < end; y++) {
         size_t first = (size_t)y * width;
         uint8_t *out = &job->out[first * bytes];
         if (job->source) {
-            copy_stored(job->source, first, width, (int)bytes, out);
+            bvi_normal_copy_stored(job->source, first, width, (int)bytes, out);
         } else {
-            encode_texels(job->format, &job->level->normals[3 * first], width, out);
+            bvi_normal_encode_texels(job->format, &job->level->normals[3 * first], width, out);
         }
     }
 }
@@ -185,7 +184,7 @@ static bv_result encode_level(const bvi_image *source, const bvi_normal_level *l
     *out = (bvi_encoded_level){.width = level->width, .height = level->height};
     out->bytes = bvi_normal_level_gpu_bytes(format, level->width, level->height);
     /* BC5 encodes from red and green bytes: made first, then compressed. */
-    uint8_t *texel_data = bvi_large_alloc(texels * texel_bytes(format));
+    uint8_t *texel_data = bvi_large_alloc(texels * bvi_normal_texel_bytes(format));
     if (!texel_data) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map encoding: out of memory");
     }
@@ -205,6 +204,12 @@ static bv_result encode_level(const bvi_image *source, const bvi_normal_level *l
     return BV_SUCCESS;
 }
 
+bool bvi_normal_keeps_bytes(bv_normal_format format)
+{
+    return format == BV_NORMAL_FORMAT_RGB8 || format == BV_NORMAL_FORMAT_RG8 ||
+           format == BV_NORMAL_FORMAT_BC5 || format == BV_NORMAL_FORMAT_BC5_DRIVER;
+}
+
 bv_result bvi_normal_map_encode(const bvi_image *source, const bvi_normal_chain *chain,
                                 bv_normal_format format, int threads, bvi_encoded_map *out)
 {
@@ -221,8 +226,7 @@ bv_result bvi_normal_map_encode_from(const bvi_image *source, const bvi_normal_c
     if (!bvi_normal_level_gpu_bytes(format, 1, 1)) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal format %d cannot be encoded", (int)format);
     }
-    bool keeps_bytes = format == BV_NORMAL_FORMAT_RGB8 || format == BV_NORMAL_FORMAT_RG8 ||
-                       format == BV_NORMAL_FORMAT_BC5 || format == BV_NORMAL_FORMAT_BC5_DRIVER;
+    bool keeps_bytes = bvi_normal_keeps_bytes(format);
     bv_result result = BV_SUCCESS;
     for (int i = first_level; i < chain->level_count && result == BV_SUCCESS; i++) {
         const bvi_image *stored = (i == 0 && keeps_bytes && source) ? source : NULL;

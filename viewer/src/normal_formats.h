@@ -78,6 +78,46 @@ bv_result bvi_normal_map_encode_from(const bvi_image *source, const bvi_normal_c
                                      bvi_encoded_map *out);
 void bvi_encoded_map_free(bvi_encoded_map *map);
 
+/* ---- pieces of the encoders, shared with normal_direct.c ---- */
+
+/* Whether level 0 of `format` is the source's own bytes (RGB8's RGB, RG8's and BC5's RG). */
+bool bvi_normal_keeps_bytes(bv_normal_format format);
+/* Bytes per texel of a level as encoded before any block compression (BC5: its RG8). */
+size_t bvi_normal_texel_bytes(bv_normal_format format);
+/* `count` unit vectors (3 floats each) as texels of `format` (BC5: its RG8 before compression). */
+void bvi_normal_encode_texels(bv_normal_format format, const float *normals, size_t count,
+                              uint8_t *out);
+/* The first `kept` channels of `count` stored texels from texel `first` (grey ones repeat
+ * their one channel). */
+void bvi_normal_copy_stored(const bvi_image *source, size_t first, size_t count, int kept,
+                            uint8_t *out);
+
+/* ---- the renderer's path: textures straight from the image ---- */
+
+#define BVI_NORMAL_MAX_OUTPUTS 2
+
+typedef struct bvi_normal_encode_desc {
+    bv_normal_format formats[BVI_NORMAL_MAX_OUTPUTS];
+    int format_count;
+    bool toksvig;    /* also the mean lengths, one byte per texel (min(|mean|, 1) * 255) */
+    int first_level; /* levels above it are left out (clamped to the last level) */
+    int threads;     /* 0: one per core */
+} bvi_normal_encode_desc;
+
+typedef struct bvi_normal_encoded {
+    bvi_encoded_map maps[BVI_NORMAL_MAX_OUTPUTS]; /* in the order of desc->formats */
+    bvi_encoded_map toksvig;                      /* format NONE, 1 byte per texel */
+    bvi_normal_source_stats stats;
+} bvi_normal_encoded;
+
+/* What bvi_normal_chain_build and bvi_normal_map_encode_from give, bit for bit, for each format
+ * asked for (and the Toksvig lengths), without the float chain: each level's means are made from
+ * the level above's (level 1's from the bytes) and encoded row by row as they are made. Only two
+ * levels of means are held, level 1's the largest: a quarter of the float chain's level 0. */
+bv_result bvi_normal_maps_encode(const bvi_image *source, const bvi_normal_encode_desc *desc,
+                                 bvi_normal_encoded *out);
+void bvi_normal_encoded_free(bvi_normal_encoded *encoded);
+
 /* Decodes one encoded level as the shader does with scale 1: unit vectors, 3 floats per texel,
  * width * height * 3. `format` is the format of the bytes (a BC5_DRIVER map read back from the
  * driver is BC5; before upload it is RG8). */

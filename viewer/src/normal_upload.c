@@ -3,32 +3,28 @@
 #include "clock.h"
 #include "error.h"
 #include "large_alloc.h"
+#include "texture_upload.h"
 
 #include <time.h>
 
-/* How each format's bytes are handed to OpenGL: the internal format, and for uncompressed data
- * its layout (format 0: the bytes are compressed blocks already). */
-typedef struct gl_layout {
-    GLenum internal, format, type;
-} gl_layout;
-
-static gl_layout layout_of(bv_normal_format format)
+static bvi_gl_layout layout_of(bv_normal_format format)
 {
     switch (format) {
-    case BV_NORMAL_FORMAT_RGB8: return (gl_layout){GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE};
+    case BV_NORMAL_FORMAT_RGB8: return (bvi_gl_layout){GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE};
     case BV_NORMAL_FORMAT_RG8:
-    case BV_NORMAL_FORMAT_OCT8: return (gl_layout){GL_RG8, GL_RG, GL_UNSIGNED_BYTE};
-    case BV_NORMAL_FORMAT_BC5: return (gl_layout){GL_COMPRESSED_RG_RGTC2, 0, 0};
+    case BV_NORMAL_FORMAT_OCT8: return (bvi_gl_layout){GL_RG8, GL_RG, GL_UNSIGNED_BYTE};
+    case BV_NORMAL_FORMAT_BC5: return (bvi_gl_layout){GL_COMPRESSED_RG_RGTC2, 0, 0};
     /* Uncompressed RG into a compressed internal format: the driver's encoder runs. */
-    case BV_NORMAL_FORMAT_BC5_DRIVER: return (gl_layout){GL_COMPRESSED_RG_RGTC2, GL_RG, GL_UNSIGNED_BYTE};
-    case BV_NORMAL_FORMAT_RGB16F: return (gl_layout){GL_RGB16F, GL_RGB, GL_HALF_FLOAT};
-    default: return (gl_layout){0, 0, 0};
+    case BV_NORMAL_FORMAT_BC5_DRIVER: return (bvi_gl_layout){GL_COMPRESSED_RG_RGTC2, GL_RG, GL_UNSIGNED_BYTE};
+    case BV_NORMAL_FORMAT_RGB16F: return (bvi_gl_layout){GL_RGB16F, GL_RGB, GL_HALF_FLOAT};
+    default: return (bvi_gl_layout){0, 0, 0};
     }
 }
 
-bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture, double *out_ms)
+bv_result bvi_normal_map_upload(const bvi_encoded_map *map, bool immutable, GLuint *out_texture,
+                                double *out_ms)
 {
-    gl_layout layout = layout_of(map->format);
+    bvi_gl_layout layout = layout_of(map->format);
     if (!layout.internal || map->level_count < 1) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "normal map upload: no levels in format %d",
                         (int)map->format);
@@ -37,20 +33,10 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture,
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    /* Levels above the first stay unspecified; lambda is measured from the base level's size. */
-    for (int i = map->first_level; i < map->level_count; i++) {
-        const bvi_encoded_level *level = &map->levels[i];
-        if (layout.format) {
-            glTexImage2D(GL_TEXTURE_2D, i, (GLint)layout.internal, level->width, level->height, 0,
-                         layout.format, layout.type, level->data);
-        } else {
-            glCompressedTexImage2D(GL_TEXTURE_2D, i, layout.internal, level->width,
-                                   level->height, 0, (GLsizei)level->bytes, level->data);
-        }
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, map->first_level);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, map->level_count - 1);
+    /* The driver's own BC5 encoder runs on glTexImage2D; into immutable storage Mesa would take
+     * another path, and that format is there to measure the driver's. */
+    bvi_texture_store_levels(&layout, immutable && map->format != BV_NORMAL_FORMAT_BC5_DRIVER,
+                             map->levels, map->first_level, map->level_count);
     if (out_ms) {
         glFinish();
         *out_ms = bvi_now_ms() - started;
@@ -104,31 +90,14 @@ bv_result bvi_normal_map_read_back_bc5(GLuint texture, const bvi_encoded_map *up
     return result;
 }
 
-bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, int first_level, GLuint *out_texture)
+bv_result bvi_toksvig_upload(const bvi_encoded_map *lengths, bool immutable, GLuint *out_texture)
 {
-    const bvi_normal_level *top = &chain->levels[0];
-    uint8_t *bytes = bvi_large_alloc((size_t)top->width * (size_t)top->height);
-    if (!bytes) {
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "Toksvig map: out of memory");
-    }
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int i = first_level; i < chain->level_count; i++) {
-        const bvi_normal_level *level = &chain->levels[i];
-        size_t texels = (size_t)level->width * (size_t)level->height;
-        for (size_t t = 0; t < texels; t++) {
-            float length = !level->lengths ? 1.0f : level->lengths[t] < 1.0f ? level->lengths[t] : 1.0f;
-            bytes[t] = (uint8_t)(length * 255.0f + 0.5f);
-        }
-        glTexImage2D(GL_TEXTURE_2D, i, GL_R8, level->width, level->height, 0, GL_RED,
-                     GL_UNSIGNED_BYTE, bytes);
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, first_level);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain->level_count - 1);
+    bvi_texture_store_levels(&(bvi_gl_layout){GL_R8, GL_RED, GL_UNSIGNED_BYTE}, immutable,
+                             lengths->levels, lengths->first_level, lengths->level_count);
     glBindTexture(GL_TEXTURE_2D, 0);
-    bvi_large_free(bytes);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
         glDeleteTextures(1, &texture);

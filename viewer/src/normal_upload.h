@@ -5,13 +5,14 @@
 #include "gl.h"
 #include "normal_formats.h"
 
-/* Creates a 2D texture holding every level of `map` (in the current context), with
- * GL_TEXTURE_MAX_LEVEL set to the chain's last level; waits for the upload to finish when
- * `out_ms` asks for its time. */
-bv_result bvi_normal_map_upload(const bvi_encoded_map *map, GLuint *out_texture, double *out_ms);
+/* Creates a 2D texture holding the levels of `map` from its first (in the current context; in
+ * immutable storage with `immutable`, see texture_upload.h); waits for the upload to finish
+ * when `out_ms` asks for its time. */
+bv_result bvi_normal_map_upload(const bvi_encoded_map *map, bool immutable, GLuint *out_texture,
+                                double *out_ms);
 
-/* An R8 texture of the chain's mean lengths, level by level, for Toksvig's factor. */
-bv_result bvi_toksvig_upload(const bvi_normal_chain *chain, int first_level, GLuint *out_texture);
+/* An R8 texture of the mean lengths (bvi_normal_encoded's toksvig), for Toksvig's factor. */
+bv_result bvi_toksvig_upload(const bvi_encoded_map *lengths, bool immutable, GLuint *out_texture);
 
 /* What the driver stored for a BV_NORMAL_FORMAT_BC5_DRIVER texture: its RGTC2 blocks, read back
  * level by level into `out` (format BV_NORMAL_FORMAT_BC5), freed with bvi_encoded_map_free. */

@@ -5,6 +5,7 @@
 #include "clock.h"
 #include "color_chain.h"
 #include "error.h"
+#include "texture_upload.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -135,41 +136,31 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     bvi_color_chain chain;
     double started = bvi_now_ms();
     bv_result result = bvi_color_chain_build(image, space == BVI_SRGB, first_level, &chain);
-    scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
+    double made = bvi_now_ms();
+    scene->render_stats.texture_prepare_ms += made - started;
     if (result != BV_SUCCESS) {
         return result;
     }
     scene->render_stats.texture_levels_uploaded += (uint32_t)(chain.level_count - chain.first_level);
     scene->render_stats.texture_levels_left_out += (uint32_t)chain.first_level;
+    bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
+    for (int i = 0; i < chain.level_count; i++) {
+        const bvi_color_level *level = &chain.levels[i];
+        levels[i] = (bvi_encoded_level){level->width, level->height, (uint8_t *)level->pixels,
+                                        (size_t)level->width * (size_t)level->height * (size_t)image->channels};
+    }
     glGenTextures(1, texture);
     glBindTexture(GL_TEXTURE_2D, *texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    /* Levels above the first are left out. OpenGL measures lambda from the base level's size,
-     * so a texture whose base is level `first` samples from there exactly as the whole chain
-     * does. With immutable storage (OpenGL 4.2) the driver allocates the chain once; level by
-     * level, Mesa allocates each and then copies them all into one chain when first drawn. */
-    const bvi_color_level *base = &chain.levels[chain.first_level];
-    bool storage = scene->context->gl_major > 4 ||
-                   (scene->context->gl_major == 4 && scene->context->gl_minor >= 2);
-    if (storage) {
-        glTexStorage2D(GL_TEXTURE_2D, chain.level_count - chain.first_level, internal,
-                       base->width, base->height);
-    }
-    for (int i = chain.first_level; i < chain.level_count; i++) {
-        const bvi_color_level *level = &chain.levels[i];
-        if (storage) {
-            glTexSubImage2D(GL_TEXTURE_2D, i - chain.first_level, 0, 0, level->width,
-                            level->height, format, GL_UNSIGNED_BYTE, level->pixels);
-        } else {
-            glTexImage2D(GL_TEXTURE_2D, i, (GLint)internal, level->width, level->height, 0,
-                         format, GL_UNSIGNED_BYTE, level->pixels);
-        }
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, storage ? 0 : chain.first_level);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL,
-                    storage ? chain.level_count - chain.first_level - 1 : chain.level_count - 1);
+    bvi_texture_store_levels(&(bvi_gl_layout){internal, format, GL_UNSIGNED_BYTE},
+                             scene->context->texture_storage, levels, chain.first_level,
+                             chain.level_count);
     glBindTexture(GL_TEXTURE_2D, 0);
     gpu->color_first[space] = chain.first_level;
+    bvi_log(scene->context, BV_LOG_INFO,
+            "colour image %d (%dx%d, %d channels%s, levels %d to %d): made in %.1f ms, uploaded "
+            "in %.1f ms", image_index, image->width, image->height, image->channels,
+            space == BVI_SRGB ? ", sRGB" : "", chain.first_level, chain.level_count - 1,
+            made - started, bvi_now_ms() - made);
     bvi_color_chain_free(&chain);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {

@@ -1,5 +1,5 @@
-/* A scene image as a normal map: decoded to float vectors once per upload, its mip chain built
- * from renormalized means, encoded in the storage format the view asks for, uploaded. Each
+/* A scene image as a normal map: its mip chain built from renormalized means and encoded in the
+ * storage formats the view asks for in one pass (bvi_normal_maps_encode), uploaded. Each
  * (image, format) pair is made once per scene and kept. */
 #include "scene.h"
 
@@ -34,60 +34,55 @@ static bool needs_making(GLuint texture, int first, int first_level)
     return !texture || first > first_level;
 }
 
-/* Every texture asked for that is not there yet, from one float chain: the formats, and with
- * `toksvig` the map of mean lengths. */
+/* Every texture asked for that is not there yet, in one pass over the image: the formats, and
+ * with `toksvig` the map of mean lengths. */
 static bv_result make_textures(bv_scene *scene, int image, const bv_normal_format *formats,
                                int format_count, bool toksvig, int first_level)
 {
     bvi_gpu_image *gpu = &scene->gpu_images[image];
     const bvi_image *source = &scene->data.images[image];
+    bvi_normal_encode_desc desc = {.first_level = first_level};
+    for (int f = 0; f < format_count; f++) {
+        if (needs_making(gpu->normal[formats[f]], gpu->normal_first[formats[f]], first_level)) {
+            desc.formats[desc.format_count++] = formats[f];
+        }
+    }
+    desc.toksvig = toksvig && needs_making(gpu->toksvig, gpu->toksvig_first, first_level);
     double started = bvi_now_ms();
-    bvi_normal_chain chain;
-    bvi_normal_source_stats stats;
-    bv_result result = bvi_normal_chain_build(source, 0, &chain, &stats);
+    bvi_normal_encoded encoded;
+    bv_result result = bvi_normal_maps_encode(source, &desc, &encoded);
+    double made = bvi_now_ms();
+    scene->render_stats.texture_prepare_ms += made - started;
     if (result != BV_SUCCESS) {
         return result;
     }
     if (!gpu->checked_as_normal_map) {
-        log_source_problems(scene, image, &stats);
+        log_source_problems(scene, image, &encoded.stats);
         gpu->checked_as_normal_map = true;
     }
-    double chained = bvi_now_ms();
-    scene->render_stats.texture_prepare_ms += chained - started;
-    for (int f = 0; f < format_count && result == BV_SUCCESS; f++) {
-        bv_normal_format format = formats[f];
-        if (!needs_making(gpu->normal[format], gpu->normal_first[format], first_level)) {
-            continue;
-        }
+    bool immutable = scene->context->texture_storage;
+    for (int f = 0; f < desc.format_count && result == BV_SUCCESS; f++) {
+        const bvi_encoded_map *map = &encoded.maps[f];
+        bv_normal_format format = desc.formats[f];
         glDeleteTextures(1, &gpu->normal[format]);
         gpu->normal[format] = 0;
-        double encode_started = bvi_now_ms();
-        bvi_encoded_map map;
-        result = bvi_normal_map_encode_from(source, &chain, format, first_level, 0, &map);
-        double encoded = bvi_now_ms();
-        scene->render_stats.texture_prepare_ms += encoded - encode_started;
-        if (result == BV_SUCCESS) {
-            scene->render_stats.texture_levels_uploaded += (uint32_t)(map.level_count - map.first_level);
-            scene->render_stats.texture_levels_left_out += (uint32_t)map.first_level;
-            result = bvi_normal_map_upload(&map, &gpu->normal[format], NULL);
-            gpu->normal_first[format] = map.first_level;
-            bvi_encoded_map_free(&map);
-        }
+        scene->render_stats.texture_levels_uploaded += (uint32_t)(map->level_count - map->first_level);
+        scene->render_stats.texture_levels_left_out += (uint32_t)map->first_level;
+        result = bvi_normal_map_upload(map, immutable, &gpu->normal[format], NULL);
+        gpu->normal_first[format] = map->first_level;
         bvi_log(scene->context, BV_LOG_INFO,
-                "normal map image %d (%dx%d, levels %d to %d) as %s: chain %.1f ms, encode "
-                "%.1f ms, upload %.1f ms", image, source->width, source->height,
-                gpu->normal_first[format], chain.level_count - 1, bvi_normal_format_name(format),
-                chained - started, encoded - encode_started, bvi_now_ms() - encoded);
+                "normal map image %d (%dx%d, levels %d to %d) as %s: made in %.1f ms (with the "
+                "other formats of this draw), uploaded in %.1f ms", image, source->width,
+                source->height, map->first_level, map->level_count - 1,
+                bvi_normal_format_name(format), made - started, bvi_now_ms() - made);
     }
-    if (result == BV_SUCCESS && toksvig &&
-        needs_making(gpu->toksvig, gpu->toksvig_first, first_level)) {
+    if (result == BV_SUCCESS && desc.toksvig) {
         glDeleteTextures(1, &gpu->toksvig);
         gpu->toksvig = 0;
-        int first = first_level < chain.level_count ? first_level : chain.level_count - 1;
-        result = bvi_toksvig_upload(&chain, first, &gpu->toksvig);
-        gpu->toksvig_first = first;
+        result = bvi_toksvig_upload(&encoded.toksvig, immutable, &gpu->toksvig);
+        gpu->toksvig_first = encoded.toksvig.first_level;
     }
-    bvi_normal_chain_free(&chain);
+    bvi_normal_encoded_free(&encoded);
     return result;
 }
 

@@ -177,6 +177,13 @@ bv_result bvi_window_make_current(bv_context *context)
     return BV_SUCCESS;
 }
 
+void bvi_window_detach(bv_context *context)
+{
+    if (glfwGetCurrentContext() == context->window) {
+        glfwMakeContextCurrent(NULL);
+    }
+}
+
 /* The target holds sRGB-encoded values. A blit decodes them on the way out when
  * GL_FRAMEBUFFER_SRGB is on (OpenGL 4.4 decodes sRGB sources always; Mesa only then), and encodes
  * on the way in only into an sRGB buffer with it on: for an sRGB window, on gives decode and

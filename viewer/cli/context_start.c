@@ -1,0 +1,47 @@
+#include "context_start.h"
+
+#include <stdio.h>
+#include <time.h>
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+static void make_context(bvc_context_start *start)
+{
+    double started = now_ms();
+    start->result = bv_context_create(&start->desc, &start->context);
+    if (start->result != BV_SUCCESS) {
+        snprintf(start->error, sizeof start->error, "%s", bv_last_error());
+    }
+    bv_context_detach(start->context);
+    start->ms = now_ms() - started;
+}
+
+static void *context_thread(void *user)
+{
+    make_context(user);
+    return NULL;
+}
+
+void bvc_context_start_begin(bvc_context_start *start, const bv_context_desc *desc)
+{
+    *start = (bvc_context_start){.desc = *desc};
+    start->threaded = pthread_create(&start->thread, NULL, context_thread, start) == 0;
+    if (!start->threaded) {
+        make_context(start); /* no thread to be had: the same, only not overlapped */
+    }
+}
+
+bv_result bvc_context_start_finish(bvc_context_start *start, bv_context **out_context)
+{
+    if (start->threaded) {
+        pthread_join(start->thread, NULL);
+        start->threaded = false;
+    }
+    *out_context = start->context;
+    return start->result;
+}
