@@ -240,7 +240,7 @@ public:
             bvi_primitive_free(&p);
         }
         for (bvi_image &image : images_) {
-            bvi_large_free(image.pixels);
+            bvi_image_release(&image);
         }
     }
 
@@ -1038,6 +1038,7 @@ private:
             const tinygltf::Image &image = model_.images[size_t(index)];
             bvi_image_source &source = sources[i];
             source.size_only = options_.normal_map_pixels_only && !(images_[i].uses & BVI_USE_NORMAL);
+            source.keep_encoded = options_.keep_encoded_images;
             if (image.bufferView >= 0) {
                 source.name = file_ + ": images[" + std::to_string(index) + "] (bufferView " +
                               std::to_string(image.bufferView) + ")";

@@ -24,6 +24,9 @@ typedef struct bvi_load_options {
     /* Decode only the images used as normal maps; of the others read the size alone
      * (bv_inspect_file measures normal maps only: the rest would be decoded for nothing). */
     bool normal_map_pixels_only;
+    /* Keep each image's encoded bytes (bvi_image.encoded), so that its pixels can be dropped
+     * after an upload and decoded again if needed (bv_scene_desc.drop_decoded_images). */
+    bool keep_encoded_images;
 } bvi_load_options;
 
 /* Loads a .gltf or .glb file (gltf_load.cpp) into `out`, converting only what the drawn scene

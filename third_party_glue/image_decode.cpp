@@ -1,6 +1,7 @@
 #include "image_decode.h"
 
 #include "image_codec.h"
+#include "large_alloc.h"
 
 #include <algorithm>
 #include <atomic>
@@ -54,6 +55,16 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
     if (result != BV_SUCCESS) {
         error = bv_last_error();
         return false;
+    }
+    if (source.keep_encoded) {
+        out.encoded = static_cast<uint8_t *>(bvi_large_alloc(size));
+        out.name = strdup(source.name.c_str());
+        if (!out.encoded || !out.name) {
+            error = source.name + ": out of memory";
+            return false;
+        }
+        std::memcpy(out.encoded, bytes, size);
+        out.encoded_size = size;
     }
     return true;
 }

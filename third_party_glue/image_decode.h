@@ -16,6 +16,7 @@ struct bvi_image_source {
     const unsigned char *bytes = nullptr; // else the encoded bytes in memory
     size_t size = 0;
     bool size_only = false; // the headers alone: width, height and channels, no pixels
+    bool keep_encoded = false; // copy the bytes and the name into the bvi_image
 };
 
 // Decodes each source into `out[i]` (8 bits per channel, channels as stored), spreading the work

@@ -99,7 +99,7 @@ static void test_error_bounds(void)
 static void test_mips_renormalized(void)
 {
     const int w = 64, h = 40; /* not a power of two along y: 40, 20, 10, 5, 2, 1 */
-    bvi_image image = {w, h, 3, malloc((size_t)w * h * 3), 0};
+    bvi_image image = {.width = w, .height = h, .channels = 3, .pixels = malloc((size_t)w * h * 3)};
     double tilt = 30.0 * PI / 180.0;
     for (int y = 0; y < h; y++) {
         for (int x = 0; x < w; x++) {
@@ -155,7 +155,7 @@ static void test_odd_inputs(void)
     for (int channels = 1; channels <= 4; channels++) {
         for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
             int w = sizes[s][0], h = sizes[s][1];
-            bvi_image image = {w, h, channels, malloc((size_t)w * h * (size_t)channels), 0};
+            bvi_image image = {.width = w, .height = h, .channels = channels, .pixels = malloc((size_t)w * h * (size_t)channels)};
             for (int i = 0; i < w * h * channels; i++) {
                 image.pixels[i] = (uint8_t)(37 * i + 11);
             }
@@ -241,7 +241,7 @@ static void test_direct_matches_chain(void)
         for (int channels = 1; channels <= 4; channels++) {
             int w = sizes[s][0], h = sizes[s][1];
             size_t n = (size_t)w * (size_t)h * (size_t)channels;
-            bvi_image image = {w, h, channels, malloc(n), 0};
+            bvi_image image = {.width = w, .height = h, .channels = channels, .pixels = malloc(n)};
             uint32_t state = 12345u + (uint32_t)(w * 31 + h * 7 + channels);
             for (size_t i = 0; i < n; i++) {
                 state = state * 1664525u + 1013904223u;

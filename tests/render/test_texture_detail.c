@@ -1,5 +1,5 @@
-/* Uploading only the mip levels a view can sample (bv_view_desc.visible_texture_detail) changes
- * no pixel: each case is rendered from a freshly loaded scene with every level and with only the
+/* Uploading only the mip levels a view can sample (bv_view_desc.visible_texture_detail), and
+ * dropping decoded images after their upload (bv_scene_desc.drop_decoded_images), change no pixel: each case is rendered from a freshly loaded scene with every level and with only the
  * visible ones, and the two images must be byte-identical. The test also requires that levels
  * were in fact left out (else it would prove nothing), and that a scene drawn small first (its
  * textures cut short) and then large uploads the finer levels again and matches too.
@@ -82,6 +82,63 @@ static bool same_pixels(const bv_image *a, const bv_image *b, size_t *differing)
     return *differing == 0;
 }
 
+/* Decoded bytes the scene holds, and images whose file bytes it keeps. */
+static size_t decoded_bytes(const bv_scene *scene, int *kept_encoded)
+{
+    size_t total = 0;
+    *kept_encoded = 0;
+    for (uint32_t i = 0; i < scene->data.image_count; i++) {
+        const bvi_image *image = &scene->data.images[i];
+        total += image->pixels ? (size_t)image->width * image->height * image->channels : 0;
+        *kept_encoded += image->encoded != NULL;
+    }
+    return total;
+}
+
+/* A scene that drops its decoded images after each upload (the shot command's): the same pixels
+ * as one that keeps them, no decoded image held after a render, and drawn small then large, the
+ * images decoded again for the finer levels, still the same pixels as `reference` (large, full
+ * detail, images kept). */
+static void check_dropped_images(const char *path, const detail_case *large, const bv_image *reference)
+{
+    rt_session session;
+    bv_scene *scene = NULL;
+    bv_target *small_target = NULL;
+    bv_image small = {0}, small_kept = {0}, second = {0};
+    bv_view_desc view = {.visible_texture_detail = true};
+    bool ok = bv_scene_create(&(bv_scene_desc){.path = path, .drop_decoded_images = true}, &scene) == BV_SUCCESS &&
+              rt_session_open(&session, large->width, large->height);
+    int kept_encoded = 0;
+    size_t held_before = ok ? decoded_bytes(scene, &kept_encoded) : 0;
+    ok = ok && bv_target_create(session.context,
+                                &(bv_target_desc){.width = cases[0].width, .height = cases[0].height},
+                                &small_target) == BV_SUCCESS;
+    ok = ok && bv_render(small_target, scene, &view) == BV_SUCCESS &&
+         bv_target_read_image(small_target, &small) == BV_SUCCESS;
+    int kept_after = 0;
+    size_t held_after = ok ? decoded_bytes(scene, &kept_after) : 0;
+    ok = ok && rt_render(&session, scene, &view, &second);
+    CHECK(ok, "dropped images: %s", bv_last_error());
+    CHECK(!ok || (held_before > 0 && kept_encoded == (int)scene->data.image_count),
+          "before the render: %zu decoded bytes, %d of %u images with their file bytes", held_before,
+          kept_encoded, scene->data.image_count);
+    CHECK(!ok || held_after == 0, "after the render %zu decoded bytes are still held", held_after);
+    ok = ok && render_once(path, &cases[0], true, &small_kept, NULL);
+    size_t differing = 0;
+    CHECK(ok && same_pixels(&small, &small_kept, &differing),
+          "dropping images: %zu bytes differ from a scene that keeps them", differing);
+    CHECK(ok && same_pixels(&second, reference, &differing),
+          "dropped, then drawn large (decoded again): %zu bytes differ from full detail", differing);
+    printf("dropping decoded images: %zu bytes held before the render, %zu after; same pixels, "
+           "and the same again drawn large after small\n", held_before, held_after);
+    bv_target_destroy(small_target);
+    bv_scene_destroy(scene);
+    rt_session_close(&session);
+    bv_image_free(&small);
+    bv_image_free(&small_kept);
+    bv_image_free(&second);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
@@ -149,6 +206,8 @@ int main(int argc, char **argv)
     rt_session_close(&session);
     bv_image_free(&first);
     bv_image_free(&second);
+
+    check_dropped_images(path, &large, &reference);
     bv_image_free(&reference);
     return check_exit_code();
 }

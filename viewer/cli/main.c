@@ -292,6 +292,7 @@ static int run_shot(int argc, char **argv)
         .platform = options.platform, .log = print_log, .log_user_data = &options.verbose};
     bvc_context_start_begin(&context_start, &context_desc);
     bv_scene *scene = NULL;
+    options.scene.drop_decoded_images = true; /* one render: each image is needed once */
     bv_result result = load_scene(&options, &scene);
     bv_context *context = NULL;
     bv_result context_result = bvc_context_start_finish(&context_start, &context);

@@ -100,6 +100,10 @@ typedef struct bv_scene_desc {
     bool generate_tangents;    /* MikkTSpace tangents even where the file supplies TANGENT */
     uint64_t max_buffer_bytes; /* per buffer, data: URI or image file; 0: 1 GiB */
     uint32_t max_image_side;   /* pixels; 0: 16384 */
+    /* Free each decoded image once it is uploaded, keeping its file's bytes to decode it again
+     * if a later render needs it: for a scene rendered once (the shot command) this saves the
+     * memory of every decoded image, and a re-upload costs a decode. */
+    bool drop_decoded_images;
     bv_log_fn log;             /* warnings while loading; NULL: to stderr */
     void *log_user_data;
 } bv_scene_desc;

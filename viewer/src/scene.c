@@ -32,6 +32,7 @@ bv_result bvi_scene_data_load(const bv_scene_desc *desc, bvi_scene_data *data,
         .log_user_data = desc->log_user_data,
         .facts = facts,
         .normal_map_pixels_only = facts != NULL,
+        .keep_encoded_images = desc->drop_decoded_images,
     };
     if (desc->override_scene && desc->scene < 0) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: scene %d does not exist", desc->path,
@@ -121,6 +122,8 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
     if (!scene) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
     }
+    scene->drop_decoded_images = desc->drop_decoded_images;
+    scene->max_image_side = desc->max_image_side ? desc->max_image_side : DEFAULT_MAX_IMAGE_SIDE;
     bv_result result = bvi_scene_data_load(desc, &scene->data, &scene->load_report, NULL);
     if (result == BV_SUCCESS) {
         renormalize_tangents(&scene->data);

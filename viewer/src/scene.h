@@ -33,11 +33,17 @@ struct bv_scene {
     bvi_gpu_primitive *gpu_primitives;        /* data.primitive_count */
     bvi_gpu_image *gpu_images;                /* data.image_count */
     bv_render_stats render_stats; /* of the bv_render in progress: its uploads add to it */
+    bool drop_decoded_images;     /* bv_scene_desc's */
+    uint32_t max_image_side;
 };
 
 /* GPU upload on demand (scene_gpu.c); the context must be current. */
 bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context);
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out);
+/* An image with its pixels, decoded again from its kept bytes if they were dropped. */
+bv_result bvi_scene_image_pixels(bv_scene *scene, int image, const bvi_image **out_image);
+/* After an upload from the image: drops its pixels when the scene was made to. */
+void bvi_scene_image_uploaded(bv_scene *scene, int image);
 /* A colour texture holding at least the levels from `first_level` down. */
 bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, int first_level,
                             GLuint *out);

@@ -26,7 +26,7 @@ void bvi_scene_data_free(bvi_scene_data *data)
         bvi_primitive_free(&data->primitives[i]);
     }
     for (uint32_t i = 0; i < data->image_count; i++) {
-        bvi_large_free(data->images[i].pixels);
+        bvi_image_release(&data->images[i]);
     }
     free(data->primitives);
     free(data->materials);
@@ -35,6 +35,15 @@ void bvi_scene_data_free(bvi_scene_data *data)
     free(data->cameras);
     free(data->lights);
     *data = (bvi_scene_data){0};
+}
+
+void bvi_image_release(bvi_image *image)
+{
+    bvi_large_free(image->pixels);
+    bvi_large_free(image->encoded);
+    free(image->name);
+    image->pixels = image->encoded = NULL;
+    image->name = NULL;
 }
 
 void bvi_primitive_compute_bounds(bvi_primitive *primitive)

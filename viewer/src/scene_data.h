@@ -5,6 +5,7 @@
 #define BV_SCENE_DATA_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -19,12 +20,20 @@ typedef enum bvi_image_use {
 } bvi_image_use;
 
 /* An 8-bit image as decoded, top row first (pixels NULL where only its size was read, see
- * bvi_load_options.normal_map_pixels_only). */
+ * bvi_load_options.normal_map_pixels_only, or where they were dropped after an upload). */
 typedef struct bvi_image {
     int width, height, channels;
     uint8_t *pixels;
     uint32_t uses; /* bvi_image_use bits */
+    /* With bvi_load_options.keep_encoded_images: the file's bytes and the image's name for
+     * messages, to decode it again (bvi_image_decode) once its pixels are dropped. */
+    uint8_t *encoded;
+    size_t encoded_size;
+    char *name;
 } bvi_image;
+
+/* Frees what the image owns. */
+void bvi_image_release(bvi_image *image);
 
 typedef enum bvi_wrap {
     BVI_WRAP_REPEAT = 0,

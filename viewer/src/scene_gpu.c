@@ -5,6 +5,8 @@
 #include "clock.h"
 #include "color_chain.h"
 #include "error.h"
+#include "image_codec.h"
+#include "large_alloc.h"
 #include "texture_upload.h"
 
 #include <stdlib.h>
@@ -98,6 +100,42 @@ bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, 
     return BV_SUCCESS;
 }
 
+bv_result bvi_scene_image_pixels(bv_scene *scene, int index, const bvi_image **out_image)
+{
+    bvi_image *image = &scene->data.images[index];
+    if (!image->pixels && image->encoded) {
+        bvi_image decoded = {0};
+        double started = bvi_now_ms();
+        bv_result result = bvi_image_decode(image->name, image->encoded, image->encoded_size,
+                                            scene->max_image_side, &decoded);
+        scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
+        if (result != BV_SUCCESS) {
+            return result;
+        }
+        if (decoded.width != image->width || decoded.height != image->height ||
+            decoded.channels != image->channels) {
+            bvi_large_free(decoded.pixels);
+            return bvi_fail(BV_ERROR_INVALID_FILE, "%s: decoded again as %dx%d, %d channels",
+                            image->name, decoded.width, decoded.height, decoded.channels);
+        }
+        image->pixels = decoded.pixels;
+    }
+    if (!image->pixels) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "image %d: its pixels were not decoded", index);
+    }
+    *out_image = image;
+    return BV_SUCCESS;
+}
+
+void bvi_scene_image_uploaded(bv_scene *scene, int index)
+{
+    bvi_image *image = &scene->data.images[index];
+    if (scene->drop_decoded_images && image->encoded) {
+        bvi_large_free(image->pixels);
+        image->pixels = NULL;
+    }
+}
+
 static bool internal_format(int channels, bvi_color_space space, GLenum *internal, GLenum *format)
 {
     static const GLenum formats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
@@ -127,7 +165,11 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     }
     glDeleteTextures(1, texture); /* too coarse for this draw, or none yet */
     *texture = 0;
-    const bvi_image *image = &scene->data.images[image_index];
+    const bvi_image *image = NULL;
+    bv_result result = bvi_scene_image_pixels(scene, image_index, &image);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
     GLenum internal, format;
     if (!internal_format(image->channels, space, &internal, &format)) {
         return bvi_fail(BV_ERROR_UNSUPPORTED, "image %d has %d channels", image_index,
@@ -135,7 +177,7 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     }
     bvi_color_chain chain;
     double started = bvi_now_ms();
-    bv_result result = bvi_color_chain_build(image, space == BVI_SRGB, first_level, &chain);
+    result = bvi_color_chain_build(image, space == BVI_SRGB, first_level, &chain);
     double made = bvi_now_ms();
     scene->render_stats.texture_prepare_ms += made - started;
     if (result != BV_SUCCESS) {
@@ -162,6 +204,7 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
             space == BVI_SRGB ? ", sRGB" : "", chain.first_level, chain.level_count - 1,
             made - started, bvi_now_ms() - made);
     bvi_color_chain_free(&chain);
+    bvi_scene_image_uploaded(scene, image_index);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
         return bvi_fail(BV_ERROR_GL, "upload of image %d (%dx%d) failed (GL error 0x%x)",

@@ -40,7 +40,11 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
                                int format_count, bool toksvig, int first_level)
 {
     bvi_gpu_image *gpu = &scene->gpu_images[image];
-    const bvi_image *source = &scene->data.images[image];
+    const bvi_image *source = NULL;
+    bv_result result = bvi_scene_image_pixels(scene, image, &source);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
     bvi_normal_encode_desc desc = {.first_level = first_level};
     for (int f = 0; f < format_count; f++) {
         if (needs_making(gpu->normal[formats[f]], gpu->normal_first[formats[f]], first_level)) {
@@ -50,7 +54,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
     desc.toksvig = toksvig && needs_making(gpu->toksvig, gpu->toksvig_first, first_level);
     double started = bvi_now_ms();
     bvi_normal_encoded encoded;
-    bv_result result = bvi_normal_maps_encode(source, &desc, &encoded);
+    result = bvi_normal_maps_encode(source, &desc, &encoded);
     double made = bvi_now_ms();
     scene->render_stats.texture_prepare_ms += made - started;
     if (result != BV_SUCCESS) {
@@ -83,6 +87,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
         gpu->toksvig_first = encoded.toksvig.first_level;
     }
     bvi_normal_encoded_free(&encoded);
+    bvi_scene_image_uploaded(scene, image);
     return result;
 }
 
