@@ -14,6 +14,9 @@
 
 /* Work below this many texels is not worth a second thread. */
 #define PARALLEL_TEXELS (64u * 1024u)
+/* A worker's scratch, in floats per texel of a source row: a row's unit vectors and lengths
+ * (4), and for level 1, two source rows' unit vectors and lengths apart (8). */
+#define SCRATCH_PER_TEXEL 12
 
 typedef struct level_job {
     const bvi_image *source;  /* level 1 is filtered from its bytes, and level 0 copied */
@@ -25,7 +28,7 @@ typedef struct level_job {
     const bvi_normal_encode_desc *desc;
     uint8_t *out[BVI_NORMAL_MAX_OUTPUTS]; /* this level's texels per format; NULL: left out */
     uint8_t *toksvig;
-    float *scratch;           /* per worker: `width` unit vectors and lengths */
+    float *scratch;           /* per worker SCRATCH_PER_TEXEL floats per source texel of a row */
     bvi_normal_source_stats *stats; /* per worker, counted over the source rows (level 1) */
 } level_job;
 
@@ -88,6 +91,7 @@ static void emit_row(const level_job *job, uint32_t y, const float *normals, con
     }
 }
 
+#if !defined(__SSE2__)
 /* Level 1 of a level 0 with even sides: each texel the mean of a 2x2 block, in the order and with
  * the weights (1/2 x 1/2) of the general filter, so the same bits; counting each source texel
  * once, in registers. */
@@ -124,19 +128,157 @@ static void box_row_from_bytes(const level_job *job, uint32_t y, float *normals,
         bvi_normal_stats_merge(stats, &counts);
     }
 }
+#endif
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+
+/* bvi_normal_store_unit on four vectors at once; SSE2's sqrt, division and compare round as the
+ * scalar ones do, so the bits are the same. */
+static inline void store_unit4(__m128 x, __m128 y, __m128 z, __m128 *ux, __m128 *uy, __m128 *uz,
+                               __m128 *length)
+{
+    const __m128 one = _mm_set1_ps(1.0f);
+    __m128 len = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z)));
+    __m128 has_direction = _mm_cmpgt_ps(len, _mm_set1_ps(1e-12f));
+    __m128 inverse = _mm_div_ps(one, len);
+    *ux = _mm_and_ps(has_direction, _mm_mul_ps(x, inverse));
+    *uy = _mm_and_ps(has_direction, _mm_mul_ps(y, inverse));
+    *uz = _mm_or_ps(_mm_and_ps(has_direction, _mm_mul_ps(z, inverse)), _mm_andnot_ps(has_direction, one));
+    *length = len;
+}
+
+/* One source row's unit vectors (apart: x, y, z) and lengths, counting its texels into `stats`. */
+static void unit_row4(const uint8_t *row, int channels, int width, float *ux, float *uy,
+                      float *uz, float *lengths, bvi_normal_source_stats *stats)
+{
+    const __m128 to_signed = _mm_set1_ps(2.0f / 255.0f), one = _mm_set1_ps(1.0f);
+    const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+    int x = 0;
+    for (; x + 4 <= width; x += 4) {
+        float bytes[3][4];
+        for (int k = 0; k < 4; k++) {
+            const uint8_t *texel = &row[(size_t)(x + k) * (size_t)channels];
+            for (int c = 0; c < 3; c++) {
+                bytes[c][k] = (float)texel[channels >= 3 ? c : 0];
+            }
+            stats->grey = stats->grey && (channels < 3 || (texel[0] == texel[1] && texel[1] == texel[2]));
+            stats->near_grey += channels < 3 || (abs(texel[0] - texel[1]) <= BVI_NEAR_GREY &&
+                                                 abs(texel[1] - texel[2]) <= BVI_NEAR_GREY &&
+                                                 abs(texel[0] - texel[2]) <= BVI_NEAR_GREY);
+        }
+        __m128 vx = _mm_sub_ps(_mm_mul_ps(_mm_loadu_ps(bytes[0]), to_signed), one);
+        __m128 vy = _mm_sub_ps(_mm_mul_ps(_mm_loadu_ps(bytes[1]), to_signed), one);
+        __m128 vz = _mm_sub_ps(_mm_mul_ps(_mm_loadu_ps(bytes[2]), to_signed), one);
+        __m128 nx, ny, nz, len;
+        store_unit4(vx, vy, vz, &nx, &ny, &nz, &len);
+        _mm_storeu_ps(&ux[x], nx);
+        _mm_storeu_ps(&uy[x], ny);
+        _mm_storeu_ps(&uz[x], nz);
+        _mm_storeu_ps(&lengths[x], len);
+        int below = _mm_movemask_ps(_mm_cmplt_ps(vz, _mm_setzero_ps()));
+        int off_unit = _mm_movemask_ps(_mm_cmpgt_ps(_mm_and_ps(_mm_sub_ps(len, one), abs_mask),
+                                                    _mm_set1_ps(0.1f)));
+        /* bits set in a 4-bit mask, without a libgcc call where the CPU baseline lacks popcnt */
+        static const uint8_t bit_count[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+        stats->below_horizon += bit_count[below];
+        stats->far_from_unit += bit_count[off_unit];
+    }
+    for (; x < width; x++) {
+        const uint8_t *texel = &row[(size_t)x * (size_t)channels];
+        float v[3], n[3];
+        bvi_normal_texel_vector(texel, channels, v);
+        bvi_normal_store_unit(v, n, &lengths[x]);
+        ux[x] = n[0], uy[x] = n[1], uz[x] = n[2];
+        bvi_normal_stats_add(stats, texel, channels, v, lengths[x]);
+    }
+}
+
+/* box_row_from_bytes four texels at a time: the two source rows' unit vectors made apart, then
+ * each 2x2 mean summed in the scalar order (row 0 even, odd, row 1 even, odd). */
+static void box_row_from_bytes4(const level_job *job, uint32_t y, float *normals,
+                                float *lengths, bvi_normal_source_stats *stats)
+{
+    const bvi_image *source = job->source;
+    int channels = source->channels, width = job->width, source_width = source->width;
+    size_t stride = (size_t)source_width * (size_t)channels;
+    float *rows = lengths + width; /* after this row's lengths: 2 rows x (x, y, z, length) */
+    float *u[2][4];
+    bvi_normal_source_stats counts = {.grey = true};
+    for (int r = 0; r < 2; r++) {
+        for (int c = 0; c < 4; c++) {
+            u[r][c] = &rows[(size_t)(4 * r + c) * (size_t)source_width];
+        }
+        unit_row4(&source->pixels[(size_t)(2 * y + (uint32_t)r) * stride], channels, source_width,
+                  u[r][0], u[r][1], u[r][2], u[r][3], &counts);
+    }
+    const __m128 w = _mm_set1_ps(0.5f * 0.5f);
+    int x = 0;
+    for (; x + 4 <= width; x += 4) {
+        __m128 sum[3];
+        for (int c = 0; c < 3; c++) {
+            __m128 acc = _mm_setzero_ps();
+            for (int r = 0; r < 2; r++) {
+                __m128 a = _mm_loadu_ps(&u[r][c][2 * x]), b = _mm_loadu_ps(&u[r][c][2 * x + 4]);
+                acc = _mm_add_ps(acc, _mm_mul_ps(w, _mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0))));
+                acc = _mm_add_ps(acc, _mm_mul_ps(w, _mm_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1))));
+            }
+            sum[c] = acc;
+        }
+        __m128 n[3], len;
+        store_unit4(sum[0], sum[1], sum[2], &n[0], &n[1], &n[2], &len);
+        float sums[3][4], units[3][4];
+        for (int c = 0; c < 3; c++) {
+            _mm_storeu_ps(sums[c], sum[c]);
+            _mm_storeu_ps(units[c], n[c]);
+        }
+        _mm_storeu_ps(&lengths[x], len);
+        for (int k = 0; k < 4; k++) {
+            for (int c = 0; c < 3; c++) {
+                normals[3 * (x + k) + c] = units[c][k];
+            }
+            if (job->means) {
+                float *mean = &job->means[3 * ((size_t)y * (size_t)width + (size_t)(x + k))];
+                mean[0] = sums[0][k], mean[1] = sums[1][k], mean[2] = sums[2][k];
+            }
+        }
+    }
+    for (; x < width; x++) {
+        float sum[3] = {0.0f, 0.0f, 0.0f};
+        for (int r = 0; r < 2; r++) {
+            for (int i = 0; i < 2; i++) {
+                for (int c = 0; c < 3; c++) {
+                    sum[c] += 0.5f * 0.5f * u[r][c][2 * x + i];
+                }
+            }
+        }
+        if (job->means) {
+            memcpy(&job->means[3 * ((size_t)y * (size_t)width + (size_t)x)], sum, sizeof sum);
+        }
+        bvi_normal_store_unit(sum, &normals[3 * x], &lengths[x]);
+    }
+    if (stats) {
+        bvi_normal_stats_merge(stats, &counts);
+    }
+}
+#endif
 
 static void level_rows(uint32_t begin, uint32_t end, int worker, void *user)
 {
     const level_job *job = user;
     int width = job->width;
-    float *normals = &job->scratch[(size_t)worker * 4 * (size_t)width];
+    float *normals = &job->scratch[(size_t)worker * SCRATCH_PER_TEXEL * (size_t)job->above_width];
     float *lengths = normals + 3 * (size_t)width;
     /* Where the level halves exactly, the filter reads each source texel once and counts it. */
     bool box = job->source && job->above_width == 2 * width && job->source->height == 2 * job->height;
     bvi_normal_source_stats *stats = job->stats ? &job->stats[worker] : NULL;
     for (uint32_t y = begin; y < end; y++) {
         if (box) {
+#if defined(__SSE2__)
+            box_row_from_bytes4(job, y, normals, lengths, stats);
+#else
             box_row_from_bytes(job, y, normals, lengths, stats);
+#endif
             emit_row(job, y, normals, lengths);
             continue;
         }
@@ -169,7 +311,7 @@ static void level0_rows(uint32_t begin, uint32_t end, int worker, void *user)
     const level_job *job = user;
     const bvi_image *source = job->source;
     size_t width = (size_t)source->width;
-    float *normals = &job->scratch[(size_t)worker * 4 * width];
+    float *normals = &job->scratch[(size_t)worker * SCRATCH_PER_TEXEL * width];
     for (uint32_t y = begin; y < end; y++) {
         size_t first = (size_t)y * width;
         for (int f = 0; f < job->desc->format_count; f++) {
@@ -350,7 +492,8 @@ bv_result bvi_normal_maps_encode(const bvi_image *source, const bvi_normal_encod
     int workers = bvi_thread_count(desc->threads);
     float *means[2] = {levels > 2 ? bvi_large_alloc(level2 * 3 * sizeof(float)) : NULL,
                        levels > 1 ? bvi_large_alloc(level1 * 3 * sizeof(float)) : NULL};
-    float *scratch = bvi_large_alloc((size_t)workers * 4 * (size_t)source->width * sizeof(float));
+    float *scratch = bvi_large_alloc((size_t)workers * SCRATCH_PER_TEXEL * (size_t)source->width *
+                                     sizeof(float));
     bvi_axis_taps *taps = bvi_large_alloc((size_t)(source->width + source->height) * sizeof *taps);
     if ((levels > 2 && !means[0]) || (levels > 1 && !means[1]) || !scratch || !taps) {
         result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "normal map of %dx%d: out of memory",
