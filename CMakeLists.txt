@@ -92,6 +92,7 @@ add_library(bumpview_core STATIC
     viewer/src/bc5.c
     viewer/src/bc5_avx2.c
     viewer/src/color_chain.c
+    viewer/src/color_layout.c
     viewer/src/dds_write.c
     viewer/src/egl_context.c
     viewer/src/error.c

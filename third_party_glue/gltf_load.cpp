@@ -938,11 +938,11 @@ private:
              &pbr.baseColorTexture.extensions, &out.base_color_texture, BVI_USE_SRGB},
             {"pbrMetallicRoughness.metallicRoughnessTexture", pbr.metallicRoughnessTexture.index,
              pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions,
-             &out.metallic_roughness_texture, BVI_USE_LINEAR},
+             &out.metallic_roughness_texture, BVI_USE_LINEAR | BVI_USE_METALLIC_ROUGHNESS},
             {"normalTexture", m.normalTexture.index, m.normalTexture.texCoord, &m.normalTexture.extensions,
              &out.normal_texture, BVI_USE_LINEAR | BVI_USE_NORMAL},
             {"occlusionTexture", m.occlusionTexture.index, m.occlusionTexture.texCoord,
-             &m.occlusionTexture.extensions, &out.occlusion_texture, BVI_USE_LINEAR},
+             &m.occlusionTexture.extensions, &out.occlusion_texture, BVI_USE_LINEAR | BVI_USE_OCCLUSION},
             {"emissiveTexture", m.emissiveTexture.index, m.emissiveTexture.texCoord, &m.emissiveTexture.extensions,
              &out.emissive_texture, BVI_USE_SRGB},
         };

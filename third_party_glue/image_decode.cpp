@@ -46,8 +46,10 @@ bool decode_one(const bvi_image_source &source, const bvi_sandbox &sandbox, uint
     if (tags) {
         bvi_image_read_tags(bytes, size, tags);
     }
+    uint32_t uses = out.uses; // the codecs fill the whole struct
     bv_result result = source.size_only ? bvi_image_probe(source.name.c_str(), bytes, size, max_side, &out)
                                         : bvi_image_decode(source.name.c_str(), bytes, size, max_side, &out);
+    out.uses = uses;
     if (result == BV_ERROR_UNSUPPORTED) {
         error = source.name + ": a CMYK JPEG, which glTF does not allow";
         return false;

@@ -35,3 +35,10 @@ target_include_directories(test_texture_detail PRIVATE ${PROJECT_SOURCE_DIR}/vie
 target_link_libraries(test_texture_detail PRIVATE bv_render_util)
 add_test(NAME render.texture_detail_same_pixels COMMAND test_texture_detail ${BV_ASSETS_DIR})
 set_tests_properties(render.texture_detail_same_pixels PROPERTIES SKIP_RETURN_CODE 77)
+
+# Colour textures that keep only the channels their uses read (r8, rg8) draw the bytes of whole
+# ones, and grey images read as (L, L, L).
+add_test(NAME render.color_layouts_same_pixels
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/color_layouts_test.py
+                 $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/color_layouts)
+set_tests_properties(render.color_layouts_same_pixels PROPERTIES SKIP_RETURN_CODE 77)

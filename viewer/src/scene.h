@@ -11,7 +11,6 @@ typedef struct bvi_gpu_primitive {
 } bvi_gpu_primitive;
 
 /* Images are uploaded on first use, in the colour space of that use. */
-typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
 
 /* One image's textures, each made when first needed. */
 /* Each texture holds its mip levels from a first level down (texture_detail.h); a draw that

@@ -12,12 +12,18 @@
 extern "C" {
 #endif
 
-/* How a scene's materials use an image, which decides the colour space of its upload. */
+/* How a scene's materials use an image, which decides the colour space of its upload and, for
+ * linear colour, the channels kept (color_layout.h). */
 typedef enum bvi_image_use {
     BVI_USE_SRGB = 1u << 0,   /* base colour, emissive */
     BVI_USE_LINEAR = 1u << 1, /* normal, metallic-roughness, occlusion */
     BVI_USE_NORMAL = 1u << 2, /* as a normal map (with BVI_USE_LINEAR) */
+    BVI_USE_OCCLUSION = 1u << 3,          /* reads R (with BVI_USE_LINEAR) */
+    BVI_USE_METALLIC_ROUGHNESS = 1u << 4, /* reads G and B (with BVI_USE_LINEAR) */
 } bvi_image_use;
+
+/* The space a colour texture's texels are in. */
+typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
 
 /* An 8-bit image as decoded, top row first (pixels NULL where only its size was read, see
  * bvi_load_options.normal_map_pixels_only, or where they were dropped after an upload). */

@@ -4,6 +4,7 @@
 
 #include "clock.h"
 #include "color_chain.h"
+#include "color_layout.h"
 #include "error.h"
 #include "image_codec.h"
 #include "large_alloc.h"
@@ -136,24 +137,49 @@ void bvi_scene_image_uploaded(bv_scene *scene, int index)
     }
 }
 
-static bool internal_format(int channels, bvi_color_space space, GLenum *internal, GLenum *format)
-{
-    static const GLenum formats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
-    static const GLenum linear[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
-    if (channels < 1 || channels > 4) {
-        return false;
-    }
-    *format = formats[channels - 1];
-    /* OpenGL has sRGB formats for RGB and RGBA only; 1- and 2-channel colour stays linear. */
-    *internal = (space == BVI_SRGB && channels == 3)   ? GL_SRGB8
-                : (space == BVI_SRGB && channels == 4) ? GL_SRGB8_ALPHA8
-                                                       : linear[channels - 1];
-    return true;
-}
-
 /* Colour data (base colour, emissive, occlusion, metallic-roughness): its mip chain is made on
  * the CPU (color_chain.h), so that a texture starting at any level has the same bytes there.
  * Normal maps go through bvi_scene_normal_texture instead. */
+/* The chain of `image` as `layout` stores it, uploaded into *texture (made here). */
+static bv_result upload_chain(bv_scene *scene, const bvi_image *image, const bvi_color_layout *layout,
+                              bool srgb, int first_level, GLuint *texture, int *out_first)
+{
+    double started = bvi_now_ms();
+    bvi_image stored = {0};
+    bv_result result = layout->copy ? bvi_color_layout_extract(image, layout, &stored) : BV_SUCCESS;
+    bvi_color_chain chain;
+    if (result == BV_SUCCESS) {
+        result = bvi_color_chain_build(layout->copy ? &stored : image, srgb, first_level, &chain);
+    }
+    scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
+    if (result != BV_SUCCESS) {
+        bvi_large_free(stored.pixels);
+        return result;
+    }
+    scene->render_stats.texture_levels_uploaded += (uint32_t)(chain.level_count - chain.first_level);
+    scene->render_stats.texture_levels_left_out += (uint32_t)chain.first_level;
+    bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
+    for (int i = 0; i < chain.level_count; i++) {
+        const bvi_color_level *level = &chain.levels[i];
+        levels[i] = (bvi_encoded_level){level->width, level->height, (uint8_t *)level->pixels,
+                                        (size_t)level->width * (size_t)level->height * (size_t)layout->channels};
+    }
+    glGenTextures(1, texture);
+    glBindTexture(GL_TEXTURE_2D, *texture);
+    bvi_texture_store_levels(&(bvi_gl_layout){layout->internal, layout->format, GL_UNSIGNED_BYTE},
+                             scene->context->texture_storage, levels, chain.first_level,
+                             chain.level_count);
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, layout->swizzle);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    *out_first = chain.first_level;
+    bvi_color_chain_free(&chain);
+    bvi_large_free(stored.pixels);
+    return BV_SUCCESS;
+}
+
+/* Colour data (base colour, emissive, occlusion, metallic-roughness) in its layout
+ * (color_layout.h); its mip chain is made on the CPU (color_chain.h), so that a texture starting
+ * at any level has the same bytes there. Normal maps go through bvi_scene_normal_texture. */
 bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space space,
                             int first_level, GLuint *out)
 {
@@ -170,40 +196,25 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     if (result != BV_SUCCESS) {
         return result;
     }
-    GLenum internal, format;
-    if (!internal_format(image->channels, space, &internal, &format)) {
+    bvi_color_layout layout;
+    if (!bvi_color_layout_choose(image, space, &layout)) {
         return bvi_fail(BV_ERROR_UNSUPPORTED, "image %d has %d channels", image_index,
                         image->channels);
     }
-    bvi_color_chain chain;
     double started = bvi_now_ms();
-    result = bvi_color_chain_build(image, space == BVI_SRGB, first_level, &chain);
-    double made = bvi_now_ms();
-    scene->render_stats.texture_prepare_ms += made - started;
+    double prepared = scene->render_stats.texture_prepare_ms;
+    result = upload_chain(scene, image, &layout, space == BVI_SRGB, first_level, texture,
+                          &gpu->color_first[space]);
     if (result != BV_SUCCESS) {
         return result;
     }
-    scene->render_stats.texture_levels_uploaded += (uint32_t)(chain.level_count - chain.first_level);
-    scene->render_stats.texture_levels_left_out += (uint32_t)chain.first_level;
-    bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
-    for (int i = 0; i < chain.level_count; i++) {
-        const bvi_color_level *level = &chain.levels[i];
-        levels[i] = (bvi_encoded_level){level->width, level->height, (uint8_t *)level->pixels,
-                                        (size_t)level->width * (size_t)level->height * (size_t)image->channels};
-    }
-    glGenTextures(1, texture);
-    glBindTexture(GL_TEXTURE_2D, *texture);
-    bvi_texture_store_levels(&(bvi_gl_layout){internal, format, GL_UNSIGNED_BYTE},
-                             scene->context->texture_storage, levels, chain.first_level,
-                             chain.level_count);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    gpu->color_first[space] = chain.first_level;
+    double made = scene->render_stats.texture_prepare_ms - prepared;
     bvi_log(scene->context, BV_LOG_INFO,
-            "colour image %d (%dx%d, %d channels%s, levels %d to %d): made in %.1f ms, uploaded "
-            "in %.1f ms", image_index, image->width, image->height, image->channels,
-            space == BVI_SRGB ? ", sRGB" : "", chain.first_level, chain.level_count - 1,
-            made - started, bvi_now_ms() - made);
-    bvi_color_chain_free(&chain);
+            "colour image %d (%dx%d, %d channels%s) as %s, levels %d to %d: made in %.1f ms, "
+            "uploaded in %.1f ms", image_index, image->width, image->height, image->channels,
+            space == BVI_SRGB ? ", sRGB" : "", bvi_color_layout_name(&layout),
+            gpu->color_first[space], bvi_mip_level_count(image->width, image->height) - 1, made,
+            bvi_now_ms() - started - made);
     bvi_scene_image_uploaded(scene, image_index);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
