@@ -220,16 +220,11 @@ static void print_scene(const bv_scene *scene, const char *input)
 }
 
 /* With a reference, *compare_code gets the comparison's exit code. */
-static bv_result render_and_write(const shot_options *options, bv_context *context,
-                                  bv_scene *scene, phase_clock *clock, int *compare_code)
+static bv_result render_and_write(const shot_options *options, bv_target *target, bv_scene *scene,
+                                  phase_clock *clock, int *compare_code)
 {
-    bv_target *target = NULL;
     bv_image image = {0};
-    bv_result result = bv_target_create(context, &options->target, &target);
-    if (result == BV_SUCCESS) {
-        phase_done(clock, "target");
-        result = bv_render(target, scene, &options->view);
-    }
+    bv_result result = bv_render(target, scene, &options->view);
     if (result == BV_SUCCESS) {
         phase_done(clock, "render");
         print_render_stats(clock, target);
@@ -247,7 +242,6 @@ static bv_result render_and_write(const shot_options *options, bv_context *conte
         phase_done(clock, "compare");
     }
     bv_image_free(&image);
-    bv_target_destroy(target);
     return result;
 }
 
@@ -285,19 +279,21 @@ static int run_shot(int argc, char **argv)
     double start = clock.started;
 
     int compare_code = EXIT_OK;
-    /* The context is made on another thread while this one loads the scene. A bad input file
-     * is still reported first, and alone. */
+    /* The context and target are made on another thread while this one loads the scene. A bad
+     * input file is still reported first, and alone. */
     bvc_context_start context_start;
     bv_context_desc context_desc = {
         .platform = options.platform, .log = print_log, .log_user_data = &options.verbose};
-    bvc_context_start_begin(&context_start, &context_desc);
+    bvc_context_start_begin(&context_start, &context_desc, &options.target);
     bv_scene *scene = NULL;
     options.scene.drop_decoded_images = true; /* one render: each image is needed once */
     bv_result result = load_scene(&options, &scene);
     bv_context *context = NULL;
-    bv_result context_result = bvc_context_start_finish(&context_start, &context);
+    bv_target *target = NULL;
+    bv_result context_result = bvc_context_start_finish(&context_start, &context, &target);
     if (result != BV_SUCCESS) {
         bv_scene_destroy(scene);
+        bv_target_destroy(target);
         bv_context_destroy(context);
         return bvc_fail(result);
     }
@@ -311,11 +307,14 @@ static int run_shot(int argc, char **argv)
     if (options.timings) {
         fprintf(stderr, "timing:   %-24s %9.3f ms (its own thread, during the scene)\n",
                 "context", context_start.ms);
+        fprintf(stderr, "timing:   %-24s %9.3f ms (its own thread, after the context)\n",
+                "target", context_start.target_ms);
     }
     if (options.verbose) {
         print_context(context);
     }
-    result = render_and_write(&options, context, scene, &clock, &compare_code);
+    result = render_and_write(&options, target, scene, &clock, &compare_code);
+    bv_target_destroy(target);
     int code = (result == BV_SUCCESS) ? compare_code : bvc_fail(result);
     bv_scene_destroy(scene);
     bv_context_destroy(context);
