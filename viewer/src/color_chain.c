@@ -102,38 +102,61 @@ static void store_texel(const filter_job *job, size_t at, const float *sum)
 }
 
 /* Even sides, the usual case: each texel is the plain mean of a 2x2 block, the same weights the
- * general taps give, summed in the same order, without their bookkeeping. */
-static void box_rows(uint32_t begin, uint32_t end, int worker, void *user)
+ * general taps give, summed in the same order, without their bookkeeping. `channels` and `srgb`
+ * are constants in each caller below, so that each combination compiles to its own loop. */
+static inline __attribute__((always_inline)) void box_rows_of(const filter_job *job, uint32_t begin,
+                                                              uint32_t end, const int channels,
+                                                              const bool srgb)
 {
-    (void)worker;
-    const filter_job *job = user;
-    int channels = job->channels;
     size_t source_stride = (size_t)job->source_width * (size_t)channels;
-    const float *table[4];
-    for (int c = 0; c < 4; c++) {
-        table[c] = to_float[job->srgb && c < 3];
-    }
+    const size_t step = (size_t)channels;
     for (uint32_t y = begin; y < end; y++) {
         size_t top = (size_t)(2 * y) * source_stride, bottom = top + source_stride;
-        for (int x = 0; x < job->width; x++) {
+        size_t out = (size_t)y * (size_t)job->width * step;
+        for (int x = 0; x < job->width; x++, out += step) {
             float sum[4];
-            size_t left = (size_t)(2 * x) * (size_t)channels;
+            size_t left = (size_t)(2 * x) * step;
             for (int c = 0; c < channels; c++) {
                 size_t a = top + left + (size_t)c, b = bottom + left + (size_t)c;
-                size_t step = (size_t)channels;
                 float v00, v01, v10, v11;
                 if (job->source_bytes) {
+                    const float *table = to_float[srgb && c < 3];
                     const uint8_t *s = job->source_bytes;
-                    v00 = table[c][s[a]], v01 = table[c][s[a + step]];
-                    v10 = table[c][s[b]], v11 = table[c][s[b + step]];
+                    v00 = table[s[a]], v01 = table[s[a + step]];
+                    v10 = table[s[b]], v11 = table[s[b + step]];
                 } else {
                     const float *s = job->source_means;
                     v00 = s[a], v01 = s[a + step], v10 = s[b], v11 = s[b + step];
                 }
                 sum[c] = 0.25f * v00 + 0.25f * v01 + 0.25f * v10 + 0.25f * v11;
             }
-            store_texel(job, ((size_t)y * (size_t)job->width + (size_t)x) * (size_t)channels, sum);
+            if (job->means) {
+                for (int c = 0; c < channels; c++) {
+                    job->means[out + (size_t)c] = sum[c];
+                }
+            }
+            if (job->bytes) {
+                for (int c = 0; c < channels; c++) {
+                    job->bytes[out + (size_t)c] = srgb && c < 3 ? encode_srgb(sum[c]) : encode_linear(sum[c]);
+                }
+            }
         }
+    }
+}
+
+static void box_rows(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)worker;
+    const filter_job *job = user;
+    switch (job->channels * 2 + job->srgb) {
+    case 2: box_rows_of(job, begin, end, 1, false); break;
+    case 3: box_rows_of(job, begin, end, 1, true); break;
+    case 4: box_rows_of(job, begin, end, 2, false); break;
+    case 5: box_rows_of(job, begin, end, 2, true); break;
+    case 6: box_rows_of(job, begin, end, 3, false); break;
+    case 7: box_rows_of(job, begin, end, 3, true); break;
+    case 8: box_rows_of(job, begin, end, 4, false); break;
+    default: box_rows_of(job, begin, end, 4, true); break;
     }
 }
 
@@ -190,19 +213,20 @@ bv_result bvi_color_chain_build(const bvi_image *source, bool srgb, int first_le
     out->levels[0] = (bvi_color_level){source->width, source->height,
                                        out->first_level == 0 ? source->pixels : NULL};
     int channels = source->channels;
-    /* Float means of two levels, the one being made and the one above; level 1 is the largest. */
-    size_t scratch = (size_t)bvi_mip_next_size(source->width) *
-                     (size_t)bvi_mip_next_size(source->height) * (size_t)channels;
-    float *means[2] = {NULL, NULL};
+    /* Float means of two levels, the one being made and the one above: odd levels in means[1]
+     * (level 1 the largest), even ones in means[0] (level 2 the largest); the last level keeps
+     * none. */
+    int width1 = bvi_mip_next_size(source->width), height1 = bvi_mip_next_size(source->height);
+    size_t level1 = (size_t)width1 * (size_t)height1 * (size_t)channels;
+    size_t level2 = (size_t)bvi_mip_next_size(width1) * (size_t)bvi_mip_next_size(height1) *
+                    (size_t)channels;
+    float *means[2] = {levels > 3 ? bvi_large_alloc(level2 * sizeof(float)) : NULL,
+                       levels > 2 ? bvi_large_alloc(level1 * sizeof(float)) : NULL};
     bvi_axis_taps *taps = bvi_large_alloc((size_t)(source->width + source->height) * sizeof *taps);
     bv_result result = BV_SUCCESS;
-    if (levels > 1) {
-        means[0] = bvi_large_alloc(scratch * sizeof(float));
-        means[1] = levels > 2 ? bvi_large_alloc(scratch * sizeof(float)) : NULL;
-        if (!taps || !means[0] || (levels > 2 && !means[1])) {
-            result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "mip chain of a %dx%d texture: out of memory",
-                              source->width, source->height);
-        }
+    if (!taps || (levels > 3 && !means[0]) || (levels > 2 && !means[1])) {
+        result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "mip chain of a %dx%d texture: out of memory",
+                          source->width, source->height);
     }
     const float *above = NULL;
     for (int i = 1; i < levels && result == BV_SUCCESS; i++) {

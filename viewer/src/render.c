@@ -2,6 +2,7 @@
  * uniforms and textures, opaque then blended draws. */
 #include "clock.h"
 #include "error.h"
+#include "large_alloc.h"
 #include "math3d.h"
 #include "programs.h"
 #include "render_defaults.h"
@@ -713,6 +714,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     /* Waiting here makes the render's cost visible where it is spent, not in the read-back. */
     glFinish();
+    bvi_large_trim(); /* the uploads are done: the blocks they freed go back */
     GLuint64 elapsed_ns = 0;
     glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
     target->last_frame_ms = (double)elapsed_ns / 1e6;

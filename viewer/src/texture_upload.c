@@ -1,8 +1,13 @@
 #include "texture_upload.h"
 
+#include "large_alloc.h"
+
 void bvi_texture_store_levels(const bvi_gl_layout *layout, bool immutable,
                               const bvi_encoded_level *levels, int first, int count)
 {
+    /* The driver allocates the texture now, at the render's largest: blocks kept for reuse that
+     * this texture's preparation did not take go back first, so that they add nothing to it. */
+    bvi_large_trim();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (immutable) {
         glTexStorage2D(GL_TEXTURE_2D, count - first, layout->internal, levels[first].width,
