@@ -40,7 +40,8 @@ endif()
 set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
                ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl ${CMAKE_SOURCE_DIR}/shaders/pbr.glsl
                ${CMAKE_SOURCE_DIR}/shaders/surface_frame.glsl
-               ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag)
+               ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag
+               ${CMAKE_SOURCE_DIR}/shaders/resolve.frag)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
 string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
 add_custom_command(
@@ -135,6 +136,8 @@ add_library(bumpview_core STATIC
     viewer/src/normal_encode.c
     viewer/src/tangents.c
     viewer/src/target.c
+    viewer/src/target_read.c
+    viewer/src/target_resolve.c
     viewer/src/texture_detail.c
     viewer/src/viewer_run.c
     viewer/src/viewer_script.c

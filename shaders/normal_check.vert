@@ -1,4 +1,5 @@
-// The decode check's full-screen triangle (viewer/src/normal_gpu_check.c): three vertices from
+// The decode check's full-screen triangle (viewer/src/normal_gpu_check.c; the MSAA resolve of
+// viewer/src/target_resolve.c draws it too): three vertices from
 // gl_VertexID alone, so no vertex buffer is needed; it covers the viewport with one primitive,
 // whose pixel centres are then exactly the texel centres of the level being checked.
 void main()

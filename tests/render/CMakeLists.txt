@@ -35,3 +35,11 @@ target_include_directories(test_texture_detail PRIVATE ${PROJECT_SOURCE_DIR}/vie
 target_link_libraries(test_texture_detail PRIVATE bv_render_util)
 add_test(NAME render.texture_detail_same_pixels COMMAND test_texture_detail ${BV_ASSETS_DIR})
 set_tests_properties(render.texture_detail_same_pixels PROPERTIES SKIP_RETURN_CODE 77)
+
+# The read-back (resolve and glReadPixels) gives the bytes it gave before it was made cheaper:
+# the old way is kept in the test as the reference.
+add_executable(test_readback test_readback.c)
+target_compile_options(test_readback PRIVATE ${BV_WARNINGS})
+target_include_directories(test_readback PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+target_link_libraries(test_readback PRIVATE bv_render_util)
+add_test(NAME render.readback_same_bytes COMMAND test_readback ${BV_ASSETS_DIR} ${BV_RENDER_OUT})

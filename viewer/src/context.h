@@ -27,6 +27,10 @@ struct bv_context {
     const char *glsl_version_line; /* "#version 450 core\n" or "#version 330 core\n" */
     bvi_program programs[BVI_MAX_PROGRAMS];
     int program_count;
+    /* The MSAA resolve's program for resolve_samples samples (target_resolve.c), built on the
+     * first resolve that needs it, and the empty vertex array it draws with. */
+    GLuint resolve_program, resolve_vertex_array;
+    int resolve_samples;
 };
 
 /* Makes the context current on this thread (each call of the API may come from another). */

@@ -12,6 +12,8 @@ extern const char bvi_shader_normal_decode_glsl[];
 /* The decode check (normal_gpu_check.c). */
 extern const char bvi_shader_normal_check_vert[];
 extern const char bvi_shader_normal_check_frag[];
+/* The MSAA resolve on llvmpipe (target_resolve.c), which draws normal_check.vert's triangle. */
+extern const char bvi_shader_resolve_frag[];
 extern const char bvi_shader_pbr_glsl[];
 extern const char bvi_shader_surface_frame_glsl[];
 

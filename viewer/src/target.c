@@ -1,10 +1,8 @@
 #include "target.h"
 
 #include "error.h"
-#include "large_alloc.h"
 
 #include <stdlib.h>
-#include <string.h>
 
 #define DEFAULT_WIDTH 640
 #define DEFAULT_HEIGHT 480
@@ -24,27 +22,68 @@ static GLuint make_renderbuffer(GLenum format, int samples, int width, int heigh
     return renderbuffer;
 }
 
+/* A multisample texture for the shader resolve to read. Fixed sample locations, as a framebuffer
+ * that mixes it with a renderbuffer requires. */
+static GLuint make_multisample_texture(GLenum format, int samples, int width, int height,
+                                       int *out_samples)
+{
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, format, width, height, GL_TRUE);
+    /* The driver may give more samples than asked; the resolve averages those it has. */
+    glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, out_samples);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    return texture;
+}
+
+static void delete_framebuffers(bv_target *target)
+{
+    GLuint framebuffers[] = {target->draw_framebuffer, target->resolve_framebuffer};
+    GLuint renderbuffers[] = {target->draw_depth, target->resolve_color};
+    glDeleteFramebuffers(2, framebuffers);
+    glDeleteRenderbuffers(2, renderbuffers);
+    if (target->resolve_in_shader) {
+        glDeleteTextures(1, &target->draw_color);
+    } else {
+        glDeleteRenderbuffers(1, &target->draw_color);
+    }
+    target->draw_framebuffer = target->resolve_framebuffer = 0;
+    target->draw_color = target->draw_depth = target->resolve_color = 0;
+}
+
 /* Colour is stored sRGB-encoded (GL_FRAMEBUFFER_SRGB encodes the shader's linear output), which
- * is what image files expect; the MSAA resolve then averages in linear space. */
+ * is what image files expect; the MSAA resolve then averages in linear space. With one sample
+ * there is nothing to resolve and no resolve framebuffer. */
 static bv_result build_framebuffers(bv_target *target)
 {
     int w = target->width, h = target->height;
-    target->draw_color = make_renderbuffer(GL_SRGB8_ALPHA8, target->samples, w, h);
-    target->draw_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, target->samples, w, h);
     glGenFramebuffers(1, &target->draw_framebuffer);
     glBindFramebuffer(GL_FRAMEBUFFER, target->draw_framebuffer);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              target->draw_color);
+    if (target->resolve_in_shader) {
+        target->draw_color = make_multisample_texture(GL_SRGB8_ALPHA8, target->samples, w, h,
+                                                      &target->samples);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                               target->draw_color, 0);
+    } else {
+        target->draw_color = make_renderbuffer(GL_SRGB8_ALPHA8, target->samples, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  target->draw_color);
+    }
+    target->draw_depth = make_renderbuffer(GL_DEPTH_COMPONENT24, target->samples, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                               target->draw_depth);
     GLenum draw_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
-    target->resolve_color = make_renderbuffer(GL_SRGB8_ALPHA8, 1, w, h);
-    glGenFramebuffers(1, &target->resolve_framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, target->resolve_framebuffer);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              target->resolve_color);
-    GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    GLenum resolve_status = GL_FRAMEBUFFER_COMPLETE;
+    if (target->samples > 1) {
+        target->resolve_color = make_renderbuffer(GL_SRGB8_ALPHA8, 1, w, h);
+        glGenFramebuffers(1, &target->resolve_framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, target->resolve_framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  target->resolve_color);
+        resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     GLenum error = glGetError();
@@ -92,7 +131,15 @@ bv_result bv_target_create(bv_context *context, const bv_target_desc *desc, bv_t
     }
     *target = (bv_target){.context = context, .width = width, .height = height, .samples = samples,
                           .last_frame_ms = -1.0};
+    target->resolve_in_shader = samples > 1 && bvi_resolve_in_shader_pays(context);
     result = build_framebuffers(target);
+    if (result != BV_SUCCESS && target->resolve_in_shader) {
+        /* A driver whose multisample textures will not go with its renderbuffers: the blit. */
+        delete_framebuffers(target);
+        target->samples = samples;
+        target->resolve_in_shader = false;
+        result = build_framebuffers(target);
+    }
     if (result != BV_SUCCESS) {
         bv_target_destroy(target);
         return result;
@@ -107,54 +154,10 @@ void bv_target_destroy(bv_target *target)
         return;
     }
     if (bvi_context_make_current(target->context) == BV_SUCCESS) {
-        GLuint framebuffers[] = {target->draw_framebuffer, target->resolve_framebuffer};
-        GLuint renderbuffers[] = {target->draw_color, target->draw_depth, target->resolve_color};
-        glDeleteFramebuffers(2, framebuffers);
-        glDeleteRenderbuffers(3, renderbuffers);
+        delete_framebuffers(target);
         glDeleteQueries(1, &target->timer_query);
     }
     free(target);
-}
-
-bv_result bvi_read_framebuffer(int width, int height, const char *what, bv_image *out_image)
-{
-    size_t row_bytes = (size_t)width * 3;
-    uint8_t *pixels = bvi_large_alloc(row_bytes * (size_t)height);
-    uint8_t *swap = malloc(row_bytes);
-    if (!pixels || !swap) {
-        bvi_large_free(pixels);
-        free(swap);
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s of %dx%d pixels: out of memory", what, width,
-                        height);
-    }
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels);
-    GLenum error = glGetError();
-    if (error != GL_NO_ERROR) {
-        bvi_large_free(pixels);
-        free(swap);
-        return bvi_fail(BV_ERROR_GL, "%s of %dx%d pixels failed (GL error 0x%x)", what, width,
-                        height, error);
-    }
-    /* OpenGL's first row is the bottom one; image files start at the top. */
-    for (int top = 0, bottom = height - 1; top < bottom; top++, bottom--) {
-        memcpy(swap, pixels + (size_t)top * row_bytes, row_bytes);
-        memcpy(pixels + (size_t)top * row_bytes, pixels + (size_t)bottom * row_bytes, row_bytes);
-        memcpy(pixels + (size_t)bottom * row_bytes, swap, row_bytes);
-    }
-    free(swap);
-    *out_image = (bv_image){.width = width, .height = height, .channels = 3, .pixels = pixels};
-    return BV_SUCCESS;
-}
-
-void bvi_target_resolve(bv_target *target)
-{
-    int w = target->width, h = target->height;
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->draw_framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target->resolve_framebuffer);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->resolve_framebuffer);
 }
 
 bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
