@@ -170,8 +170,7 @@ bv_result bv_target_read_image(bv_target *target, bv_image *out_image)
     if (result != BV_SUCCESS) {
         return result;
     }
-    bvi_target_resolve(target);
-    result = bvi_read_framebuffer(target->width, target->height, "read-back", out_image);
+    result = bvi_target_read(target, "read-back", out_image);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return result;
 }

@@ -29,7 +29,9 @@ bool bvi_resolve_in_shader_pays(const bv_context *context);
  * byte for byte, in either way. */
 void bvi_target_resolve(bv_target *target);
 /* Reads the bound read framebuffer (0, 0, width, height) as RGB, top row first; `what` names the
- * read in errors. */
+ * read in errors (target_read.c). */
 bv_result bvi_read_framebuffer(int width, int height, const char *what, bv_image *out_image);
+/* Resolves the target and reads it so, its image's memory touched meanwhile where that pays. */
+bv_result bvi_target_read(bv_target *target, const char *what, bv_image *out_image);
 
 #endif
