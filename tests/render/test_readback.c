@@ -1,15 +1,16 @@
 /* bv_target_read_image gives the bytes of the read-back bumpview had before it was made cheaper
  * (issue 7): that read-back is kept here as the reference. It blitted the multisampled target
  * into a single-sampled sRGB renderbuffer with GL_FRAMEBUFFER_SRGB on (as bv_render leaves it),
- * read that as GL_RGB and flipped the rows. Every debug view of the sample and two assets (lit and normal of two more),
- * both shading models, multisampled and not, at sizes whose rows split unevenly into the
- * read-back's strips, must match it byte for byte; so must a second read of the same frame, a
- * read with GL_FRAMEBUFFER_SRGB off, and the frame rendered again after the reads (the resolve
- * must leave the renderer's state as it was).
+ * read that as GL_RGB and flipped the rows. Every debug view of the sample and two assets (lit
+ * and normal of two more), both shading models, multisampled and not, at sizes whose rows split
+ * unevenly into the read-back's strips, must match it byte for byte; so must a second read of the same frame, a
+ * read with GL_FRAMEBUFFER_SRGB off, one through the fallback blit, and the frame rendered again
+ * after the reads (the resolve must leave the renderer's state as it was).
  * Where the comparison could pass by accident it is made to show that it can fail: the image must
  * not be blank, a resolve that averages without decoding sRGB must be told apart from the real
  * one at the edges, and on llvmpipe multisampled targets must take the shader resolve.
- * usage: test_readback ASSETS_DIR   (the assets' cases are skipped when they are absent) */
+ * usage: test_readback ASSETS_DIR OUT_DIR   (exits 77, skipped, when some asset is absent, after
+ * the cases it can run have passed) */
 #include "check.h"
 #include "render_util.h"
 #include "target.h"
@@ -167,8 +168,8 @@ static void run_view(bv_target *target, bv_scene *scene, const bv_view_desc *vie
           "%s: under 2%% of the pixels differ from the corner: nothing drawn?", label);
     compare_with_reference(target, &image, label, out_dir, t);
 
-    /* A resolve that skips the sRGB decode differs only at anti-aliased edges, by a few steps:
-     * the comparison has to see that. Small targets may have too few edges to tell. */
+    /* A resolve that skips the sRGB decode differs only where samples differ, at anti-aliased
+     * edges: the comparison has to see that. A tiny target may have too few edges to tell. */
     if (target->samples > 1 && pixels >= 161 * 121 && view->view == BV_VIEW_LIT) {
         bv_image raw = {0};
         int max_step = 0;
@@ -183,16 +184,22 @@ static void run_view(bv_target *target, bv_scene *scene, const bv_view_desc *vie
 }
 
 /* A second read of the same frame, one with GL_FRAMEBUFFER_SRGB left off (the window's present
- * turns it off), and the frame drawn again after the reads: all the same bytes. */
+ * turns it off), one through the blit the shader resolve falls back on, and the frame drawn
+ * again after the reads: all the same bytes. */
 static void run_repeats(bv_target *target, bv_scene *scene, const bv_view_desc *view,
                         const char *label)
 {
-    bv_image first = {0}, again = {0}, srgb_off = {0}, redrawn = {0};
+    bv_image first = {0}, again = {0}, srgb_off = {0}, redrawn = {0}, blitted = {0};
     bool ok = bv_render(target, scene, view) == BV_SUCCESS &&
               bv_target_read_image(target, &first) == BV_SUCCESS &&
               bv_target_read_image(target, &again) == BV_SUCCESS;
     glDisable(GL_FRAMEBUFFER_SRGB);
     ok = ok && bv_target_read_image(target, &srgb_off) == BV_SUCCESS;
+    /* The blit that the shader resolve falls back on, from the same multisample texture. */
+    bool in_shader = target->resolve_in_shader;
+    target->resolve_in_shader = false;
+    ok = ok && (!in_shader || bv_target_read_image(target, &blitted) == BV_SUCCESS);
+    target->resolve_in_shader = in_shader;
     ok = ok && bv_render(target, scene, view) == BV_SUCCESS &&
          bv_target_read_image(target, &redrawn) == BV_SUCCESS;
     CHECK(ok, "%s repeats: %s", label, bv_last_error());
@@ -203,11 +210,14 @@ static void run_repeats(bv_target *target, bv_scene *scene, const bv_view_desc *
               "%s: a read with GL_FRAMEBUFFER_SRGB off differs (by up to %d)", label, max_step);
         CHECK(count_differences(&first, &redrawn, &max_step) == 0,
               "%s: the frame drawn again after the reads differs (by up to %d)", label, max_step);
+        CHECK(!in_shader || count_differences(&first, &blitted, &max_step) == 0,
+              "%s: the fallback blit differs (by up to %d)", label, max_step);
     }
     bv_image_free(&first);
     bv_image_free(&again);
     bv_image_free(&srgb_off);
     bv_image_free(&redrawn);
+    bv_image_free(&blitted);
 }
 
 static void run_size(bv_context *context, bv_scene *scene, const char *scene_name,
@@ -254,6 +264,7 @@ int main(int argc, char **argv)
     }
     const char *assets = argv[1], *out_dir = argv[2];
     totals t = {0};
+    int missing = 0;
     for (size_t s = 0; s < sizeof scenes / sizeof scenes[0]; s++) {
         const scene_case *c = &scenes[s];
         char path[1024];
@@ -261,6 +272,7 @@ int main(int argc, char **argv)
         if (c->model) {
             rt_model_path(path, sizeof path, assets, c->model, c->variant, c->extension);
             if (!rt_require_file(path)) {
+                missing++;
                 continue;
             }
         }
@@ -290,5 +302,9 @@ int main(int argc, char **argv)
     printf("%d images compared with the old read-back, %d negative controls told apart\n",
            t.compared, t.negative_controls_told_apart);
     CHECK(t.compared > 0, "nothing was compared");
+    if (missing > 0 && check_failures == 0) {
+        printf("SKIPPED: %d of the models were missing (the sample passed)\n", missing);
+        return RT_SKIP;
+    }
     return check_exit_code();
 }
