@@ -14,7 +14,9 @@ helmet=$assets/DamagedHelmet/glTF-Binary/DamagedHelmet.glb
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+median() {
+    sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
 phase() { awk -v p="$2" '$1 == "timing:" && $2 == p { print $3 }' "$1" | median; }
 
 cases=("helmet-4x" "helmet-1x" "sample-4x")
@@ -50,7 +52,8 @@ for c in "${cases[@]}"; do
     for p in read-back target total; do
         old=$(phase "$work/$c-baseline" "$p")
         new=$(phase "$work/$c-measured" "$p")
-        line+=$(awk -v p="$p" -v o="$old" -v n="$new" 'BEGIN { printf "  %s %.1f -> %.1f (%.2f)", p, o, n, n / o }')
+        line+=$(awk -v p="$p" -v o="$old" -v n="$new" \
+            'BEGIN { printf "  %s %.1f -> %.1f (%.2f)", p, o, n, n / o }')
     done
     echo "$line"
 done

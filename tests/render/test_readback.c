@@ -3,9 +3,9 @@
  * into a single-sampled sRGB renderbuffer with GL_FRAMEBUFFER_SRGB on (as bv_render leaves it),
  * read that as GL_RGB and flipped the rows. Every debug view of the sample and two assets (lit
  * and normal of two more), both shading models, multisampled and not, at sizes whose rows split
- * unevenly into the read-back's strips, must match it byte for byte; so must a second read of the same frame, a
- * read with GL_FRAMEBUFFER_SRGB off, one through the fallback blit, and the frame rendered again
- * after the reads (the resolve must leave the renderer's state as it was).
+ * unevenly into the read-back's strips, must match it byte for byte; so must a second read of
+ * the same frame, a read with GL_FRAMEBUFFER_SRGB off, one through the fallback blit, and the
+ * frame rendered again after the reads (the resolve must leave the renderer's state as it was).
  * Where the comparison could pass by accident it is made to show that it can fail: the image must
  * not be blank, a resolve that averages without decoding sRGB must be told apart from the real
  * one at the edges, and on llvmpipe multisampled targets must take the shader resolve.
@@ -205,7 +205,8 @@ static void run_repeats(bv_target *target, bv_scene *scene, const bv_view_desc *
     CHECK(ok, "%s repeats: %s", label, bv_last_error());
     if (ok) {
         int max_step = 0;
-        CHECK(count_differences(&first, &again, &max_step) == 0, "%s: a second read differs", label);
+        CHECK(count_differences(&first, &again, &max_step) == 0, "%s: a second read differs",
+              label);
         CHECK(count_differences(&first, &srgb_off, &max_step) == 0,
               "%s: a read with GL_FRAMEBUFFER_SRGB off differs (by up to %d)", label, max_step);
         CHECK(count_differences(&first, &redrawn, &max_step) == 0,
@@ -226,7 +227,8 @@ static void run_size(bv_context *context, bv_scene *scene, const char *scene_nam
     bv_target *target = NULL;
     bv_target_desc desc = {.width = size->width, .height = size->height, .samples = size->samples};
     if (bv_target_create(context, &desc, &target) != BV_SUCCESS) {
-        CHECK(false, "%s: target %dx%d: %s", scene_name, size->width, size->height, bv_last_error());
+        CHECK(false, "%s: target %dx%d: %s", scene_name, size->width, size->height,
+              bv_last_error());
         return;
     }
     if (strstr(context->gl_renderer, "llvmpipe")) {
@@ -279,8 +281,9 @@ int main(int argc, char **argv)
         /* A context per scene: each keeps at most 64 shader variants. */
         bv_context *context = NULL;
         bv_scene *scene = NULL;
+        bv_scene_desc scene_desc = {.path = c->model ? path : NULL};
         if (bv_context_create(&(bv_context_desc){0}, &context) != BV_SUCCESS ||
-            bv_scene_create(&(bv_scene_desc){.path = c->model ? path : NULL}, &scene) != BV_SUCCESS) {
+            bv_scene_create(&scene_desc, &scene) != BV_SUCCESS) {
             CHECK(false, "%s: %s", name, bv_last_error());
             bv_context_destroy(context);
             continue;
