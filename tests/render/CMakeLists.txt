@@ -42,3 +42,12 @@ add_test(NAME render.color_layouts_same_pixels
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/color_layouts_test.py
                  $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/color_layouts)
 set_tests_properties(render.color_layouts_same_pixels PROPERTIES SKIP_RETURN_CODE 77)
+
+# The read-back (resolve and glReadPixels) gives the bytes it gave before it was made cheaper:
+# the old way is kept in the test as the reference.
+add_executable(test_readback test_readback.c)
+target_compile_options(test_readback PRIVATE ${BV_WARNINGS})
+target_include_directories(test_readback PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+target_link_libraries(test_readback PRIVATE bv_render_util)
+add_test(NAME render.readback_same_bytes COMMAND test_readback ${BV_ASSETS_DIR} ${BV_RENDER_OUT})
+set_tests_properties(render.readback_same_bytes PROPERTIES SKIP_RETURN_CODE 77)
