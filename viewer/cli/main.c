@@ -318,6 +318,7 @@ static int run_shot(int argc, char **argv)
     int code = (result == BV_SUCCESS) ? compare_code : bvc_fail(result);
     bv_scene_destroy(scene);
     bv_context_destroy(context);
+    phase_done(&clock, "teardown");
     if (options.timings && (code == EXIT_OK || code == EXIT_DIFFERENT)) {
         struct rusage usage;
         getrusage(RUSAGE_SELF, &usage);
