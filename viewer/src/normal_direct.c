@@ -315,6 +315,9 @@ static void level0_rows(uint32_t begin, uint32_t end, int worker, void *user)
     for (uint32_t y = begin; y < end; y++) {
         size_t first = (size_t)y * width;
         for (int f = 0; f < job->desc->format_count; f++) {
+            if (!job->out[f]) {
+                continue; /* the image's own bytes */
+            }
             bv_normal_format format = job->desc->formats[f];
             size_t bytes = bvi_normal_texel_bytes(format);
             uint8_t *out = &job->out[f][first * bytes];
@@ -340,8 +343,9 @@ static void level0_rows(uint32_t begin, uint32_t end, int worker, void *user)
 }
 
 /* The level's output buffers, or NULL ones above the first level. */
-static bv_result allocate_outputs(const bvi_normal_encode_desc *desc, int level, int width,
-                                  int height, bvi_normal_encoded *out, level_job *job)
+static bv_result allocate_outputs(const bvi_image *image, const bvi_normal_encode_desc *desc,
+                                  int level, int width, int height, bvi_normal_encoded *out,
+                                  level_job *job)
 {
     size_t texels = (size_t)width * (size_t)height;
     for (int f = 0; f < desc->format_count; f++) {
@@ -350,6 +354,13 @@ static bv_result allocate_outputs(const bvi_normal_encode_desc *desc, int level,
         out->maps[f].level_count = level + 1;
         job->out[f] = NULL;
         if (level < out->maps[f].first_level) {
+            continue;
+        }
+        /* RGB8 of an RGB image: level 0 is the image's own bytes, uploaded from there. */
+        if (level == 0 && desc->formats[f] == BV_NORMAL_FORMAT_RGB8 && image->channels == 3) {
+            *encoded = (bvi_encoded_level){.width = width, .height = height,
+                                           .data = image->pixels, .bytes = texels * 3,
+                                           .borrowed = true};
             continue;
         }
         job->out[f] = bvi_large_alloc(texels * bvi_normal_texel_bytes(desc->formats[f]));
@@ -369,7 +380,8 @@ static bv_result allocate_outputs(const bvi_normal_encode_desc *desc, int level,
             if (!job->toksvig) {
                 return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "Toksvig level %d: out of memory", level);
             }
-            *lengths = (bvi_encoded_level){width, height, job->toksvig, texels};
+            *lengths = (bvi_encoded_level){.width = width, .height = height,
+                                           .data = job->toksvig, .bytes = texels};
         }
     }
     return BV_SUCCESS;
@@ -435,7 +447,7 @@ static bv_result encode_levels(const bvi_image *source, const bvi_normal_encode_
         /* Level 0 also counts the source when there is no level 1 to do it. */
         level_job job = {.source = source, .width = width, .height = height, .desc = desc,
                          .scratch = scratch, .stats = levels == 1 ? counts : NULL};
-        result = allocate_outputs(desc, 0, width, height, out, &job);
+        result = allocate_outputs(source, desc, 0, width, height, out, &job);
         if (result == BV_SUCCESS && first == 0) {
             bvi_parallel_for((uint32_t)height,
                              threads_for(desc->threads, (size_t)width * (size_t)height),
@@ -454,7 +466,7 @@ static bv_result encode_levels(const bvi_image *source, const bvi_normal_encode_
                          .scratch = scratch, .stats = i == 1 ? counts : NULL};
         bvi_mip_taps(above_width, width, taps);
         bvi_mip_taps(above_height, height, taps + width);
-        result = allocate_outputs(desc, i, width, height, out, &job);
+        result = allocate_outputs(source, desc, i, width, height, out, &job);
         if (result == BV_SUCCESS) {
             bvi_parallel_for((uint32_t)height, threads_for(desc->threads, (size_t)width * (size_t)height),
                              level_rows, &job);

@@ -242,7 +242,9 @@ bv_result bvi_normal_map_encode_from(const bvi_image *source, const bvi_normal_c
 void bvi_encoded_map_free(bvi_encoded_map *map)
 {
     for (int i = 0; i < map->level_count; i++) {
-        bvi_large_free(map->levels[i].data);
+        if (!map->levels[i].borrowed) {
+            bvi_large_free(map->levels[i].data);
+        }
     }
     *map = (bvi_encoded_map){0};
 }

@@ -56,6 +56,7 @@ typedef struct bvi_encoded_level {
     int width, height;
     uint8_t *data;
     size_t bytes;
+    bool borrowed; /* data is the source image's own bytes: not freed with the map */
 } bvi_encoded_level;
 
 typedef struct bvi_encoded_map {

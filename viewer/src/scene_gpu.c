@@ -161,8 +161,10 @@ static bv_result upload_chain(bv_scene *scene, const bvi_image *image, const bvi
     bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
     for (int i = 0; i < chain.level_count; i++) {
         const bvi_color_level *level = &chain.levels[i];
-        levels[i] = (bvi_encoded_level){level->width, level->height, (uint8_t *)level->pixels,
-                                        (size_t)level->width * (size_t)level->height * (size_t)layout->channels};
+        levels[i] = (bvi_encoded_level){
+            .width = level->width, .height = level->height, .data = (uint8_t *)level->pixels,
+            .bytes = (size_t)level->width * (size_t)level->height * (size_t)layout->channels,
+            .borrowed = true};
     }
     glGenTextures(1, texture);
     glBindTexture(GL_TEXTURE_2D, *texture);
