@@ -5,6 +5,12 @@ target_compile_options(test_render PRIVATE ${BV_WARNINGS})
 target_link_libraries(test_render PRIVATE bumpview_core m)
 add_test(NAME api.render COMMAND test_render ${CMAKE_CURRENT_BINARY_DIR})
 
+# A context made on one thread renders on another after bv_context_detach, and not before.
+add_executable(test_context_thread test_context_thread.c)
+target_compile_options(test_context_thread PRIVATE ${BV_WARNINGS})
+target_link_libraries(test_context_thread PRIVATE bumpview_core pthread)
+add_test(NAME api.context_detach COMMAND test_context_thread)
+
 add_executable(test_sample_glb test_sample_glb.c)
 target_compile_options(test_sample_glb PRIVATE ${BV_WARNINGS})
 add_test(NAME sample.write_glb COMMAND write_sample_glb ${CMAKE_CURRENT_BINARY_DIR}/sample.glb)

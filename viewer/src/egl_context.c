@@ -297,7 +297,13 @@ bv_result bvi_context_make_current(bv_context *context)
         return BV_SUCCESS;
     }
     if (!eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, context->egl_context)) {
-        return bvi_fail(BV_ERROR_GL, "eglMakeCurrent failed (0x%x)", (unsigned)eglGetError());
+        EGLint error = eglGetError();
+        if (error == EGL_BAD_ACCESS) {
+            return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
+                            "the context is current on another thread: call bv_context_detach "
+                            "there first (eglMakeCurrent: EGL_BAD_ACCESS)");
+        }
+        return bvi_fail(BV_ERROR_GL, "eglMakeCurrent failed (0x%x)", (unsigned)error);
     }
     return BV_SUCCESS;
 }
