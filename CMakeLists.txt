@@ -98,6 +98,7 @@ add_library(bumpview_core STATIC
     viewer/src/egl_context.c
     viewer/src/error.c
     viewer/src/flat_normals.c
+    viewer/src/gl_state.c
     viewer/src/half_float.c
     viewer/src/image.c
     viewer/src/image_codec.c

@@ -3,6 +3,7 @@
 #include "angle_stats.h"
 #include "context.h"
 #include "error.h"
+#include "gl_state.h"
 #include "large_alloc.h"
 #include "shader_sources.h"
 
@@ -16,56 +17,6 @@ static bv_result build_program(const bv_context *context, bv_normal_format forma
     const char *fragment_parts[] = {context->glsl_version_line, bvi_normal_format_define(format),
                                     bvi_shader_normal_decode_glsl, bvi_shader_normal_check_frag};
     return bvi_program_build(vertex_parts, 2, fragment_parts, 4, "normal_check", out);
-}
-
-/* The GL state the check changes, to be put back for the renderer. */
-typedef struct saved_state {
-    GLint framebuffer, program, vertex_array, texture, active_texture, viewport[4];
-    GLint pack_alignment;
-    GLboolean blend, scissor, depth, cull;
-} saved_state;
-
-static saved_state save_state(void)
-{
-    saved_state s;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.framebuffer);
-    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vertex_array);
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &s.texture);
-    glGetIntegerv(GL_VIEWPORT, s.viewport);
-    glGetIntegerv(GL_PACK_ALIGNMENT, &s.pack_alignment);
-    s.blend = glIsEnabled(GL_BLEND);
-    s.scissor = glIsEnabled(GL_SCISSOR_TEST);
-    s.depth = glIsEnabled(GL_DEPTH_TEST);
-    s.cull = glIsEnabled(GL_CULL_FACE);
-    return s;
-}
-
-static void set_enabled(GLenum capability, GLboolean enabled)
-{
-    if (enabled) {
-        glEnable(capability);
-    } else {
-        glDisable(capability);
-    }
-}
-
-static void restore_state(const saved_state *s)
-{
-    glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)s->framebuffer);
-    glUseProgram((GLuint)s->program);
-    glBindVertexArray((GLuint)s->vertex_array);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)s->texture);
-    glActiveTexture((GLenum)s->active_texture);
-    glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
-    glPixelStorei(GL_PACK_ALIGNMENT, s->pack_alignment);
-    set_enabled(GL_BLEND, s->blend);
-    set_enabled(GL_SCISSOR_TEST, s->scissor);
-    set_enabled(GL_DEPTH_TEST, s->depth);
-    set_enabled(GL_CULL_FACE, s->cull);
 }
 
 /* Renders one level's decoded normals into an RGBA32F texture of the level's size and reads them
@@ -142,7 +93,7 @@ bv_result bvi_normal_gpu_check(bv_context *context, GLuint texture, const bvi_en
     for (int i = 0; i < 8 && glGetError() != GL_NO_ERROR; i++) {
     }
 
-    saved_state saved = save_state();
+    bvi_gl_state saved = bvi_gl_state_save(GL_TEXTURE_2D);
     GLuint program = 0, framebuffer = 0, vertex_array = 0;
     bv_result result = build_program(context, map->format, &program);
     if (result == BV_SUCCESS) {
@@ -171,7 +122,7 @@ bv_result bvi_normal_gpu_check(bv_context *context, GLuint texture, const bvi_en
     if (result == BV_SUCCESS && error != GL_NO_ERROR) {
         result = bvi_fail(BV_ERROR_GL, "normal-map decode check failed (GL error 0x%x)", error);
     }
-    restore_state(&saved);
+    bvi_gl_state_restore(&saved);
     glDeleteVertexArrays(1, &vertex_array);
     glDeleteFramebuffers(1, &framebuffer);
     glDeleteProgram(program);

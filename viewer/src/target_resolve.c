@@ -5,6 +5,7 @@
  * (shaders/resolve.frag) is compiled once per machine and then loaded from that cache, 5 ms. */
 #include "target.h"
 
+#include "gl_state.h"
 #include "shader_sources.h"
 
 #include <stdio.h>
@@ -40,55 +41,11 @@ static bool use_program(bv_context *context, int samples)
     return true;
 }
 
-static void set_enabled(GLenum capability, GLboolean enabled)
-{
-    if (enabled) {
-        glEnable(capability);
-    } else {
-        glDisable(capability);
-    }
-}
-
-/* The state the draw changes, put back afterwards for the renderer and the window. */
-typedef struct draw_state {
-    GLint program, vertex_array, active_texture, texture, viewport[4];
-    GLboolean blend, depth, cull, scissor;
-} draw_state;
-
-static draw_state save_draw_state(void)
-{
-    draw_state s;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vertex_array);
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &s.texture);
-    glGetIntegerv(GL_VIEWPORT, s.viewport);
-    s.blend = glIsEnabled(GL_BLEND);
-    s.depth = glIsEnabled(GL_DEPTH_TEST);
-    s.cull = glIsEnabled(GL_CULL_FACE);
-    s.scissor = glIsEnabled(GL_SCISSOR_TEST);
-    return s;
-}
-
-static void restore_draw_state(const draw_state *s)
-{
-    glUseProgram((GLuint)s->program);
-    glBindVertexArray((GLuint)s->vertex_array);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, (GLuint)s->texture); /* unit 0 is still active */
-    glActiveTexture((GLenum)s->active_texture);
-    glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
-    set_enabled(GL_BLEND, s->blend);
-    set_enabled(GL_DEPTH_TEST, s->depth);
-    set_enabled(GL_CULL_FACE, s->cull);
-    set_enabled(GL_SCISSOR_TEST, s->scissor);
-}
-
 /* One triangle over the resolve framebuffer, each pixel the mean of the draw texture's samples.
  * False, with nothing drawn, when the program cannot be built. */
 static bool resolve_with_shader(bv_target *target)
 {
-    draw_state saved = save_draw_state();
+    bvi_gl_state saved = bvi_gl_state_save(GL_TEXTURE_2D_MULTISAMPLE);
     bool built = use_program(target->context, target->samples);
     if (built) {
         glBindFramebuffer(GL_FRAMEBUFFER, target->resolve_framebuffer);
@@ -101,7 +58,7 @@ static bool resolve_with_shader(bv_target *target)
         glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, target->draw_color);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    restore_draw_state(&saved);
+    bvi_gl_state_restore(&saved);
     return built;
 }
 
@@ -126,7 +83,7 @@ void bvi_target_resolve(bv_target *target)
             glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target->resolve_framebuffer);
             glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
         }
-        set_enabled(GL_FRAMEBUFFER_SRGB, srgb);
+        bvi_gl_set_enabled(GL_FRAMEBUFFER_SRGB, srgb);
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     /* One sample: the draw framebuffer is read as it is, the copy a blit would make spared. */
