@@ -63,3 +63,11 @@ add_executable(orbit_bench orbit_bench.c)
 target_compile_options(orbit_bench PRIVATE ${BV_WARNINGS})
 target_compile_definitions(orbit_bench PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(orbit_bench PRIVATE bumpview_core)
+
+# The CPU side of texture preparation on one image: the direct normal-map encoder against the
+# float chain, and colour chains (texture_prep_bench IMAGE [RUNS]).
+add_executable(texture_prep_bench texture_prep_bench.c)
+target_compile_options(texture_prep_bench PRIVATE ${BV_WARNINGS})
+target_compile_definitions(texture_prep_bench PRIVATE _POSIX_C_SOURCE=200809L)
+target_include_directories(texture_prep_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+target_link_libraries(texture_prep_bench PRIVATE bumpview_core)
