@@ -31,6 +31,7 @@ endforeach()
 # Uploading only the mip levels a view can sample leaves every pixel as it was.
 add_executable(test_texture_detail test_texture_detail.c)
 target_compile_options(test_texture_detail PRIVATE ${BV_WARNINGS})
+target_compile_definitions(test_texture_detail PRIVATE _POSIX_C_SOURCE=200809L)
 target_include_directories(test_texture_detail PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
 target_link_libraries(test_texture_detail PRIVATE bv_render_util)
 add_test(NAME render.texture_detail_same_pixels COMMAND test_texture_detail ${BV_ASSETS_DIR})

@@ -9,7 +9,9 @@
 #include "scene.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 typedef struct detail_case {
     const char *model, *variant, *extension;
@@ -123,6 +125,22 @@ static void check_dropped_images(const char *path, const detail_case *large, con
           "before the render: %zu decoded bytes, %d of %u images with their file bytes", held_before,
           kept_encoded, scene->data.image_count);
     CHECK(!ok || held_after == 0, "after the render %zu decoded bytes are still held", held_after);
+    /* Exported after the drop: the images are decoded again for the file, the scene unchanged. */
+    char exported[] = "/tmp/bv_dropped_XXXXXX";
+    int fd = mkstemp(exported);
+    ok = ok && fd >= 0;
+    bv_scene *reloaded = NULL;
+    bool written = ok && bv_scene_write_glb(scene, exported, NULL) == BV_SUCCESS &&
+                   bv_scene_create(&(bv_scene_desc){.path = exported}, &reloaded) == BV_SUCCESS;
+    int ignored = 0;
+    CHECK(written && reloaded->data.image_count == scene->data.image_count &&
+              decoded_bytes(scene, &ignored) == 0,
+          "export after dropping the images: %s", bv_last_error());
+    bv_scene_destroy(reloaded);
+    if (fd >= 0) {
+        close(fd);
+        unlink(exported);
+    }
     ok = ok && render_once(path, &cases[0], true, &small_kept, NULL);
     size_t differing = 0;
     CHECK(ok && same_pixels(&small, &small_kept, &differing),

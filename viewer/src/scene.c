@@ -3,6 +3,8 @@
 #include "error.h"
 #include "flat_normals.h"
 #include "glue.h"
+#include "image_codec.h"
+#include "large_alloc.h"
 #include "math3d.h"
 #include "sample_scene.h"
 #include "scene_load.h"
@@ -200,5 +202,41 @@ bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_e
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_write_glb: NULL argument");
     }
     bv_export_desc defaults = {0};
-    return bvi_glue_write_glb(&scene->data, (desc ? desc : &defaults)->generated_tangents, path);
+    bool generated = (desc ? desc : &defaults)->generated_tangents;
+    const bvi_scene_data *data = &scene->data;
+    bool dropped = false;
+    for (uint32_t i = 0; i < data->image_count; i++) {
+        dropped = dropped || (!data->images[i].pixels && data->images[i].encoded);
+    }
+    if (!dropped) {
+        return bvi_glue_write_glb(data, generated, path);
+    }
+    /* Images dropped after an upload (drop_decoded_images) are decoded again for the file, into
+     * a copy of the image list: the scene stays as it was. */
+    bvi_scene_data copy = *data;
+    copy.images = calloc(data->image_count, sizeof *copy.images);
+    if (!copy.images) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
+    }
+    bv_result result = BV_SUCCESS;
+    for (uint32_t i = 0; i < data->image_count && result == BV_SUCCESS; i++) {
+        const bvi_image *image = &data->images[i];
+        copy.images[i] = *image;
+        if (!image->pixels && image->encoded) {
+            bvi_image decoded = {0};
+            result = bvi_image_decode(image->name, image->encoded, image->encoded_size,
+                                      scene->max_image_side, &decoded);
+            copy.images[i].pixels = decoded.pixels;
+        }
+    }
+    if (result == BV_SUCCESS) {
+        result = bvi_glue_write_glb(&copy, generated, path);
+    }
+    for (uint32_t i = 0; i < data->image_count; i++) {
+        if (copy.images[i].pixels != data->images[i].pixels) {
+            bvi_large_free(copy.images[i].pixels);
+        }
+    }
+    free(copy.images);
+    return result;
 }
