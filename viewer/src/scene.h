@@ -48,8 +48,8 @@ bv_result bvi_scene_texture(bv_scene *scene, int image, bvi_color_space space, i
                             GLuint *out);
 /* The image as a normal map (scene_normal_maps.c): in `format`, with `toksvig` its map of mean
  * lengths too, with `reference` also as rgb16f (the error view's reference); what is not asked
- * for is 0. Everything missing is made from one float mip chain. Each texture holds at least the
- * levels from `first_level` down. */
+ * for is 0. Everything missing is made in one pass over the image (bvi_normal_maps_encode).
+ * Each texture holds at least the levels from `first_level` down. */
 typedef struct bvi_normal_request {
     bv_normal_format format;
     bool toksvig, reference;
