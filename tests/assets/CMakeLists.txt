@@ -31,6 +31,8 @@ target_include_directories(test_codecs PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src
 target_link_libraries(test_codecs PRIVATE bumpview_core)
 add_test(NAME assets.codecs_match_oiio COMMAND test_codecs ${BV_ASSETS_DIR})
 set_tests_properties(assets.codecs_match_oiio PROPERTIES SKIP_RETURN_CODE 77)
+# Our PNG writer: what it writes, OpenImageIO and our decoder read back as written.
+add_test(NAME assets.png_writer COMMAND test_codecs --write ${CMAKE_CURRENT_BINARY_DIR}/png-written)
 # ...and every kind of PNG (bit depths, palettes, transparency, interlacing), made by the test.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME assets.codecs_png_kinds

@@ -2,10 +2,14 @@
  * to the same size, channel count and bytes through both. OpenImageIO was the project's decoder
  * before the codecs replaced it for start-up time, so any difference is a regression.
  * usage: test_codecs DIR [png]   (exits 77, skipped, when DIR is absent; `png`: a folder of PNGs
- * only, else both kinds must be there) */
+ * only, else both kinds must be there)
+ *        test_codecs --write DIR   our PNG writer (its image data filtered and deflated in parts
+ * on two threads): images of 1 to 4 channels and sizes that split unevenly, written to DIR, read
+ * back by OpenImageIO and by our decoder, each giving the bytes written */
 #define _XOPEN_SOURCE 700
 #include "check.h"
 #include "image_codec.h"
+#include "image_file.h"
 #include "large_alloc.h"
 #include "oiio_loader.h"
 
@@ -97,8 +101,59 @@ static int visit(const char *path, const struct stat *info, int type, struct FTW
     return 0;
 }
 
+/* Texels with smooth runs and noise, so that the filter and the compressor both have work. */
+static void fill(uint8_t *pixels, int width, int height, int channels, uint32_t seed)
+{
+    for (int y = 0; y < height; y++) {
+        for (int x = 0; x < width; x++) {
+            for (int c = 0; c < channels; c++) {
+                seed = seed * 1664525u + 1013904223u;
+                uint8_t smooth = (uint8_t)(x * 3 + y * 5 + c * 40);
+                pixels[((size_t)y * (size_t)width + (size_t)x) * (size_t)channels + (size_t)c] =
+                    (seed >> 28) < 3 ? (uint8_t)(seed >> 20) : smooth;
+            }
+        }
+    }
+}
+
+static int test_writer(const char *directory)
+{
+    const int sizes[][2] = {{1, 1}, {7, 3}, {33, 63}, {33, 64}, {65, 65}, {200, 127}, {1280, 720}};
+    mkdir(directory, 0755);
+    for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+        for (int channels = 1; channels <= 4; channels++) {
+            int w = sizes[s][0], h = sizes[s][1];
+            size_t count = (size_t)w * (size_t)h * (size_t)channels;
+            uint8_t *pixels = malloc(count);
+            fill(pixels, w, h, channels, (uint32_t)(s * 4 + (size_t)channels));
+            char path[4096];
+            snprintf(path, sizeof path, "%s/written_%dx%dx%d.png", directory, w, h, channels);
+            CHECK(bvi_image_write_file(path, w, h, channels, pixels) == BV_SUCCESS, "%s: %s", path,
+                  bv_last_error());
+            compare_file(path); /* ours and OpenImageIO's decodes agree */
+            size_t size = 0;
+            uint8_t *bytes = read_file(path, &size);
+            bvi_image back = {0};
+            bool read = bytes && bvi_image_decode(path, bytes, size, UINT32_MAX, &back) == BV_SUCCESS;
+            CHECK(read && back.width == w && back.height == h && back.channels == channels &&
+                      memcmp(back.pixels, pixels, count) == 0,
+                  "%s: read back other texels than were written", path);
+            bvi_large_free(back.pixels);
+            free(bytes);
+            free(pixels);
+        }
+    }
+    printf("%d written PNGs read back the same by OpenImageIO and our decoder\n", files_compared);
+    CHECK(files_compared == (int)(sizeof sizes / sizeof sizes[0]) * 4, "only %d files compared",
+          files_compared);
+    return check_exit_code();
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 3 && strcmp(argv[1], "--write") == 0) {
+        return test_writer(argv[2]);
+    }
     bool png_only = argc == 3 && strcmp(argv[2], "png") == 0;
     if (argc != 2 && !png_only) {
         fprintf(stderr, "usage: test_codecs DIR [png]\n");

@@ -1,12 +1,14 @@
-/* PNG through libpng: decoding from memory into 8-bit texels, encoding screenshots. libpng
- * reports errors by longjmp; each call keeps its own jmp_buf and nothing it allocated survives
- * one. */
+/* PNG through libpng: decoding from memory into 8-bit texels, encoding screenshots (their image
+ * data filtered and compressed here, on both cores). libpng reports errors by longjmp; each call
+ * keeps its own jmp_buf and nothing it allocated survives one. */
 #include "image_codec.h"
 
 #include "error.h"
 #include "large_alloc.h"
+#include "parallel.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <ctype.h>
 #include <setjmp.h>
@@ -182,6 +184,128 @@ static void flush_nothing(png_structp png)
     (void)png; /* the sink writes whole buffers; there is nothing to flush */
 }
 
+/* ---- screenshots: filtered and deflated on both cores ---------------------------------------- */
+
+/* The image's rows in `slices` parts, each filtered (Paeth) and deflated on a thread of its own:
+ * a raw deflate stream per part, every part but the last ended by a sync flush so that they
+ * join into one stream (as pigz does), the zlib header before and the Adler-32 of the whole
+ * after. Each part starts without the previous one's window, which costs a few hundred bytes. */
+#define PNG_SLICES 2
+
+typedef struct deflate_slice {
+    const uint8_t *pixels;
+    size_t stride;
+    int channels, height, slices;
+    uint8_t *out[PNG_SLICES];
+    size_t out_size[PNG_SLICES], out_capacity[PNG_SLICES];
+    uLong adler[PNG_SLICES], length[PNG_SLICES];
+    bool failed[PNG_SLICES];
+} deflate_slice;
+
+static uint8_t paeth(int a, int b, int c)
+{
+    int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+    return (uint8_t)(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+/* Row y filtered into `out` (its filter byte first). */
+static void filter_row(const deflate_slice *job, int y, uint8_t *out)
+{
+    const uint8_t *row = job->pixels + (size_t)y * job->stride;
+    const uint8_t *up = y > 0 ? row - job->stride : NULL;
+    size_t bpp = (size_t)job->channels;
+    out[0] = 4; /* Paeth */
+    for (size_t i = 0; i < job->stride; i++) {
+        int a = i >= bpp ? row[i - bpp] : 0, b = up ? up[i] : 0, c = up && i >= bpp ? up[i - bpp] : 0;
+        out[1 + i] = (uint8_t)(row[i] - paeth(a, b, c));
+    }
+}
+
+static void deflate_rows(uint32_t begin, uint32_t end, int worker, void *user)
+{
+    (void)begin, (void)end;
+    deflate_slice *job = user;
+    int first = job->height * worker / job->slices, last = job->height * (worker + 1) / job->slices;
+    bool final = worker == job->slices - 1;
+    z_stream z = {0};
+    uint8_t *row = malloc(job->stride + 1);
+    /* zlib level 1 with the filtered strategy: on a 1280x720 screenshot of DamagedHelmet 47 ms
+     * and 405 KB through libpng on one core, against 94 ms and 381 KB for level 3 with libpng's
+     * adaptive filter choice and 240 ms and 337 KB for its defaults (best of 3, loaded machine).
+     * Screenshots are written far more often than they are kept. */
+    if (!row || deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_FILTERED) != Z_OK) {
+        free(row);
+        job->failed[worker] = true;
+        return;
+    }
+    uLong length = (uLong)(last - first) * (uLong)(job->stride + 1);
+    job->out_capacity[worker] = deflateBound(&z, length) + 16; /* pages touched only as written */
+    job->out[worker] = malloc(job->out_capacity[worker]);
+    job->adler[worker] = adler32(0L, Z_NULL, 0);
+    job->length[worker] = length;
+    z.next_out = job->out[worker];
+    z.avail_out = (uInt)job->out_capacity[worker];
+    bool ok = job->out[worker] != NULL;
+    for (int y = first; y < last && ok; y++) {
+        filter_row(job, y, row);
+        job->adler[worker] = adler32(job->adler[worker], row, (uInt)(job->stride + 1));
+        z.next_in = row;
+        z.avail_in = (uInt)(job->stride + 1);
+        ok = deflate(&z, y + 1 < last ? Z_NO_FLUSH : final ? Z_FINISH : Z_SYNC_FLUSH) != Z_STREAM_ERROR &&
+             z.avail_in == 0;
+    }
+    if (first == last && ok) { /* an empty part still closes the stream when it is the last */
+        ok = deflate(&z, final ? Z_FINISH : Z_SYNC_FLUSH) != Z_STREAM_ERROR;
+    }
+    job->out_size[worker] = job->out_capacity[worker] - z.avail_out;
+    job->failed[worker] = !ok;
+    deflateEnd(&z);
+    free(row);
+}
+
+static void put_be32(uint8_t *out, uLong value)
+{
+    out[0] = (uint8_t)(value >> 24), out[1] = (uint8_t)(value >> 16);
+    out[2] = (uint8_t)(value >> 8), out[3] = (uint8_t)value;
+}
+
+/* The zlib stream of the filtered image: header, the parts, the Adler-32 of all. */
+static bv_result compress_image(const uint8_t *pixels, int width, int height, int channels,
+                                uint8_t **out, size_t *out_size)
+{
+    deflate_slice job = {.pixels = pixels, .stride = (size_t)width * (size_t)channels,
+                         .channels = channels, .height = height,
+                         .slices = height >= 64 ? PNG_SLICES : 1};
+    bvi_parallel_for((uint32_t)job.slices, job.slices, deflate_rows, &job);
+    size_t total = 2 + 4;
+    bool failed = false;
+    uLong adler = 1;
+    for (int i = 0; i < job.slices; i++) {
+        failed = failed || job.failed[i];
+        total += job.out_size[i];
+        adler = i == 0 ? job.adler[0] : adler32_combine(adler, job.adler[i], (z_off_t)job.length[i]);
+    }
+    uint8_t *stream = failed ? NULL : malloc(total);
+    if (stream) {
+        stream[0] = 0x78, stream[1] = 0x01; /* deflate, 32 KiB window, fastest level */
+        size_t at = 2;
+        for (int i = 0; i < job.slices; i++) {
+            memcpy(stream + at, job.out[i], job.out_size[i]);
+            at += job.out_size[i];
+        }
+        put_be32(stream + at, adler);
+    }
+    for (int i = 0; i < job.slices; i++) {
+        free(job.out[i]);
+    }
+    if (!stream) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "PNG encode: compression failed (out of memory)");
+    }
+    *out = stream;
+    *out_size = total;
+    return BV_SUCCESS;
+}
+
 bv_result bvi_png_encode(int width, int height, int channels, const uint8_t *pixels,
                          bvi_byte_sink write, void *user)
 {
@@ -190,35 +314,41 @@ bv_result bvi_png_encode(int width, int height, int channels, const uint8_t *pix
     if (width < 1 || height < 1 || channels < 1 || channels > 4 || !pixels) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "PNG encode: invalid image");
     }
+    uint8_t *volatile stream = NULL;
+    size_t stream_size = 0;
+    bv_result compressed = compress_image(pixels, width, height, channels, (uint8_t **)&stream,
+                                          &stream_size);
+    if (compressed != BV_SUCCESS) {
+        return compressed;
+    }
     png_job job = {.name = "PNG", .write = write, .user = user};
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &job, on_error, on_warning);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!info) {
         png_destroy_write_struct(&png, NULL);
+        free(stream);
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "PNG encode: out of memory");
     }
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
+        free(stream);
         return bvi_fail(job.write_failed ? BV_ERROR_IO : BV_ERROR_INVALID_ARGUMENT,
                         "PNG encode: %s", job.message);
     }
     png_set_write_fn(png, &job, write_bytes, flush_nothing);
-    /* zlib level 1 and the Paeth filter on every row: on a 1280x720 screenshot of DamagedHelmet
-     * 47 ms and 405 KB, against 94 ms and 381 KB for level 3 with libpng's adaptive filter
-     * choice and 240 ms and 337 KB for its defaults (best of 3, loaded machine). Screenshots
-     * are written far more often than they are kept. */
-    png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
     png_set_IHDR(png, info, (uint32_t)width, (uint32_t)height, 8, color_types[channels - 1],
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     /* Screenshots are sRGB, and say so, as OpenImageIO's writer did. */
     png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     png_write_info(png, info);
-    size_t stride = (size_t)width * (size_t)channels;
-    for (int y = 0; y < height; y++) {
-        png_write_row(png, pixels + (size_t)y * stride);
+    /* The image data made above, as chunks of libpng's own writing (it checks nothing of them). */
+    for (size_t at = 0; at < stream_size;) {
+        size_t part = stream_size - at < ((size_t)1 << 30) ? stream_size - at : (size_t)1 << 30;
+        png_write_chunk(png, (png_const_bytep) "IDAT", stream + at, part);
+        at += part;
     }
-    png_write_end(png, info);
+    png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
     png_destroy_write_struct(&png, &info);
+    free(stream);
     return BV_SUCCESS;
 }
