@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Two builds of `bumpview shot` alternated run by run in one loop (a baseline, such as the commit
 # before a change, and the build to measure): medians of the process's wall time, CPU time (user
-# + system) and peak memory (max RSS) for each, their ratio, and whether the PNGs are the same.
+# + system) and peak memory (max RSS) for each, their ratio, and whether the images are the same.
 # usage: tests/bench/ab_bench.sh BASELINE_BUMPVIEW BUMPVIEW [RUNS] [ASSET] [SIZE]
 set -euo pipefail
 baseline=$1
@@ -31,8 +31,12 @@ print("%-30s %12s %12s %10s" % ("", "baseline", "measured", "ratio"))
 for i, (name, unit) in enumerate((("wall, start to exit", "ms"), ("CPU time (user + system)", "ms"), ("peak memory (max RSS)", "MiB"))):
     print("%-30s %9.1f %s %9.1f %s %9.3f" % (name, med["baseline"][i], unit.ljust(3), med["measured"][i], unit.ljust(3), med["measured"][i] / med["baseline"][i]))
 PY
+# Pixels, not files: a change of PNG writer changes the bytes of the file and none of the image.
 if cmp -s "$work/baseline.png" "$work/measured.png"; then
-    echo "the two builds wrote the same PNG"
+    echo "the two builds wrote the same PNG file"
+elif "$measured" diff "$work/baseline.png" "$work/measured.png" | grep -q "(identical)"; then
+    echo "the two builds wrote PNG files of the same pixels"
 else
-    echo "the two builds wrote different PNGs"
+    echo "the two builds wrote different images:"
+    "$measured" diff "$work/baseline.png" "$work/measured.png" || true
 fi
