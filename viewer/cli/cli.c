@@ -1,6 +1,14 @@
 #include "cli.h"
 
 #include <stdio.h>
+#include <time.h>
+
+double bvc_now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
 
 int bvc_exit_code_for(bv_result result)
 {

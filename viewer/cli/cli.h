@@ -16,5 +16,7 @@ enum exit_code {
 int bvc_exit_code_for(bv_result result);
 /* Prints bv_last_error() and returns its exit code. */
 int bvc_fail(bv_result result);
+/* A monotonic clock in milliseconds, for --timings. */
+double bvc_now_ms(void);
 
 #endif

@@ -1,24 +1,18 @@
 #include "context_start.h"
 
-#include <stdio.h>
-#include <time.h>
+#include "cli.h"
 
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
+#include <stdio.h>
 
 static void make_context(bvc_context_start *start)
 {
-    double started = now_ms();
+    double started = bvc_now_ms();
     start->result = bv_context_create(&start->desc, &start->context);
-    double made = now_ms();
+    double made = bvc_now_ms();
     start->ms = made - started;
     if (start->result == BV_SUCCESS) {
         start->result = bv_target_create(start->context, &start->target_desc, &start->target);
-        start->target_ms = now_ms() - made;
+        start->target_ms = bvc_now_ms() - made;
     }
     if (start->result != BV_SUCCESS) {
         snprintf(start->error, sizeof start->error, "%s", bv_last_error());

@@ -12,7 +12,6 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/resource.h>
-#include <time.h>
 
 static const char usage_text[] =
     "usage: bumpview shot [FILE] --output PATH [options] [--reference REF.png [--threshold DB]\n"
@@ -101,13 +100,6 @@ static const char help_text_comparison[] =
     "  3  bad input file\n"
     "  4  rendering or system error (no EGL/OpenGL, output not writable, ...)\n";
 
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
-
 typedef struct phase_clock {
     bool enabled;
     double started;
@@ -152,7 +144,7 @@ static void print_render_stats(const phase_clock *clock, const bv_target *target
 /* Prints the time since the previous phase ended, and the peak memory so far: where it grew. */
 static void phase_done(phase_clock *clock, const char *phase)
 {
-    double now = now_ms();
+    double now = bvc_now_ms();
     if (clock->enabled) {
         struct rusage usage;
         getrusage(RUSAGE_SELF, &usage);
@@ -275,7 +267,7 @@ static int run_shot(int argc, char **argv)
     if (!parse_options(argc, argv, &options)) {
         return EXIT_USAGE;
     }
-    phase_clock clock = {.enabled = options.timings, .started = now_ms()};
+    phase_clock clock = {.enabled = options.timings, .started = bvc_now_ms()};
     double start = clock.started;
 
     int compare_code = EXIT_OK;
@@ -322,7 +314,7 @@ static int run_shot(int argc, char **argv)
     if (options.timings && (code == EXIT_OK || code == EXIT_DIFFERENT)) {
         struct rusage usage;
         getrusage(RUSAGE_SELF, &usage);
-        fprintf(stderr, "timing: %-10s %9.3f ms\n", "total", now_ms() - start);
+        fprintf(stderr, "timing: %-10s %9.3f ms\n", "total", bvc_now_ms() - start);
         fprintf(stderr, "memory: peak %ld KiB\n", usage.ru_maxrss);
     }
     return code;

@@ -5,7 +5,6 @@
 #include "large_alloc.h"
 #include "texture_upload.h"
 
-#include <time.h>
 
 static bvi_gl_layout layout_of(bv_normal_format format)
 {

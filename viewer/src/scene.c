@@ -223,10 +223,7 @@ bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_e
         const bvi_image *image = &data->images[i];
         copy.images[i] = *image;
         if (!image->pixels && image->encoded) {
-            bvi_image decoded = {0};
-            result = bvi_image_decode(image->name, image->encoded, image->encoded_size,
-                                      scene->max_image_side, &decoded);
-            copy.images[i].pixels = decoded.pixels;
+            result = bvi_image_decode_again(image, scene->max_image_side, &copy.images[i].pixels);
         }
     }
     if (result == BV_SUCCESS) {

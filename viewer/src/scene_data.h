@@ -4,6 +4,8 @@
 #ifndef BV_SCENE_DATA_H
 #define BV_SCENE_DATA_H
 
+#include "bumpview.h"
+
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -40,6 +42,9 @@ typedef struct bvi_image {
 
 /* Frees what the image owns. */
 void bvi_image_release(bvi_image *image);
+/* The pixels of an image whose pixels were dropped, decoded again from its kept bytes into
+ * *out_pixels (the caller's, bvi_large_free); an error if they no longer match its size. */
+bv_result bvi_image_decode_again(const bvi_image *image, uint32_t max_side, uint8_t **out_pixels);
 
 typedef enum bvi_wrap {
     BVI_WRAP_REPEAT = 0,

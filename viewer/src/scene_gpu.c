@@ -105,21 +105,12 @@ bv_result bvi_scene_image_pixels(bv_scene *scene, int index, const bvi_image **o
 {
     bvi_image *image = &scene->data.images[index];
     if (!image->pixels && image->encoded) {
-        bvi_image decoded = {0};
         double started = bvi_now_ms();
-        bv_result result = bvi_image_decode(image->name, image->encoded, image->encoded_size,
-                                            scene->max_image_side, &decoded);
+        bv_result result = bvi_image_decode_again(image, scene->max_image_side, &image->pixels);
         scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
         if (result != BV_SUCCESS) {
             return result;
         }
-        if (decoded.width != image->width || decoded.height != image->height ||
-            decoded.channels != image->channels) {
-            bvi_large_free(decoded.pixels);
-            return bvi_fail(BV_ERROR_INVALID_FILE, "%s: decoded again as %dx%d, %d channels",
-                            image->name, decoded.width, decoded.height, decoded.channels);
-        }
-        image->pixels = decoded.pixels;
     }
     if (!image->pixels) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "image %d: its pixels were not decoded", index);

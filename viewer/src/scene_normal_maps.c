@@ -8,7 +8,6 @@
 #include "normal_formats.h"
 #include "normal_upload.h"
 
-#include <time.h>
 
 /* What the source looked like, said once per image: a grey image is a height map given as a
  * normal map by mistake; many texels below the horizon cannot be surface normals. */
