@@ -87,67 +87,10 @@ set_source_files_properties(third_party_glue/tinygltf_impl.cpp PROPERTIES COMPIL
 target_link_libraries(bumpview_glue PRIVATE draco::draco nlohmann_json::nlohmann_json)
 
 # The static core library: viewer/ + samples' built-in scene + the glue.
+# Every C file under viewer/src: the stage folders (docs/architecture.md).
+file(GLOB_RECURSE BV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/src/*.c)
 add_library(bumpview_core STATIC
-    viewer/src/angle_stats.c
-    viewer/src/batch.c
-    viewer/src/bc5.c
-    viewer/src/bc5_avx2.c
-    viewer/src/color_chain.c
-    viewer/src/color_layout.c
-    viewer/src/dds_write.c
-    viewer/src/egl_context.c
-    viewer/src/error.c
-    viewer/src/flat_normals.c
-    viewer/src/gl_state.c
-    viewer/src/half_float.c
-    viewer/src/image.c
-    viewer/src/image_codec.c
-    viewer/src/image_file.c
-    viewer/src/image_tags.c
-    viewer/src/jpeg_codec.c
-    viewer/src/oiio_loader.c
-    viewer/src/png_codec.c
-    viewer/src/image_compare.c
-    viewer/src/inspect.c
-    viewer/src/inspect_extensions.c
-    viewer/src/inspect_findings.c
-    viewer/src/inspect_json.c
-    viewer/src/inspect_map.c
-    viewer/src/inspect_mesh.c
-    viewer/src/inspect_report.c
-    viewer/src/inspect_text.c
-    viewer/src/inspect_write.c
-    viewer/src/json_write.c
-    viewer/src/large_alloc.c
-    viewer/src/math3d.c
-    viewer/src/normal_gpu_check.c
-    viewer/src/normal_map_api.c
-    viewer/src/normal_map_measure.c
-    viewer/src/normal_upload.c
-    viewer/src/output_file.c
-    viewer/src/parallel.c
-    viewer/src/programs.c
-    viewer/src/render.c
-    viewer/src/scene.c
-    viewer/src/scene_data.c
-    viewer/src/scene_gpu.c
-    viewer/src/scene_normal_maps.c
-    viewer/src/mikk_tangents.c
-    viewer/src/mip_taps.c
-    viewer/src/normal_chain.c
-    viewer/src/normal_direct.c
-    viewer/src/normal_encode.c
-    viewer/src/tangents.c
-    viewer/src/target.c
-    viewer/src/target_read.c
-    viewer/src/target_resolve.c
-    viewer/src/texture_detail.c
-    viewer/src/texture_upload.c
-    viewer/src/viewer_run.c
-    viewer/src/viewer_script.c
-    viewer/src/viewer_state.c
-    viewer/src/viewer_watch.c
-    viewer/src/window.c
+    ${BV_CORE_SOURCES}
     samples/sample_scene.c
     samples/sample_textures.c
     ${BV_SHADER_C}
@@ -174,10 +117,9 @@ target_link_libraries(bumpview_core
     PRIVATE glfw)
 add_dependencies(bumpview_core bumpview_oiio)
 
-add_executable(bumpview viewer/cli/main.c viewer/cli/arg_parser.c viewer/cli/cli.c viewer/cli/compare.c
-    viewer/cli/context_start.c viewer/cli/huge_pages.c viewer/cli/options.c
-    viewer/cli/encode_command.c viewer/cli/encode_options.c viewer/cli/encode_report.c
-    viewer/cli/inspect_command.c viewer/cli/view_command.c)
+# The command: every C file of viewer/cli, one per command and the parts they share.
+file(GLOB BV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/cli/*.c)
+add_executable(bumpview ${BV_CLI_SOURCES})
 target_compile_definitions(bumpview PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(bumpview PRIVATE ${BV_WARNINGS})
 target_link_libraries(bumpview PRIVATE bumpview_core)

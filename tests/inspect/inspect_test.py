@@ -21,6 +21,12 @@ failures = []
 # TextureTransformMultiTest's TestMap_Normal.png writes blue as z = b / 255 instead of glTF's
 # 2b / 255 - 1: decoded as glTF says, 18% of its texels point below the surface and 17% are
 # further than 0.1 from unit length (read the other way they are unit to within 0.002).
+# Files that require an extension bumpview does not draw yet are refused (exit 3) with the
+# extension named; each leaves this list when its extension is supported.
+EXPECTED_REFUSED = {
+    "ClearCoatCarPaint/glTF-Binary/ClearCoatCarPaint.glb": "KHR_materials_clearcoat",
+}
+
 EXPECTED_WARNINGS = {
     "TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf": {"below-horizon", "not-unit-texels"},
 }
@@ -262,6 +268,11 @@ def case_khronos():
         fail("only %d models under %s" % (len(files), ASSETS))
     for path in files:
         rel = os.path.relpath(path, ASSETS)
+        if rel in EXPECTED_REFUSED:
+            code, _, err = run(path, "--json")
+            if code != 3 or EXPECTED_REFUSED[rel] not in err or path not in err:
+                fail("%s: exit %d, expected 3 naming the file and %s: %s" % (rel, code, EXPECTED_REFUSED[rel], err.strip()))
+            continue
         report = inspect_json(path)
         if report is None:
             continue
