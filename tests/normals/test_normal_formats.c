@@ -53,7 +53,7 @@ static error_stats format_error(const bvi_normal_chain *chain, bv_normal_format 
     bvi_encoded_map map;
     error_stats stats = {0.0, 0.0};
     if (bvi_normal_map_encode(NULL, chain, format, 0, &map) != BV_SUCCESS) {
-        CHECK(false, "%s: encoding failed: %s", bvi_normal_format_name(format), bv_last_error());
+        CHECK(false, "%s: encoding failed: %s", bv_normal_format_name(format), bv_last_error());
         return stats;
     }
     const bvi_normal_level *level = &chain->levels[0];
@@ -170,7 +170,7 @@ static void test_odd_inputs(void)
                 }
                 bvi_encoded_map map;
                 CHECK(bvi_normal_map_encode(&image, &chain, (bv_normal_format)f, 0, &map) == BV_SUCCESS,
-                      "%s %dx%dx%d: %s", bvi_normal_format_name((bv_normal_format)f), w, h, channels,
+                      "%s %dx%dx%d: %s", bv_normal_format_name((bv_normal_format)f), w, h, channels,
                       bv_last_error());
                 for (int i = 0; i < map.level_count; i++) {
                     const bvi_encoded_level *level = &map.levels[i];
@@ -183,7 +183,7 @@ static void test_odd_inputs(void)
                         float *d = &decoded[3 * t];
                         float len = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                         CHECK(isfinite(len) && fabsf(len - 1.0f) < 1e-5f, "%s %dx%dx%d level %d: |n| = %g",
-                              bvi_normal_format_name((bv_normal_format)f), w, h, channels, i, len);
+                              bv_normal_format_name((bv_normal_format)f), w, h, channels, i, len);
                     }
                     free(decoded);
                 }
@@ -268,7 +268,7 @@ static void test_direct_matches_chain(void)
                     bvi_normal_encoded direct;
                     char what[128];
                     snprintf(what, sizeof what, "%s %dx%dx%d from level %d, %d threads",
-                             bvi_normal_format_name((bv_normal_format)f), w, h, channels,
+                             bv_normal_format_name((bv_normal_format)f), w, h, channels,
                              first_levels[l], threads);
                     if (bvi_normal_maps_encode(&image, &desc, &direct) != BV_SUCCESS) {
                         CHECK(false, "%s: %s", what, bv_last_error());

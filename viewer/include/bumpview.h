@@ -59,7 +59,15 @@ typedef enum bv_platform {
                                 device is present, else surfaceless */
     BV_PLATFORM_DEVICE,      /* EGL_EXT_platform_device (NVIDIA and other hardware) */
     BV_PLATFORM_SURFACELESS, /* EGL_MESA_platform_surfaceless (llvmpipe without a GPU) */
+    BV_PLATFORM_COUNT
 } bv_platform;
+
+/* Every enum's names as the command line, the JSON reports and the logs spell them, in one place
+ * (viewer/src/util/names.c): `bv_X_name` gives NULL for a value outside the enum, and
+ * `bv_X_from_name` false for an unknown name (leaving *out as it was). For platforms: "auto",
+ * "device", "surfaceless". */
+const char *bv_platform_name(bv_platform platform);
+bool bv_platform_from_name(const char *name, bv_platform *out_platform);
 
 typedef struct bv_context_desc {
     bv_platform platform;
@@ -192,8 +200,9 @@ typedef enum bv_normal_format {
     BV_NORMAL_FORMAT_COUNT
 } bv_normal_format;
 
-/* The format's name as the command line spells it ("rgb8", "bc5-driver", ...); NULL if none. */
+/* "rgb8", "none", "rg8", "bc5", "bc5-driver", "oct8", "rgb16f" (see bv_platform_name). */
 const char *bv_normal_format_name(bv_normal_format format);
+bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format);
 
 typedef struct bv_camera {
     float yaw_deg;    /* orbit about +Y, 0: looking from +Z toward -Z (glTF's front) */
@@ -217,7 +226,12 @@ float bv_camera_framing_distance(const bv_scene *scene, const bv_camera *camera,
 typedef enum bv_shading {
     BV_SHADING_PBR = 0, /* glTF metallic-roughness (spec Appendix B), punctual lights, tone mapped */
     BV_SHADING_PHONG,   /* the lecture's surface-space Blinn-Phong with the key light */
+    BV_SHADING_COUNT
 } bv_shading;
+
+/* "pbr", "phong" (see bv_platform_name). */
+const char *bv_shading_name(bv_shading shading);
+bool bv_shading_from_name(const char *name, bv_shading *out_shading);
 
 /* What the pixels show. Views other than lit write their values unencoded: (v + 1) / 2 for
  * unit vectors, the texel as the GPU samples it for normal-texel. */
@@ -233,8 +247,10 @@ typedef enum bv_debug_view {
     BV_VIEW_COUNT
 } bv_debug_view;
 
-/* The view's name as the command line spells it ("tangent-normal", ...); NULL if none. */
+/* "lit", "normal", "tangent", "bitangent", "uv0", "normal-texel", "tangent-normal", "error"
+ * (see bv_platform_name). */
 const char *bv_debug_view_name(bv_debug_view view);
+bool bv_debug_view_from_name(const char *name, bv_debug_view *out_view);
 
 typedef struct bv_view_desc {
     bv_camera camera;
@@ -485,9 +501,6 @@ typedef struct bv_normal_map_report {
 /* Encodes and measures `desc->image_path` in `desc->format`; `out` is filled on success. */
 bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_report *out);
 
-/* The format named as the command line spells it (bv_normal_format_name's inverse); false for an
- * unknown name. */
-bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format);
 
 /* ---- inspection ---------------------------------------------------------------------------------- */
 
@@ -502,6 +515,9 @@ typedef enum bv_green_convention {
     BV_GREEN_OPENGL,           /* +Y: green points up the image (glTF's convention) */
     BV_GREEN_DIRECTX,          /* -Y: green points down the image */
 } bv_green_convention;
+
+/* "undetermined", "opengl", "directx" (see bv_platform_name). */
+const char *bv_green_convention_name(bv_green_convention green);
 
 typedef enum bv_finding_severity {
     BV_FINDING_NOTE = 0, /* worth knowing; renders as the file intends */
@@ -528,7 +544,7 @@ typedef enum bv_finding_code {
     BV_FINDING_CODE_COUNT
 } bv_finding_code;
 
-/* The code's name as the JSON spells it ("missing-normals", ...); NULL if none. */
+/* The code's name as the JSON spells it ("missing-normals", ...; see bv_platform_name). */
 const char *bv_finding_code_name(bv_finding_code code);
 
 typedef struct bv_finding {
@@ -558,6 +574,10 @@ typedef enum bv_image_use {
     BV_IMAGE_USE_OCCLUSION = 1u << 3,
     BV_IMAGE_USE_EMISSIVE = 1u << 4,
 } bv_image_use;
+
+/* One use's name: "base-color", "metallic-roughness", "normal", "occlusion", "emissive"; NULL for
+ * anything but a single bit of bv_image_use. */
+const char *bv_image_use_name(bv_image_use use);
 
 typedef struct bv_inspect_image {
     int index;           /* images[index] of the file */

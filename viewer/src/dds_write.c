@@ -147,7 +147,7 @@ static bv_result check_map(const char *path, const bvi_encoded_map *map)
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
                         "%s: no DDS format for %s data (bc5-driver is written from the blocks "
                         "read back from the driver)", path,
-                        bvi_normal_format_name(map->format) ? bvi_normal_format_name(map->format)
+                        bv_normal_format_name(map->format) ? bv_normal_format_name(map->format)
                                                             : "unknown");
     }
     if (map->level_count < 1 || map->level_count > BVI_MAX_MIP_LEVELS) {
@@ -160,7 +160,7 @@ static bv_result check_map(const char *path, const bvi_encoded_map *map)
             return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
                             "%s: mip level %d (%dx%d, %zu bytes) is not a %s level", path, i,
                             level->width, level->height, level->bytes,
-                            bvi_normal_format_name(map->format));
+                            bv_normal_format_name(map->format));
         }
     }
     return BV_SUCCESS;

@@ -39,11 +39,7 @@ static bv_result platform_from_environment(bv_platform *platform)
     if (*platform != BV_PLATFORM_AUTO || !value || !*value || strcmp(value, "auto") == 0) {
         return BV_SUCCESS;
     }
-    if (strcmp(value, "device") == 0) {
-        *platform = BV_PLATFORM_DEVICE;
-    } else if (strcmp(value, "surfaceless") == 0) {
-        *platform = BV_PLATFORM_SURFACELESS;
-    } else {
+    if (!bv_platform_from_name(value, platform)) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
                         "BV_EGL_PLATFORM=%s: expected auto, device or surfaceless", value);
     }
@@ -265,8 +261,7 @@ void bv_context_get_info(const bv_context *context, bv_context_info *out_info)
 {
     *out_info = (bv_context_info){
         .platform = context->window                          ? "window"
-                    : context->platform == BV_PLATFORM_DEVICE ? "device"
-                                                              : "surfaceless",
+                    : bv_platform_name(context->platform),
         .egl_vendor = context->egl_vendor,
         .gl_version = context->gl_version,
         .gl_renderer = context->gl_renderer,

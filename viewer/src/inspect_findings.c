@@ -5,30 +5,6 @@
 
 #include <stdio.h>
 
-static const char *const code_names[BV_FINDING_CODE_COUNT] = {
-    [BV_FINDING_UNSUPPORTED_EXTENSION] = "unsupported-extension",
-    [BV_FINDING_IGNORED_CONTENT] = "ignored-content",
-    [BV_FINDING_MISSING_NORMALS] = "missing-normals",
-    [BV_FINDING_BAD_NORMALS] = "bad-normals",
-    [BV_FINDING_DEGENERATE_TRIANGLES] = "degenerate-triangles",
-    [BV_FINDING_ZERO_UV_AREA] = "zero-uv-area",
-    [BV_FINDING_MISSING_UVS] = "missing-uvs",
-    [BV_FINDING_MIRRORED_UV_ISLANDS] = "mirrored-uv-islands",
-    [BV_FINDING_TANGENTS_NOT_PERPENDICULAR] = "tangents-not-perpendicular",
-    [BV_FINDING_TANGENTS_DISAGREE] = "tangents-disagree",
-    [BV_FINDING_TANGENT_HANDEDNESS] = "tangent-handedness",
-    [BV_FINDING_BELOW_HORIZON] = "below-horizon",
-    [BV_FINDING_NOT_UNIT_TEXELS] = "not-unit-texels",
-    [BV_FINDING_HEIGHT_MAP] = "height-map",
-    [BV_FINDING_SRGB_TAGGED] = "srgb-tagged",
-    [BV_FINDING_GREEN_CONVENTION] = "green-convention",
-};
-
-const char *bv_finding_code_name(bv_finding_code code)
-{
-    return (unsigned)code < BV_FINDING_CODE_COUNT ? code_names[code] : NULL;
-}
-
 static double percent(uint64_t part, uint64_t whole)
 {
     return whole ? 100.0 * (double)part / (double)whole : 0.0;

@@ -3,11 +3,6 @@
 
 #include "json_write.h"
 
-static const char *green_name(bv_green_convention green)
-{
-    return green == BV_GREEN_OPENGL ? "opengl" : green == BV_GREEN_DIRECTX ? "directx" : "undetermined";
-}
-
 static void json_count(FILE *out, const char *name, const bv_inspect_count *c, bool last)
 {
     fprintf(out, "    \"%s\": {\"in_file\": %llu, \"used\": %llu, \"skipped\": %llu}%s\n", name,
@@ -53,7 +48,7 @@ static void json_image(FILE *out, const bv_inspect_image *image)
     const char *separator = "";
     for (uint32_t bit = 1; bit <= BV_IMAGE_USE_EMISSIVE; bit <<= 1) {
         if (image->uses & bit) {
-            fprintf(out, "%s\"%s\"", separator, bvi_inspect_use_name(bit));
+            fprintf(out, "%s\"%s\"", separator, bv_image_use_name((bv_image_use)bit));
             separator = ", ";
         }
     }
@@ -108,7 +103,7 @@ static void json_normal_map(FILE *out, const bv_inspect_normal_map *m)
     bvi_json_string(out, m->color_tag);
     fprintf(out, ",\n     \"green\": \"%s\", \"curl_as_stored\": %.6f, \"curl_flipped\": %.6f, "
                  "\"green_confidence\": %.6f}",
-            green_name(m->green), m->curl_as_stored, m->curl_flipped, m->green_confidence);
+            bv_green_convention_name(m->green), m->curl_as_stored, m->curl_flipped, m->green_confidence);
 }
 
 static void json_extension(FILE *out, const bv_inspect_extension *e)

@@ -53,7 +53,7 @@ static void text_image(FILE *out, const bv_inspect_image *image)
             image->channels, image->channels == 1 ? "" : "s");
     for (uint32_t bit = 1; bit <= BV_IMAGE_USE_EMISSIVE; bit <<= 1) {
         if (image->uses & bit) {
-            fprintf(out, " %s", bvi_inspect_use_name(bit));
+            fprintf(out, " %s", bv_image_use_name((bv_image_use)bit));
         }
     }
     fprintf(out, "\n    GPU memory with mips:");

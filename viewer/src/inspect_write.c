@@ -6,18 +6,6 @@
 
 #include <stdlib.h>
 
-const char *bvi_inspect_use_name(uint32_t use)
-{
-    switch (use) {
-    case BV_IMAGE_USE_BASE_COLOR: return "base-color";
-    case BV_IMAGE_USE_METALLIC_ROUGHNESS: return "metallic-roughness";
-    case BV_IMAGE_USE_NORMAL: return "normal";
-    case BV_IMAGE_USE_OCCLUSION: return "occlusion";
-    case BV_IMAGE_USE_EMISSIVE: return "emissive";
-    default: return "?";
-    }
-}
-
 bv_result bv_inspect_report_write(const bv_inspect_report *report, bv_inspect_style style,
                                   bv_write_fn write, void *user_data)
 {

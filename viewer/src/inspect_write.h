@@ -10,7 +10,5 @@
 void bvi_inspect_write_text(FILE *out, const bv_inspect_report *report);
 void bvi_inspect_write_json(FILE *out, const bv_inspect_report *report);
 
-/* A bv_image_use bit's name: "base-color", "metallic-roughness", "normal", ... */
-const char *bvi_inspect_use_name(uint32_t use);
 
 #endif

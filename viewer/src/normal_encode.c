@@ -11,23 +11,6 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const format_names[BV_NORMAL_FORMAT_COUNT] = {
-    [BV_NORMAL_FORMAT_RGB8] = "rgb8",   [BV_NORMAL_FORMAT_NONE] = "none",
-    [BV_NORMAL_FORMAT_RG8] = "rg8",     [BV_NORMAL_FORMAT_BC5] = "bc5",
-    [BV_NORMAL_FORMAT_BC5_DRIVER] = "bc5-driver", [BV_NORMAL_FORMAT_OCT8] = "oct8",
-    [BV_NORMAL_FORMAT_RGB16F] = "rgb16f",
-};
-
-const char *bvi_normal_format_name(bv_normal_format format)
-{
-    return (unsigned)format < BV_NORMAL_FORMAT_COUNT ? format_names[format] : NULL;
-}
-
-const char *bv_normal_format_name(bv_normal_format format)
-{
-    return bvi_normal_format_name(format);
-}
-
 static size_t blocks_of(int side)
 {
     return (size_t)(side + 3) / 4;

@@ -128,8 +128,6 @@ void bvi_normal_level_decode(bv_normal_format format, const bvi_encoded_level *l
 /* Bytes the texture of one level takes on the GPU, as its format stores it. */
 size_t bvi_normal_level_gpu_bytes(bv_normal_format format, int width, int height);
 
-/* The format's name as the command line spells it ("rgb8", "bc5-driver", ...), NULL if none. */
-const char *bvi_normal_format_name(bv_normal_format format);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
 /* bv_normal_map_encode: the image read, the float chain, the encoding, the GPU round trip and
- * the measures, in that order, each timed; and a format from its name. */
+ * the measures, in that order, each timed. */
 #include "bumpview.h"
 
 #include "clock.h"
@@ -18,18 +18,6 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
-
-bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format)
-{
-    for (int i = 0; name && i < BV_NORMAL_FORMAT_COUNT; i++) {
-        const char *known = bv_normal_format_name((bv_normal_format)i);
-        if (known && strcmp(known, name) == 0) {
-            *out_format = (bv_normal_format)i;
-            return true;
-        }
-    }
-    return false;
-}
 
 /* Messages from the layers below that do not know the file (upload, GL) get the image's name in
  * front, so that every failure of bv_normal_map_encode names the file it was about. */

@@ -46,7 +46,7 @@ bv_result bvi_normal_map_upload(const bvi_encoded_map *map, bool immutable, GLui
         glDeleteTextures(1, &texture);
         return bvi_fail(BV_ERROR_GL, "upload of a %dx%d %s normal map failed (GL error 0x%x)",
                         map->levels[0].width, map->levels[0].height,
-                        bvi_normal_format_name(map->format), error);
+                        bv_normal_format_name(map->format), error);
     }
     *out_texture = texture;
     return BV_SUCCESS;

@@ -28,15 +28,6 @@ const float bvi_default_light_direction[3] = {-0.45f, 0.55f, 0.70f};
 /* Clear colour (sRGB): a dark grey that neither black nor white objects vanish into. */
 static const float default_background[3] = {0.21f, 0.22f, 0.25f};
 
-static const char *const view_names[BV_VIEW_COUNT] = {
-    "lit", "normal", "tangent", "bitangent", "uv0", "normal-texel", "tangent-normal", "error",
-};
-
-const char *bv_debug_view_name(bv_debug_view view)
-{
-    return (unsigned)view < BV_VIEW_COUNT ? view_names[view] : NULL;
-}
-
 typedef struct light_uniforms {
     int count;
     int type[BVI_MAX_LIGHTS];

@@ -77,7 +77,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
                 "normal map image %d (%dx%d, levels %d to %d) as %s: made in %.1f ms (with the "
                 "other formats of this draw), uploaded in %.1f ms", image, source->width,
                 source->height, map->first_level, map->level_count - 1,
-                bvi_normal_format_name(format), made - started, bvi_now_ms() - made);
+                bv_normal_format_name(format), made - started, bvi_now_ms() - made);
     }
     if (result == BV_SUCCESS && desc.toksvig) {
         glDeleteTextures(1, &gpu->toksvig);

@@ -1,0 +1,162 @@
+/* The names of the public enums, as the command line, the JSON reports and the logs spell them:
+ * the one place they are written, so that a parser, a help text and a report cannot disagree. */
+#include "bumpview.h"
+
+#include <string.h>
+
+static const char *const platform_names[BV_PLATFORM_COUNT] = {
+    [BV_PLATFORM_AUTO] = "auto",
+    [BV_PLATFORM_DEVICE] = "device",
+    [BV_PLATFORM_SURFACELESS] = "surfaceless",
+};
+
+static const char *const normal_format_names[BV_NORMAL_FORMAT_COUNT] = {
+    [BV_NORMAL_FORMAT_RGB8] = "rgb8",
+    [BV_NORMAL_FORMAT_NONE] = "none",
+    [BV_NORMAL_FORMAT_RG8] = "rg8",
+    [BV_NORMAL_FORMAT_BC5] = "bc5",
+    [BV_NORMAL_FORMAT_BC5_DRIVER] = "bc5-driver",
+    [BV_NORMAL_FORMAT_OCT8] = "oct8",
+    [BV_NORMAL_FORMAT_RGB16F] = "rgb16f",
+};
+
+static const char *const shading_names[BV_SHADING_COUNT] = {
+    [BV_SHADING_PBR] = "pbr",
+    [BV_SHADING_PHONG] = "phong",
+};
+
+static const char *const debug_view_names[BV_VIEW_COUNT] = {
+    [BV_VIEW_LIT] = "lit",
+    [BV_VIEW_NORMAL] = "normal",
+    [BV_VIEW_TANGENT] = "tangent",
+    [BV_VIEW_BITANGENT] = "bitangent",
+    [BV_VIEW_UV0] = "uv0",
+    [BV_VIEW_NORMAL_TEXEL] = "normal-texel",
+    [BV_VIEW_TANGENT_NORMAL] = "tangent-normal",
+    [BV_VIEW_ERROR] = "error",
+};
+
+static const char *const green_convention_names[] = {
+    [BV_GREEN_UNDETERMINED] = "undetermined",
+    [BV_GREEN_OPENGL] = "opengl",
+    [BV_GREEN_DIRECTX] = "directx",
+};
+
+static const char *const finding_code_names[BV_FINDING_CODE_COUNT] = {
+    [BV_FINDING_UNSUPPORTED_EXTENSION] = "unsupported-extension",
+    [BV_FINDING_IGNORED_CONTENT] = "ignored-content",
+    [BV_FINDING_MISSING_NORMALS] = "missing-normals",
+    [BV_FINDING_BAD_NORMALS] = "bad-normals",
+    [BV_FINDING_DEGENERATE_TRIANGLES] = "degenerate-triangles",
+    [BV_FINDING_ZERO_UV_AREA] = "zero-uv-area",
+    [BV_FINDING_MISSING_UVS] = "missing-uvs",
+    [BV_FINDING_MIRRORED_UV_ISLANDS] = "mirrored-uv-islands",
+    [BV_FINDING_TANGENTS_NOT_PERPENDICULAR] = "tangents-not-perpendicular",
+    [BV_FINDING_TANGENTS_DISAGREE] = "tangents-disagree",
+    [BV_FINDING_TANGENT_HANDEDNESS] = "tangent-handedness",
+    [BV_FINDING_BELOW_HORIZON] = "below-horizon",
+    [BV_FINDING_NOT_UNIT_TEXELS] = "not-unit-texels",
+    [BV_FINDING_HEIGHT_MAP] = "height-map",
+    [BV_FINDING_SRGB_TAGGED] = "srgb-tagged",
+    [BV_FINDING_GREEN_CONVENTION] = "green-convention",
+};
+
+#define COUNT_OF(array) ((int)(sizeof(array) / sizeof((array)[0])))
+
+static const char *name_at(const char *const *names, int count, int value)
+{
+    return value >= 0 && value < count ? names[value] : NULL;
+}
+
+static bool value_of(const char *const *names, int count, const char *name, int *out_value)
+{
+    for (int i = 0; name && i < count; i++) {
+        if (names[i] && strcmp(names[i], name) == 0) {
+            *out_value = i;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char *bv_platform_name(bv_platform platform)
+{
+    return name_at(platform_names, COUNT_OF(platform_names), (int)platform);
+}
+
+bool bv_platform_from_name(const char *name, bv_platform *out_platform)
+{
+    int value = 0;
+    bool known = value_of(platform_names, COUNT_OF(platform_names), name, &value);
+    if (known) {
+        *out_platform = (bv_platform)value;
+    }
+    return known;
+}
+
+const char *bv_normal_format_name(bv_normal_format format)
+{
+    return name_at(normal_format_names, COUNT_OF(normal_format_names), (int)format);
+}
+
+bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format)
+{
+    int value = 0;
+    bool known = value_of(normal_format_names, COUNT_OF(normal_format_names), name, &value);
+    if (known) {
+        *out_format = (bv_normal_format)value;
+    }
+    return known;
+}
+
+const char *bv_shading_name(bv_shading shading)
+{
+    return name_at(shading_names, COUNT_OF(shading_names), (int)shading);
+}
+
+bool bv_shading_from_name(const char *name, bv_shading *out_shading)
+{
+    int value = 0;
+    bool known = value_of(shading_names, COUNT_OF(shading_names), name, &value);
+    if (known) {
+        *out_shading = (bv_shading)value;
+    }
+    return known;
+}
+
+const char *bv_debug_view_name(bv_debug_view view)
+{
+    return name_at(debug_view_names, COUNT_OF(debug_view_names), (int)view);
+}
+
+bool bv_debug_view_from_name(const char *name, bv_debug_view *out_view)
+{
+    int value = 0;
+    bool known = value_of(debug_view_names, COUNT_OF(debug_view_names), name, &value);
+    if (known) {
+        *out_view = (bv_debug_view)value;
+    }
+    return known;
+}
+
+const char *bv_green_convention_name(bv_green_convention green)
+{
+    return name_at(green_convention_names, COUNT_OF(green_convention_names), (int)green);
+}
+
+const char *bv_finding_code_name(bv_finding_code code)
+{
+    return name_at(finding_code_names, COUNT_OF(finding_code_names), (int)code);
+}
+
+const char *bv_image_use_name(bv_image_use use)
+{
+    switch (use) {
+    case BV_IMAGE_USE_BASE_COLOR: return "base-color";
+    case BV_IMAGE_USE_METALLIC_ROUGHNESS: return "metallic-roughness";
+    case BV_IMAGE_USE_NORMAL: return "normal";
+    case BV_IMAGE_USE_OCCLUSION: return "occlusion";
+    case BV_IMAGE_USE_EMISSIVE: return "emissive";
+    }
+    return NULL;
+}
