@@ -55,8 +55,9 @@ add_custom_command(
 # OpenImageIO, for image files that are neither PNG nor JPEG, is a module of its own: linking it
 # into the binary would load its 260 shared libraries at every start (0.5 s, 130 MiB measured).
 # The module's file is embedded in the binary (which still runs from anywhere) and loaded from
-# memory on first use (viewer/src/oiio_loader.c).
+# memory on first use (viewer/src/image/oiio_loader.c).
 add_library(bumpview_oiio MODULE third_party_glue/oiio_module.cpp)
+target_include_directories(bumpview_oiio PRIVATE viewer/src)
 target_compile_options(bumpview_oiio PRIVATE ${BV_WARNINGS} -fvisibility=hidden)
 target_link_libraries(bumpview_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(bumpview_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/modules)
@@ -86,27 +87,25 @@ target_compile_options(bumpview_glue PRIVATE ${BV_WARNINGS})
 set_source_files_properties(third_party_glue/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(bumpview_glue PRIVATE draco::draco nlohmann_json::nlohmann_json)
 
-# The static core library: viewer/ + samples' built-in scene + the glue.
+# The static core library: viewer/src + the glue.
 # Every C file under viewer/src: the stage folders (docs/architecture.md).
 file(GLOB_RECURSE BV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/src/*.c)
 add_library(bumpview_core STATIC
     ${BV_CORE_SOURCES}
-    samples/sample_scene.c
-    samples/sample_textures.c
     ${BV_SHADER_C}
     ${BV_OIIO_BLOB_C}
     $<TARGET_OBJECTS:bumpview_glue>)
 target_include_directories(bumpview_core
     PUBLIC viewer/include
-    PRIVATE viewer/src third_party_glue samples)
+    PRIVATE viewer/src third_party_glue)
 target_compile_definitions(bumpview_core PRIVATE _POSIX_C_SOURCE=200809L)
 # The BC5 encoder's AVX2 build: that one file with -mavx2, called only where the processor has it
 # (bc5.c dispatches). Source properties hold in the directory that sets them: every directory
 # whose targets compile these files calls this.
 function(bv_bc5_source_flags)
     if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-        set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/src/bc5_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
-        set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/src/bc5.c PROPERTIES COMPILE_DEFINITIONS BV_BC5_HAVE_AVX2)
+        set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/src/normalmap/bc5_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2")
+        set_source_files_properties(${PROJECT_SOURCE_DIR}/viewer/src/normalmap/bc5.c PROPERTIES COMPILE_DEFINITIONS BV_BC5_HAVE_AVX2)
     endif()
 endfunction()
 bv_bc5_source_flags()

@@ -2,7 +2,7 @@
 // the JSON is read (a GLB's JSON chunk), never the buffers: this runs on every reload.
 #include "asset_files.h"
 
-#include "error.h"
+#include "util/error.h"
 #include "gltf_fs.h"
 
 #include <nlohmann/json.hpp>

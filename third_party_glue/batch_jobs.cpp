@@ -3,7 +3,7 @@
 // combination (asset x view x normal format x shading x size), each a job of its own.
 #include "glue.h"
 
-#include "error.h"
+#include "util/error.h"
 
 #include <nlohmann/json.hpp>
 

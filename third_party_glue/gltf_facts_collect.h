@@ -2,7 +2,7 @@
 #ifndef BV_GLTF_FACTS_COLLECT_H
 #define BV_GLTF_FACTS_COLLECT_H
 
-#include "gltf_facts.h"
+#include "model/gltf_facts.h"
 #include "image_decode.h"
 #include "tinygltf_config.h"
 

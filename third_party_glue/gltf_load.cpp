@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 extern "C" {
-#include "error.h"
-#include "large_alloc.h"
+#include "util/error.h"
+#include "util/large_alloc.h"
 }
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // draw a node with its world matrix, images embedded as PNG. Tangents we generated are written
 // only when asked for (export), so that the built-in sample's file keeps saying it has none.
 #include "glue.h"
-#include "image_codec.h"
+#include "image/image_codec.h"
 #include "tinygltf_config.h"
 
 #include "write_output.h"

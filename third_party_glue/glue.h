@@ -5,8 +5,8 @@
 #define BV_GLUE_H
 
 #include "bumpview.h"
-#include "gltf_facts.h"
-#include "scene_data.h"
+#include "model/gltf_facts.h"
+#include "model/scene_data.h"
 
 #ifdef __cplusplus
 extern "C" {

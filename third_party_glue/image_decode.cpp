@@ -1,7 +1,7 @@
 #include "image_decode.h"
 
-#include "image_codec.h"
-#include "large_alloc.h"
+#include "image/image_codec.h"
+#include "util/large_alloc.h"
 
 #include <algorithm>
 #include <atomic>

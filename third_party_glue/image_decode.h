@@ -4,8 +4,8 @@
 #define BV_IMAGE_DECODE_H
 
 #include "gltf_fs.h"
-#include "image_tags.h"
-#include "scene_data.h"
+#include "image/image_tags.h"
+#include "model/scene_data.h"
 
 #include <string>
 #include <vector>

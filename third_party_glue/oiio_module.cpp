@@ -1,6 +1,6 @@
 // OpenImageIO for the image files that are neither PNG nor JPEG (TGA, TIFF, EXR, BMP, ...):
 // built as a module that the core loads on first use (see oiio_module.h).
-#include "oiio_module.h"
+#include "image/oiio_module.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -4,8 +4,8 @@
 #define BV_WRITE_OUTPUT_H
 
 extern "C" {
-#include "error.h"
-#include "output_file.h"
+#include "util/error.h"
+#include "util/output_file.h"
 }
 
 #include <exception>

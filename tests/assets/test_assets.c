@@ -7,7 +7,7 @@
  * Exits 77 (ctest: skipped) when ASSETS_DIR is absent, except skip_unused, which needs none. */
 #include "bumpview.h"
 #include "check.h"
-#include "scene.h"
+#include "load/scene.h"
 #include "unused_scene.h"
 
 #include <float.h>

@@ -8,10 +8,10 @@
  * back by OpenImageIO and by our decoder, each giving the bytes written */
 #define _XOPEN_SOURCE 700
 #include "check.h"
-#include "image_codec.h"
-#include "image_file.h"
-#include "large_alloc.h"
-#include "oiio_loader.h"
+#include "image/image_codec.h"
+#include "image/image_file.h"
+#include "util/large_alloc.h"
+#include "image/oiio_loader.h"
 
 #include <ftw.h>
 #include <stdlib.h>

@@ -21,7 +21,7 @@ target_compile_options(tangent_bench PRIVATE ${BV_WARNINGS})
 target_compile_definitions(tangent_bench PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(tangent_bench PRIVATE bv_test_meshes)
 
-# The cost of fresh memory in small and huge pages (viewer/src/large_alloc.h).
+# The cost of fresh memory in small and huge pages (viewer/src/util/large_alloc.h).
 add_executable(page_bench page_bench.c)
 target_compile_options(page_bench PRIVATE ${BV_WARNINGS})
 target_include_directories(page_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
@@ -42,8 +42,8 @@ target_include_directories(bc5_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${
 target_link_libraries(bc5_bench PRIVATE bumpview_core ${BV_SQUISH_LIBRARY} m)
 # Instruction counts of one encoding under callgrind (tests/bench/bc5_bench.sh ... count): our
 # encoder's files and stb_dxt without the core library, images read by stb_image.
-add_executable(bc5_count bc5_count.c bc5_count_image.c bc5_stb.c ${PROJECT_SOURCE_DIR}/viewer/src/bc5.c
-               ${PROJECT_SOURCE_DIR}/viewer/src/bc5_avx2.c ${PROJECT_SOURCE_DIR}/viewer/src/parallel.c)
+add_executable(bc5_count bc5_count.c bc5_count_image.c bc5_stb.c ${PROJECT_SOURCE_DIR}/viewer/src/normalmap/bc5.c
+               ${PROJECT_SOURCE_DIR}/viewer/src/normalmap/bc5_avx2.c ${PROJECT_SOURCE_DIR}/viewer/src/util/parallel.c)
 bv_bc5_source_flags()
 set_source_files_properties(bc5_count_image.c PROPERTIES COMPILE_OPTIONS "-w")
 target_compile_options(bc5_count PRIVATE ${BV_WARNINGS})

@@ -18,7 +18,7 @@
  * source texel alike (so a lossless encoding has no angular error).
  *
  * usage: bc5_bench [--runs N] [--no-exhaustive] NAME=IMAGE... */
-#include "bc5.h"
+#include "normalmap/bc5.h"
 #include "bc5_stb.h"
 #include "bench_squish.h"
 #include "bumpview.h"

@@ -6,7 +6,7 @@
  * without the core library (whose image decoding pulls in code that valgrind cannot run): the
  * image is read by stb_image (bc5_count_image.c), which may decode a JPEG's texels a little
  * differently from the bench's reader; the counts hardly depend on that. */
-#include "bc5.h"
+#include "normalmap/bc5.h"
 #include "bc5_count_image.h"
 #include "bc5_stb.h"
 

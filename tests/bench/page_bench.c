@@ -4,7 +4,7 @@
  * viewer/src/large_alloc.h. */
 #define _DEFAULT_SOURCE
 #include "bench_util.h"
-#include "large_alloc.h"
+#include "util/large_alloc.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -19,8 +19,8 @@
 #endif
 #include "bench_util.h"
 #include "meshes.h"
-#include "mikk_tangents.h"
-#include "parallel.h"
+#include "tangents/mikk_tangents.h"
+#include "util/parallel.h"
 
 #include <stdatomic.h>
 #include <stdio.h>

@@ -5,11 +5,11 @@
  * RUNS, after one run that pays for fresh memory.
  * usage: texture_prep_bench IMAGE [RUNS] */
 #include "bench_util.h"
-#include "color_chain.h"
-#include "color_layout.h"
-#include "image_file.h"
-#include "large_alloc.h"
-#include "normal_formats.h"
+#include "texture/color_chain.h"
+#include "gpu/color_layout.h"
+#include "image/image_file.h"
+#include "util/large_alloc.h"
+#include "normalmap/normal_formats.h"
 
 #include <stdio.h>
 #include <stdlib.h>

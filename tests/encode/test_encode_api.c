@@ -4,8 +4,8 @@
 #include "bumpview.h"
 #include "check.h"
 
-#include "angle_stats.h"
-#include "dds_write.h"
+#include "util/angle_stats.h"
+#include "normalmap/dds_write.h"
 
 #include <math.h>
 #include <stdlib.h>

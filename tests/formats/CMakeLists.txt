@@ -9,8 +9,8 @@ target_link_libraries(test_bc5 PRIVATE bumpview_core m)
 
 # The same checks on bc5.c without its SSE2 path (the code that machines without SSE2 run), so
 # that both paths are held to the same answers.
-add_executable(test_bc5_scalar test_bc5.c ${PROJECT_SOURCE_DIR}/viewer/src/bc5.c
-               ${PROJECT_SOURCE_DIR}/viewer/src/parallel.c)
+add_executable(test_bc5_scalar test_bc5.c ${PROJECT_SOURCE_DIR}/viewer/src/normalmap/bc5.c
+               ${PROJECT_SOURCE_DIR}/viewer/src/util/parallel.c)
 target_compile_options(test_bc5_scalar PRIVATE ${BV_WARNINGS})
 target_compile_definitions(test_bc5_scalar PRIVATE _POSIX_C_SOURCE=200809L BV_BC5_SCALAR)
 target_include_directories(test_bc5_scalar PRIVATE ${PROJECT_SOURCE_DIR}/viewer/include

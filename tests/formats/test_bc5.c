@@ -11,7 +11,7 @@
  * assets exits 77 (ctest: skipped) when ASSETS_DIR is absent. Built a second time with
  * BV_BC5_SCALAR (bc5.c without its SSE2 path, and without the image reading of the core library),
  * where assets is left out. */
-#include "bc5.h"
+#include "normalmap/bc5.h"
 #include "bumpview.h"
 #include "check.h"
 

@@ -5,9 +5,9 @@
 #include "bumpview.h"
 #include "check.h"
 
-#include "inspect_map.h"
-#include "inspect_mesh.h"
-#include "normal_formats.h"
+#include "inspect/inspect_map.h"
+#include "inspect/inspect_mesh.h"
+#include "normalmap/normal_formats.h"
 #include "unused_scene.h"
 
 #include <math.h>

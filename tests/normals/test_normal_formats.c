@@ -2,7 +2,7 @@
  * hemisphere directions, mip chains of renormalized means, and odd inputs (1 to 4 channels,
  * 1x1 and 3x5 sizes, a grey height map). The GPU's own decode is checked by tests/encode. */
 #include "check.h"
-#include "normal_formats.h"
+#include "normalmap/normal_formats.h"
 
 #include <math.h>
 #include <stdio.h>

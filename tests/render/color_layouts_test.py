@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Colour textures keep only the channels their uses read, and grey images read as (L, L, L)
-(viewer/src/color_layout.c). Standard library only.
+(viewer/src/gpu/color_layout.c). Standard library only.
 usage: color_layouts_test.py BUMPVIEW ASSETS_DIR WORK_DIR   (exits 77 when the assets are absent)
 
 1. DamagedHelmet with its occlusion read from the metallic-roughness image: once as one image used

@@ -13,7 +13,7 @@
  * the cases it can run have passed) */
 #include "check.h"
 #include "render_util.h"
-#include "target.h"
+#include "render/target.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -6,7 +6,7 @@
  * usage: test_texture_detail ASSETS_DIR      (exits 77, skipped, when the assets are absent) */
 #include "check.h"
 #include "render_util.h"
-#include "scene.h"
+#include "load/scene.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
 #ifndef BV_TEST_MESHES_H
 #define BV_TEST_MESHES_H
 
-#include "scene_data.h"
+#include "model/scene_data.h"
 
 /* Each fills a primitive with malloc'd positions, normals, uv0 and indices. */
 bool mesh_uv_sphere(bvi_primitive *p, int segments, int rings);

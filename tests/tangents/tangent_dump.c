@@ -6,9 +6,9 @@
  * corner positions[3], normals[3], uvs[2], ours[4] and, if present, file tangents[4] (f32). */
 #include "bumpview.h"
 #include "meshes.h"
-#include "mikk_tangents.h"
-#include "scene.h"
-#include "tangents.h"
+#include "tangents/mikk_tangents.h"
+#include "load/scene.h"
+#include "tangents/tangents.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -3,8 +3,8 @@
  * the same results whatever the number of threads. */
 #include "check.h"
 #include "meshes.h"
-#include "mikk_tangents.h"
-#include "tangents.h"
+#include "tangents/mikk_tangents.h"
+#include "tangents/tangents.h"
 
 #include <math.h>
 #include <stdlib.h>

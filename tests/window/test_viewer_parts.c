@@ -4,9 +4,9 @@
  * usage: test_viewer_parts state|script|watch|asset_files WORK_DIR [ASSETS_DIR]
  * asset_files exits 77 (ctest: skipped) without the shared assets. */
 #include "check.h"
-#include "viewer_script.h"
-#include "viewer_state.h"
-#include "viewer_watch.h"
+#include "app/viewer_script.h"
+#include "app/viewer_state.h"
+#include "app/viewer_watch.h"
 
 #include <math.h>
 #include <stdio.h>

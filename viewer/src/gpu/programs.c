@@ -1,0 +1,272 @@
+#include "programs.h"
+
+#include "context.h"
+#include "util/error.h"
+#include "shader_sources.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const struct {
+    uint32_t feature;
+    const char *define;
+} feature_defines[] = {
+    {BVI_FEATURE_NORMAL_MAP, "#define HAS_NORMAL_MAP 1\n"},
+    {BVI_FEATURE_BASE_COLOR_TEXTURE, "#define HAS_BASE_COLOR_TEXTURE 1\n"},
+    {BVI_FEATURE_DERIVATIVE_TBN, "#define DERIVATIVE_TBN 1\n"},
+    {BVI_FEATURE_NORMAL_RG, "#define NORMAL_FORMAT_RG 1\n"},
+    {BVI_FEATURE_NORMAL_OCT, "#define NORMAL_FORMAT_OCT 1\n"},
+    {BVI_FEATURE_NORMAL_FLOAT, "#define NORMAL_FORMAT_FLOAT 1\n"},
+    {BVI_FEATURE_TOKSVIG, "#define TOKSVIG 1\n"},
+    {BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE, "#define HAS_METALLIC_ROUGHNESS_TEXTURE 1\n"},
+    {BVI_FEATURE_OCCLUSION_TEXTURE, "#define HAS_OCCLUSION_TEXTURE 1\n"},
+    {BVI_FEATURE_EMISSIVE_TEXTURE, "#define HAS_EMISSIVE_TEXTURE 1\n"},
+    {BVI_FEATURE_VERTEX_COLOR, "#define HAS_VERTEX_COLOR 1\n"},
+    {BVI_FEATURE_UV1, "#define HAS_UV1 1\n"},
+    {BVI_FEATURE_TEXTURE_TRANSFORM, "#define HAS_TEXTURE_TRANSFORM 1\n"},
+    {BVI_FEATURE_ALPHA_MASK, "#define ALPHA_MASK 1\n"},
+    {BVI_FEATURE_ALPHA_BLEND, "#define ALPHA_BLEND 1\n"},
+    {BVI_FEATURE_UNLIT, "#define UNLIT 1\n"},
+    {BVI_FEATURE_DOUBLE_SIDED, "#define DOUBLE_SIDED 1\n"},
+    {BVI_FEATURE_SHADING_PBR, "#define SHADING_PBR 1\n"},
+};
+
+/* By bv_debug_view; lit needs none. */
+static const char *const view_defines[BV_VIEW_COUNT] = {
+    [BV_VIEW_NORMAL] = "#define VIEW_NORMAL 1\n",
+    [BV_VIEW_TANGENT] = "#define VIEW_TANGENT 1\n",
+    [BV_VIEW_BITANGENT] = "#define VIEW_BITANGENT 1\n",
+    [BV_VIEW_UV0] = "#define VIEW_UV0 1\n",
+    [BV_VIEW_NORMAL_TEXEL] = "#define VIEW_NORMAL_TEXEL 1\n",
+    [BV_VIEW_TANGENT_NORMAL] = "#define VIEW_TANGENT_NORMAL 1\n",
+    [BV_VIEW_ERROR] = "#define VIEW_ERROR 1\n",
+};
+
+const char *bvi_normal_format_define(bv_normal_format format)
+{
+    uint32_t feature = bvi_normal_format_feature(format);
+    for (size_t i = 0; feature && i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
+        if (feature_defines[i].feature == feature) {
+            return feature_defines[i].define;
+        }
+    }
+    return "";
+}
+
+uint32_t bvi_normal_format_feature(bv_normal_format format)
+{
+    switch (format) {
+    case BV_NORMAL_FORMAT_RG8:
+    case BV_NORMAL_FORMAT_BC5:
+    case BV_NORMAL_FORMAT_BC5_DRIVER: return BVI_FEATURE_NORMAL_RG;
+    case BV_NORMAL_FORMAT_OCT8: return BVI_FEATURE_NORMAL_OCT;
+    case BV_NORMAL_FORMAT_RGB16F: return BVI_FEATURE_NORMAL_FLOAT;
+    default: return 0;
+    }
+}
+
+/* A stage's source: the #version line, the features' #defines, then `sources` (NULL-terminated).
+ * Returns the number of parts. */
+static GLsizei collect_parts(const char *version_line, uint32_t features,
+                             const char *const *sources, const char *parts[32])
+{
+    GLsizei count = 0;
+    parts[count++] = version_line;
+    for (size_t i = 0; i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
+        if (features & feature_defines[i].feature) {
+            parts[count++] = feature_defines[i].define;
+        }
+    }
+    const char *view = view_defines[(features & BVI_FEATURE_VIEW_MASK) >> BVI_FEATURE_VIEW_SHIFT];
+    if (view) {
+        parts[count++] = view;
+    }
+    for (; *sources; sources++) {
+        parts[count++] = *sources;
+    }
+    return count;
+}
+
+GLuint bvi_shader_compile(GLenum stage, const char *const *parts, GLsizei count, const char *name)
+{
+    GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, count, parts, NULL);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = "";
+        glGetShaderInfoLog(shader, sizeof log, NULL, log);
+        bvi_fail(BV_ERROR_GL, "shader %s does not compile: %s", name, log);
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+bv_result bvi_program_build(const char *const *vertex_parts, GLsizei vertex_count,
+                            const char *const *fragment_parts, GLsizei fragment_count,
+                            const char *name, GLuint *out_program)
+{
+    char label[160];
+    snprintf(label, sizeof label, "%s (vertex)", name);
+    GLuint vertex = bvi_shader_compile(GL_VERTEX_SHADER, vertex_parts, vertex_count, label);
+    if (!vertex) {
+        return BV_ERROR_GL;
+    }
+    snprintf(label, sizeof label, "%s (fragment)", name);
+    GLuint fragment = bvi_shader_compile(GL_FRAGMENT_SHADER, fragment_parts, fragment_count, label);
+    if (!fragment) {
+        glDeleteShader(vertex);
+        return BV_ERROR_GL;
+    }
+    GLuint program = bvi_program_link(vertex, fragment);
+    glDeleteShader(vertex);
+    glDeleteShader(fragment);
+    if (!program) {
+        return BV_ERROR_GL; /* bvi_program_link said why */
+    }
+    *out_program = program;
+    return BV_SUCCESS;
+}
+
+GLuint bvi_program_link(GLuint vertex, GLuint fragment)
+{
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vertex);
+    glAttachShader(program, fragment);
+    glLinkProgram(program);
+    glDetachShader(program, vertex);
+    glDetachShader(program, fragment);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = "";
+        glGetProgramInfoLog(program, sizeof log, NULL, log);
+        bvi_fail(BV_ERROR_GL, "shader program does not link: %s", log);
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+static void find_uniforms(bvi_program *program)
+{
+    GLuint id = program->program;
+#define FIND(name) program->name = glGetUniformLocation(id, #name)
+    FIND(u_model);
+    FIND(u_normal_matrix);
+    FIND(u_view_projection);
+    FIND(u_eye_position);
+    FIND(u_base_color);
+    FIND(u_metallic);
+    FIND(u_roughness);
+    FIND(u_normal_scale);
+    FIND(u_occlusion_strength);
+    FIND(u_emissive);
+    FIND(u_alpha_cutoff);
+    FIND(u_shininess);
+    FIND(u_ambient);
+    FIND(u_error_scale);
+    FIND(u_green_sign);
+    FIND(u_uv_set);
+    FIND(u_uv_transform);
+    FIND(u_light_count);
+    FIND(u_light_type);
+    FIND(u_light_position);
+    FIND(u_light_direction);
+    FIND(u_light_radiance);
+    FIND(u_light_range);
+    FIND(u_light_cone);
+#undef FIND
+    /* Samplers never change unit, so they are set once here rather than per draw. */
+    static const struct {
+        const char *name;
+        int unit;
+    } samplers[] = {
+        {"u_base_color_texture", BVI_UNIT_BASE_COLOR},
+        {"u_normal_texture", BVI_UNIT_NORMAL},
+        {"u_toksvig_texture", BVI_UNIT_TOKSVIG},
+        {"u_metallic_roughness_texture", BVI_UNIT_METALLIC_ROUGHNESS},
+        {"u_occlusion_texture", BVI_UNIT_OCCLUSION},
+        {"u_emissive_texture", BVI_UNIT_EMISSIVE},
+        {"u_reference_normal_texture", BVI_UNIT_REFERENCE_NORMAL},
+    };
+    glUseProgram(id);
+    for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {
+        glUniform1i(glGetUniformLocation(id, samplers[i].name), samplers[i].unit);
+    }
+    glUseProgram(0);
+}
+
+/* --verbose lists each variant with its features by name. */
+static void log_variant(const bv_context *context, uint32_t features)
+{
+    char names[512] = "";
+    size_t used = 0;
+    for (size_t i = 0; i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
+        if (features & feature_defines[i].feature) {
+            /* "#define NAME 1\n" -> " NAME" */
+            const char *name = feature_defines[i].define + strlen("#define ");
+            int length = (int)(strchr(name, ' ') - name);
+            used += (size_t)snprintf(names + used, sizeof names - used, " %.*s", length, name);
+            used = used < sizeof names ? used : sizeof names - 1;
+        }
+    }
+    int view = (int)((features & BVI_FEATURE_VIEW_MASK) >> BVI_FEATURE_VIEW_SHIFT);
+    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x:%s%s%s", (unsigned)features, names,
+            view ? " view " : "", view ? bv_debug_view_name((bv_debug_view)view) : "");
+}
+
+static bv_result build_program(bv_context *context, uint32_t features, bvi_program *out)
+{
+    const char *version = context->glsl_version_line;
+    const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
+    const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
+                                            bvi_shader_pbr_glsl, bvi_shader_bump_frag, NULL};
+    const char *vertex_parts[32], *fragment_parts[32];
+    GLsizei vertex_count = collect_parts(version, features, vertex_sources, vertex_parts);
+    GLsizei fragment_count = collect_parts(version, features, fragment_sources, fragment_parts);
+    char name[64];
+    snprintf(name, sizeof name, "bump (features 0x%x)", (unsigned)features);
+    GLuint program = 0;
+    bv_result result = bvi_program_build(vertex_parts, vertex_count, fragment_parts, fragment_count,
+                                         name, &program);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    *out = (bvi_program){.features = features, .program = program};
+    find_uniforms(out);
+    log_variant(context, features);
+    return BV_SUCCESS;
+}
+
+bv_result bvi_program_get(bv_context *context, uint32_t features, const bvi_program **out_program)
+{
+    for (int i = 0; i < context->program_count; i++) {
+        if (context->programs[i].features == features) {
+            *out_program = &context->programs[i];
+            return BV_SUCCESS;
+        }
+    }
+    if (context->program_count == BVI_MAX_PROGRAMS) {
+        return bvi_fail(BV_ERROR_GL, "too many shader variants (%d)", BVI_MAX_PROGRAMS);
+    }
+    bvi_program *program = &context->programs[context->program_count];
+    bv_result result = build_program(context, features, program);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    context->program_count++;
+    *out_program = program;
+    return BV_SUCCESS;
+}
+
+void bvi_programs_destroy(bv_context *context)
+{
+    for (int i = 0; i < context->program_count; i++) {
+        glDeleteProgram(context->programs[i].program);
+    }
+    context->program_count = 0;
+}

@@ -1,0 +1,55 @@
+/* Which codec decodes a file's bytes, and the size limit every codec applies. */
+#include "image_codec.h"
+
+#include "util/error.h"
+
+#include <string.h>
+
+bvi_codec bvi_codec_sniff(const uint8_t *bytes, size_t size)
+{
+    static const uint8_t png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (size >= 8 && memcmp(bytes, png, 8) == 0) {
+        return BVI_CODEC_PNG;
+    }
+    if (size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff) {
+        return BVI_CODEC_JPEG;
+    }
+    return BVI_CODEC_UNKNOWN;
+}
+
+bv_result bvi_image_check_side(const char *name, uint32_t width, uint32_t height,
+                               uint32_t max_side)
+{
+    if (width < 1 || height < 1) {
+        return bvi_fail(BV_ERROR_INVALID_FILE, "%s: image has no pixels", name);
+    }
+    if (width > max_side || height > max_side) {
+        return bvi_fail(BV_ERROR_INVALID_FILE,
+                        "%s: image of %ux%u is over the size limit of %u per side "
+                        "(--max-image-size raises it)", name, width, height, max_side);
+    }
+    return BV_SUCCESS;
+}
+
+static bv_result decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                        bool header_only, bvi_image *out)
+{
+    switch (bvi_codec_sniff(bytes, size)) {
+    case BVI_CODEC_PNG: return bvi_png_decode(name, bytes, size, max_side, header_only, out);
+    case BVI_CODEC_JPEG: return bvi_jpeg_decode(name, bytes, size, max_side, header_only, out);
+    case BVI_CODEC_UNKNOWN: break;
+    }
+    return bvi_fail(BV_ERROR_UNSUPPORTED, "%s: not a PNG or JPEG image", name);
+}
+
+bv_result bvi_image_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                           bvi_image *out)
+{
+    return decode(name, bytes, size, max_side, false, out);
+}
+
+bv_result bvi_image_probe(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
+                          bvi_image *out)
+{
+    return decode(name, bytes, size, max_side, true, out);
+}

@@ -1,0 +1,239 @@
+#include "scene.h"
+
+#include "util/error.h"
+#include "flat_normals.h"
+#include "glue.h"
+#include "image/image_codec.h"
+#include "util/large_alloc.h"
+#include "util/math3d.h"
+#include "sample_scene.h"
+#include "scene_load.h"
+#include "tangents/tangents.h"
+
+#include <float.h>
+#include <math.h>
+#include <time.h>
+#include <stdlib.h>
+
+#define DEFAULT_MAX_BUFFER_BYTES (1ull << 30)
+#define DEFAULT_MAX_IMAGE_SIDE 16384u
+
+bv_result bvi_scene_data_load(const bv_scene_desc *desc, bvi_scene_data *data,
+                              bv_load_report *report, bvi_gltf_facts *facts)
+{
+    if (!desc->path) {
+        return bvi_sample_scene_build(data);
+    }
+    bvi_load_options options = {
+        .path = desc->path,
+        .scene = desc->override_scene ? desc->scene : -1,
+        .allow_outside_uris = desc->allow_outside_uris,
+        .max_buffer_bytes = desc->max_buffer_bytes ? desc->max_buffer_bytes : DEFAULT_MAX_BUFFER_BYTES,
+        .max_image_side = desc->max_image_side ? desc->max_image_side : DEFAULT_MAX_IMAGE_SIDE,
+        .log = desc->log,
+        .log_user_data = desc->log_user_data,
+        .facts = facts,
+        .normal_map_pixels_only = facts != NULL,
+        .keep_encoded_images = desc->drop_decoded_images,
+    };
+    if (desc->override_scene && desc->scene < 0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: scene %d does not exist", desc->path,
+                        desc->scene);
+    }
+    return bvi_glue_load_gltf(&options, data, report);
+}
+
+/* Supplied tangents as they are, except that quantized ones (KHR_mesh_quantization's normalized
+ * bytes and shorts) are renormalized: their xyz is unit only to within the quantization step.
+ * Float tangents from authoring tools are unit to within 1e-6 and left alone; w becomes exactly
+ * +1 or -1 either way. */
+static void renormalize_tangents(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        bvi_primitive *p = &data->primitives[i];
+        for (uint32_t v = 0; p->tangents && v < p->vertex_count; v++) {
+            float *t = &p->tangents[4 * v];
+            float length = sqrtf(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+            if (length > 0.0f && fabsf(length - 1.0f) > 1e-4f) {
+                t[0] /= length, t[1] /= length, t[2] /= length;
+            }
+            t[3] = t[3] < 0.0f ? -1.0f : 1.0f;
+        }
+    }
+}
+
+/* Flat normals where a primitive has none (the spec's MUST). */
+static bv_result add_missing_normals(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        if (!data->primitives[i].normals) {
+            bv_result result = bvi_flat_normals_generate(&data->primitives[i]);
+            if (result != BV_SUCCESS) {
+                return result;
+            }
+        }
+    }
+    return BV_SUCCESS;
+}
+
+/* Tangents for normal-mapped primitives that have none (only those: others never need them),
+ * or for all normal-mapped ones when `replace_supplied`. */
+static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplied,
+                                      bv_load_report *report)
+{
+    struct timespec started;
+    clock_gettime(CLOCK_MONOTONIC, &started);
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        bvi_primitive *primitive = &data->primitives[i];
+        if (primitive->material < 0 || data->materials[primitive->material].normal_texture.image < 0) {
+            continue;
+        }
+        const bvi_texture_ref *ref = &data->materials[primitive->material].normal_texture;
+        if (primitive->tangents && !replace_supplied) {
+            continue;
+        }
+        free(primitive->tangents);
+        primitive->tangents = NULL;
+        bool owned = false;
+        float *uvs = bvi_tangent_uvs(primitive, ref, &owned);
+        bvi_tangent_stats stats;
+        bv_result result = bvi_tangents_generate(primitive, uvs, &stats);
+        if (owned) {
+            free(uvs);
+        }
+        if (result != BV_SUCCESS) {
+            return result;
+        }
+        report->tangent_primitives++;
+        report->tangent_fallback_corners += stats.fallback_corners;
+    }
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    report->tangents_ms = (double)(now.tv_sec - started.tv_sec) * 1e3 +
+                          (double)(now.tv_nsec - started.tv_nsec) * 1e-6;
+    return BV_SUCCESS;
+}
+
+bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
+{
+    if (!desc || !out_scene) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_create: NULL argument");
+    }
+    *out_scene = NULL;
+    bv_scene *scene = calloc(1, sizeof *scene);
+    if (!scene) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
+    }
+    scene->drop_decoded_images = desc->drop_decoded_images;
+    scene->max_image_side = desc->max_image_side ? desc->max_image_side : DEFAULT_MAX_IMAGE_SIDE;
+    bv_result result = bvi_scene_data_load(desc, &scene->data, &scene->load_report, NULL);
+    if (result == BV_SUCCESS) {
+        renormalize_tangents(&scene->data);
+        result = add_missing_normals(&scene->data);
+    }
+    if (result == BV_SUCCESS) {
+        result = add_missing_tangents(&scene->data, desc->generate_tangents, &scene->load_report);
+    }
+    if (result != BV_SUCCESS) {
+        bv_scene_destroy(scene);
+        return result;
+    }
+    *out_scene = scene;
+    return BV_SUCCESS;
+}
+
+void bv_scene_destroy(bv_scene *scene)
+{
+    if (!scene) {
+        return;
+    }
+    bvi_scene_release_gpu(scene);
+    bvi_scene_data_free(&scene->data);
+    free(scene);
+}
+
+static void extend_bounds(const bvi_draw *draw, const bvi_primitive *primitive, float min[3],
+                          float max[3])
+{
+    for (int corner = 0; corner < 8; corner++) {
+        float local[3], world[3];
+        for (int axis = 0; axis < 3; axis++) {
+            local[axis] = (corner >> axis & 1) ? primitive->bounds_max[axis]
+                                               : primitive->bounds_min[axis];
+        }
+        bvi_mat4_transform_point(draw->world, local, world);
+        for (int axis = 0; axis < 3; axis++) {
+            if (world[axis] < min[axis]) min[axis] = world[axis];
+            if (world[axis] > max[axis]) max[axis] = world[axis];
+        }
+    }
+}
+
+void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
+{
+    const bvi_scene_data *data = &scene->data;
+    bv_scene_info info = {
+        .draw_count = data->draw_count,
+        .primitive_count = data->primitive_count,
+        .material_count = data->material_count,
+        .image_count = data->image_count,
+        .camera_count = data->camera_count,
+        .light_count = data->light_count,
+        .load = scene->load_report,
+        .bounds_min = {FLT_MAX, FLT_MAX, FLT_MAX},
+        .bounds_max = {-FLT_MAX, -FLT_MAX, -FLT_MAX},
+    };
+    for (uint32_t i = 0; i < data->draw_count; i++) {
+        const bvi_primitive *primitive = &data->primitives[data->draws[i].primitive];
+        info.triangle_count += primitive->index_count / 3;
+        extend_bounds(&data->draws[i], primitive, info.bounds_min, info.bounds_max);
+    }
+    if (data->draw_count == 0) {
+        for (int axis = 0; axis < 3; axis++) {
+            info.bounds_min[axis] = info.bounds_max[axis] = 0.0f;
+        }
+    }
+    *out_info = info;
+}
+
+bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_export_desc *desc)
+{
+    if (!scene || !path) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_write_glb: NULL argument");
+    }
+    bv_export_desc defaults = {0};
+    bool generated = (desc ? desc : &defaults)->generated_tangents;
+    const bvi_scene_data *data = &scene->data;
+    bool dropped = false;
+    for (uint32_t i = 0; i < data->image_count; i++) {
+        dropped = dropped || (!data->images[i].pixels && data->images[i].encoded);
+    }
+    if (!dropped) {
+        return bvi_glue_write_glb(data, generated, path);
+    }
+    /* Images dropped after an upload (drop_decoded_images) are decoded again for the file, into
+     * a copy of the image list: the scene stays as it was. */
+    bvi_scene_data copy = *data;
+    copy.images = calloc(data->image_count, sizeof *copy.images);
+    if (!copy.images) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
+    }
+    bv_result result = BV_SUCCESS;
+    for (uint32_t i = 0; i < data->image_count && result == BV_SUCCESS; i++) {
+        const bvi_image *image = &data->images[i];
+        copy.images[i] = *image;
+        if (!image->pixels && image->encoded) {
+            result = bvi_image_decode_again(image, scene->max_image_side, &copy.images[i].pixels);
+        }
+    }
+    if (result == BV_SUCCESS) {
+        result = bvi_glue_write_glb(&copy, generated, path);
+    }
+    for (uint32_t i = 0; i < data->image_count; i++) {
+        if (copy.images[i].pixels != data->images[i].pixels) {
+            bvi_large_free(copy.images[i].pixels);
+        }
+    }
+    free(copy.images);
+    return result;
+}

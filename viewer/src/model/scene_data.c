@@ -1,0 +1,105 @@
+#include "scene_data.h"
+
+#include "util/error.h"
+#include "image/image_codec.h"
+#include "util/large_alloc.h"
+
+#include <float.h>
+#include <stdlib.h>
+
+void bvi_primitive_free(bvi_primitive *primitive)
+{
+    free(primitive->positions);
+    free(primitive->normals);
+    free(primitive->tangents);
+    free(primitive->uv0);
+    free(primitive->uv1);
+    free(primitive->colors);
+    free(primitive->indices);
+    *primitive = (bvi_primitive){0};
+}
+
+void bvi_scene_data_free(bvi_scene_data *data)
+{
+    if (!data) {
+        return;
+    }
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        bvi_primitive_free(&data->primitives[i]);
+    }
+    for (uint32_t i = 0; i < data->image_count; i++) {
+        bvi_image_release(&data->images[i]);
+    }
+    free(data->primitives);
+    free(data->materials);
+    free(data->images);
+    free(data->draws);
+    free(data->cameras);
+    free(data->lights);
+    *data = (bvi_scene_data){0};
+}
+
+void bvi_image_release(bvi_image *image)
+{
+    bvi_large_free(image->pixels);
+    bvi_large_free(image->encoded);
+    free(image->name);
+    image->pixels = image->encoded = NULL;
+    image->name = NULL;
+}
+
+bv_result bvi_image_decode_again(const bvi_image *image, uint32_t max_side, uint8_t **out_pixels)
+{
+    *out_pixels = NULL;
+    if (!image->encoded) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "an image without its file's bytes cannot be "
+                        "decoded again");
+    }
+    bvi_image decoded = {0};
+    bv_result result = bvi_image_decode(image->name, image->encoded, image->encoded_size, max_side,
+                                        &decoded);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    if (decoded.width != image->width || decoded.height != image->height ||
+        decoded.channels != image->channels) {
+        bvi_large_free(decoded.pixels);
+        return bvi_fail(BV_ERROR_INVALID_FILE, "%s: decoded again as %dx%d, %d channels",
+                        image->name, decoded.width, decoded.height, decoded.channels);
+    }
+    *out_pixels = decoded.pixels;
+    return BV_SUCCESS;
+}
+
+void bvi_primitive_compute_bounds(bvi_primitive *primitive)
+{
+    for (int axis = 0; axis < 3; axis++) {
+        primitive->bounds_min[axis] = FLT_MAX;
+        primitive->bounds_max[axis] = -FLT_MAX;
+    }
+    for (uint32_t v = 0; v < primitive->vertex_count; v++) {
+        for (int axis = 0; axis < 3; axis++) {
+            float value = primitive->positions[3 * v + axis];
+            if (value < primitive->bounds_min[axis]) primitive->bounds_min[axis] = value;
+            if (value > primitive->bounds_max[axis]) primitive->bounds_max[axis] = value;
+        }
+    }
+}
+
+bvi_material bvi_material_default(void)
+{
+    return (bvi_material){
+        .base_color_factor = {1.0f, 1.0f, 1.0f, 1.0f},
+        .base_color_texture = {.image = -1},
+        .metallic_factor = 1.0f,
+        .roughness_factor = 1.0f,
+        .metallic_roughness_texture = {.image = -1},
+        .normal_texture = {.image = -1},
+        .normal_scale = 1.0f,
+        .occlusion_texture = {.image = -1},
+        .occlusion_strength = 1.0f,
+        .emissive_texture = {.image = -1},
+        .emissive_strength = 1.0f,
+        .alpha_cutoff = 0.5f,
+    };
+}

@@ -1,0 +1,723 @@
+/* Drawing a view of a scene into a target: camera, lights, per-draw program choice, material
+ * uniforms and textures, opaque then blended draws. */
+#include "util/clock.h"
+#include "util/error.h"
+#include "util/large_alloc.h"
+#include "util/math3d.h"
+#include "gpu/programs.h"
+#include "render_defaults.h"
+#include "load/scene.h"
+#include "texture/texture_detail.h"
+#include "target.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEFAULT_SHININESS 16.0f
+#define DEFAULT_ERROR_SCALE_DEG 2.0f
+#define PHONG_AMBIENT 0.06f
+/* PBR without an environment: a uniform sky this bright, and a key light whose irradiance on a
+ * surface facing it is pi, so that a white Lambertian surface there reflects 1. */
+#define PBR_AMBIENT 0.25f
+#define KEY_LIGHT_INTENSITY 3.14159265f
+#define DEG_TO_RAD 0.017453292519943295f
+
+/* The key light when the view gives none: from the upper left, in front of the scene. */
+const float bvi_default_light_direction[3] = {-0.45f, 0.55f, 0.70f};
+/* Clear colour (sRGB): a dark grey that neither black nor white objects vanish into. */
+static const float default_background[3] = {0.21f, 0.22f, 0.25f};
+
+typedef struct light_uniforms {
+    int count;
+    int type[BVI_MAX_LIGHTS];
+    float position[BVI_MAX_LIGHTS][3], direction[BVI_MAX_LIGHTS][3], radiance[BVI_MAX_LIGHTS][3];
+    float range[BVI_MAX_LIGHTS], cone[BVI_MAX_LIGHTS][2];
+} light_uniforms;
+
+typedef struct view_setup {
+    const bv_view_desc *desc;
+    bvi_detail_view detail; /* for desc->visible_texture_detail */
+    float view[16], view_projection[16];
+    float eye[3];
+    float shininess, error_scale;
+    light_uniforms lights; /* the file's (PBR) or the key light */
+} view_setup;
+
+static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
+{
+    const bv_camera *camera = &desc->camera;
+    if (!isfinite(camera->yaw_deg) || !isfinite(camera->pitch_deg) ||
+        !(camera->distance >= 0.0f) || !isfinite(camera->distance) ||
+        !isfinite(camera->center_offset[0]) || !isfinite(camera->center_offset[1]) ||
+        !isfinite(camera->center_offset[2])) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
+                        "camera: yaw, pitch and centre offset must be finite and distance finite "
+                        "and >= 0");
+    }
+    if (camera->fov_deg != 0.0f && !(camera->fov_deg > 0.0f && camera->fov_deg < 180.0f)) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "camera field of view %g: must be in (0, 180)",
+                        (double)camera->fov_deg);
+    }
+    if (camera->file_camera < 0 || (uint32_t)camera->file_camera > scene->data.camera_count) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "camera %d: the drawn scene has %u camera%s",
+                        camera->file_camera - 1, scene->data.camera_count,
+                        scene->data.camera_count == 1 ? "" : "s");
+    }
+    if (!(desc->shininess >= 0.0f) || !isfinite(desc->shininess) ||
+        !(desc->error_scale_deg >= 0.0f) || !isfinite(desc->error_scale_deg)) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
+                        "shininess %g, error scale %g: must be finite and >= 0",
+                        (double)desc->shininess, (double)desc->error_scale_deg);
+    }
+    if ((unsigned)desc->normal_format >= BV_NORMAL_FORMAT_COUNT ||
+        (unsigned)desc->view >= BV_VIEW_COUNT ||
+        (desc->shading != BV_SHADING_PBR && desc->shading != BV_SHADING_PHONG)) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "unknown normal format %d, view %d or shading %d",
+                        (int)desc->normal_format, (int)desc->view, (int)desc->shading);
+    }
+    for (int i = 0; i < 3; i++) {
+        if (!isfinite(desc->light_direction[i]) ||
+            (desc->custom_background && !(desc->background[i] >= 0.0f && desc->background[i] <= 1.0f))) {
+            return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
+                            "light direction must be finite and background channels in [0, 1]");
+        }
+    }
+    return BV_SUCCESS;
+}
+
+/* ---- camera ----------------------------------------------------------------------------------- */
+
+typedef struct orbit_frame {
+    float center[3], toward[3], right[3], up[3];
+    float radius;
+} orbit_frame;
+
+static orbit_frame orbit_about_bounds(const bv_scene *scene, const bv_camera *camera)
+{
+    bv_scene_info info;
+    bv_scene_get_info(scene, &info);
+    orbit_frame o;
+    float radius_sq = 0.0f;
+    float offset_sq = 0.0f;
+    for (int axis = 0; axis < 3; axis++) {
+        o.center[axis] = 0.5f * (info.bounds_min[axis] + info.bounds_max[axis]);
+        float half = 0.5f * (info.bounds_max[axis] - info.bounds_min[axis]);
+        radius_sq += half * half;
+        offset_sq += camera->center_offset[axis] * camera->center_offset[axis];
+    }
+    o.radius = radius_sq > 0.0f ? sqrtf(radius_sq) : 1.0f;
+    /* A panned centre: the bounds still lie within `radius` of the bounds' centre, so within
+     * radius + |offset| of the new one (the clip planes need that). */
+    o.radius += sqrtf(offset_sq);
+    for (int axis = 0; axis < 3; axis++) {
+        o.center[axis] += camera->center_offset[axis];
+    }
+    /* Just short of the poles, where "up" would be undefined. */
+    float pitch = fmaxf(-89.5f, fminf(89.5f, camera->pitch_deg)) * DEG_TO_RAD;
+    float yaw = camera->yaw_deg * DEG_TO_RAD;
+    o.toward[0] = cosf(pitch) * sinf(yaw);
+    o.toward[1] = sinf(pitch);
+    o.toward[2] = cosf(pitch) * cosf(yaw);
+    bvi_vec3_cross((const float[3]){0.0f, 1.0f, 0.0f}, o.toward, o.right);
+    bvi_vec3_normalize(o.right);
+    bvi_vec3_cross(o.toward, o.right, o.up);
+    return o;
+}
+
+/* Each corner of the bounds relative to the centre, in the orbit's axes: depth toward the eye,
+ * lateral x and y. */
+static void corner_in_frame(const bv_scene_info *info, const orbit_frame *o, int corner, float out[3])
+{
+    float d[3];
+    for (int axis = 0; axis < 3; axis++) {
+        d[axis] = ((corner >> axis & 1) ? info->bounds_max[axis] : info->bounds_min[axis]) - o->center[axis];
+    }
+    out[0] = bvi_vec3_dot(d, o->right);
+    out[1] = bvi_vec3_dot(d, o->up);
+    out[2] = bvi_vec3_dot(d, o->toward);
+}
+
+/* The distance at which every corner of the bounds lies inside the frustum: a corner at depth z
+ * and lateral x, y needs distance >= z + max(|x| / tan(half_fov_x), |y| / tan(half_fov_y)). */
+static float framing_distance(const bv_scene *scene, const orbit_frame *o, float tan_half_x,
+                              float tan_half_y)
+{
+    bv_scene_info info;
+    bv_scene_get_info(scene, &info);
+    float distance = 0.0f;
+    for (int corner = 0; corner < 8; corner++) {
+        float c[3];
+        corner_in_frame(&info, o, corner, c);
+        distance = fmaxf(distance, c[2] + fmaxf(fabsf(c[0]) / tan_half_x, fabsf(c[1]) / tan_half_y));
+    }
+    return distance * 1.06f; /* a small margin, so that nothing touches the edge */
+}
+
+/* The half height an orthographic view needs to hold every corner. */
+static float framing_half_height(const bv_scene *scene, const orbit_frame *o, float aspect)
+{
+    bv_scene_info info;
+    bv_scene_get_info(scene, &info);
+    float half = 0.0f;
+    for (int corner = 0; corner < 8; corner++) {
+        float c[3];
+        corner_in_frame(&info, o, corner, c);
+        half = fmaxf(half, fmaxf(fabsf(c[0]) / aspect, fabsf(c[1])));
+    }
+    return half > 0.0f ? half * 1.06f : 1.0f;
+}
+
+static float orbit_distance(const bv_scene *scene, const bv_camera *camera, const orbit_frame *o,
+                            float aspect)
+{
+    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+    float tan_half_y = tanf(fov * 0.5f), tan_half_x = tan_half_y * aspect;
+    float distance = camera->orthographic ? 2.0f * o->radius
+                                          : framing_distance(scene, o, tan_half_x, tan_half_y);
+    return distance > 0.0f ? distance : 1.0f; /* 1: an empty or point-like scene */
+}
+
+float bv_camera_framing_distance(const bv_scene *scene, const bv_camera *camera, float aspect)
+{
+    if (!scene || !camera || !(aspect > 0.0f)) {
+        return 1.0f;
+    }
+    orbit_frame o = orbit_about_bounds(scene, camera);
+    return orbit_distance(scene, camera, &o, aspect);
+}
+
+static void setup_orbit(const bv_scene *scene, const bv_camera *camera, float aspect, view_setup *setup)
+{
+    orbit_frame o = orbit_about_bounds(scene, camera);
+    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+    float distance = camera->distance > 0.0f ? camera->distance : orbit_distance(scene, camera, &o, aspect);
+    for (int axis = 0; axis < 3; axis++) {
+        setup->eye[axis] = o.center[axis] + distance * o.toward[axis];
+    }
+    float near_z = fmaxf(distance - 1.5f * o.radius, distance * 1e-3f);
+    float far_z = distance + 1.5f * o.radius;
+    float projection[16];
+    bvi_mat4_look_at(setup->eye, o.center, (const float[3]){0.0f, 1.0f, 0.0f}, setup->view);
+    if (camera->orthographic) {
+        float half_height = framing_half_height(scene, &o, aspect);
+        bvi_mat4_orthographic(half_height * aspect, half_height, near_z, far_z, projection);
+    } else {
+        bvi_mat4_perspective(fov, aspect, near_z, far_z, projection);
+    }
+    bvi_mat4_multiply(projection, setup->view, setup->view_projection);
+}
+
+/* glTF 3.10: the camera looks down its node's -Z; a zero aspect ratio follows the viewport. */
+static void setup_file_camera(const bvi_camera *camera, float aspect, view_setup *setup)
+{
+    float projection[16];
+    bvi_mat4_affine_inverse(camera->world, setup->view);
+    for (int axis = 0; axis < 3; axis++) {
+        setup->eye[axis] = camera->world[12 + axis];
+    }
+    float near_z = camera->znear > 0.0f ? camera->znear : 0.01f;
+    float far_z = camera->zfar > near_z ? camera->zfar : near_z * 1e6f;
+    if (camera->type == BVI_CAMERA_ORTHOGRAPHIC) {
+        bvi_mat4_orthographic(camera->xmag, camera->ymag, near_z, far_z, projection);
+    } else {
+        float file_aspect = camera->aspect_ratio > 0.0f ? camera->aspect_ratio : aspect;
+        bvi_mat4_perspective(camera->yfov, file_aspect, near_z, far_z, projection);
+    }
+    bvi_mat4_multiply(projection, setup->view, setup->view_projection);
+}
+
+/* ---- lights ----------------------------------------------------------------------------------- */
+
+static void add_key_light(const bv_view_desc *desc, light_uniforms *lights)
+{
+    const float *light = desc->light_direction;
+    bool given = light[0] != 0.0f || light[1] != 0.0f || light[2] != 0.0f;
+    int i = lights->count++;
+    lights->type[i] = BVI_LIGHT_DIRECTIONAL;
+    memcpy(lights->direction[i], given ? light : bvi_default_light_direction, sizeof lights->direction[i]);
+    bvi_vec3_normalize(lights->direction[i]);
+    float intensity = desc->shading == BV_SHADING_PBR ? KEY_LIGHT_INTENSITY : 1.0f;
+    for (int c = 0; c < 3; c++) {
+        lights->radiance[i][c] = intensity;
+    }
+}
+
+/* KHR_lights_punctual: lights shine down their node's -Z; spot cones fall off smoothly between
+ * the inner and outer angles (the extension's recommended formula). */
+static void add_file_lights(const bvi_scene_data *data, light_uniforms *lights)
+{
+    for (uint32_t l = 0; l < data->light_count && lights->count < BVI_MAX_LIGHTS; l++) {
+        const bvi_light *light = &data->lights[l];
+        int i = lights->count++;
+        lights->type[i] = (int)light->type;
+        for (int axis = 0; axis < 3; axis++) {
+            lights->position[i][axis] = light->world[12 + axis];
+            lights->direction[i][axis] = light->world[8 + axis]; /* +Z: toward the light */
+            lights->radiance[i][axis] = light->color[axis] * light->intensity;
+        }
+        bvi_vec3_normalize(lights->direction[i]);
+        lights->range[i] = light->range;
+        float cos_outer = cosf(light->outer_cone_angle), cos_inner = cosf(light->inner_cone_angle);
+        float scale = 1.0f / fmaxf(1e-4f, cos_inner - cos_outer);
+        lights->cone[i][0] = scale;
+        lights->cone[i][1] = -cos_outer * scale;
+    }
+}
+
+/* ---- per draw -------------------------------------------------------------------------------- */
+
+static bool uses_uv1(const bvi_texture_ref *ref)
+{
+    return ref->image >= 0 && ref->texcoord == 1;
+}
+
+/* The texture references of a material, in the shader's slot order (SLOT_* in bump.frag). */
+static void material_slots(const bvi_material *m, const bvi_texture_ref *slots[5])
+{
+    slots[0] = &m->base_color_texture;
+    slots[1] = &m->metallic_roughness_texture;
+    slots[2] = &m->normal_texture;
+    slots[3] = &m->occlusion_texture;
+    slots[4] = &m->emissive_texture;
+}
+
+static uint32_t draw_features(const bvi_material *material, const bvi_primitive *primitive,
+                              const bv_view_desc *desc)
+{
+    uint32_t features = (uint32_t)desc->view << BVI_FEATURE_VIEW_SHIFT;
+    bool pbr = desc->shading == BV_SHADING_PBR;
+    features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
+    bool has_uv[2] = {primitive->uv0 != NULL, primitive->uv1 != NULL};
+#define TEXTURE_USABLE(ref) ((ref).image >= 0 && (ref).texcoord >= 0 && (ref).texcoord <= 1 && has_uv[(ref).texcoord])
+    bool frame = desc->derivative_tangents || primitive->tangents;
+    if (TEXTURE_USABLE(material->normal_texture) && frame && primitive->normals &&
+        desc->normal_format != BV_NORMAL_FORMAT_NONE) {
+        features |= BVI_FEATURE_NORMAL_MAP | bvi_normal_format_feature(desc->normal_format);
+        features |= desc->derivative_tangents ? BVI_FEATURE_DERIVATIVE_TBN : 0;
+        features |= desc->toksvig ? BVI_FEATURE_TOKSVIG : 0;
+    }
+    features |= TEXTURE_USABLE(material->base_color_texture) ? BVI_FEATURE_BASE_COLOR_TEXTURE : 0;
+    if (pbr && TEXTURE_USABLE(material->metallic_roughness_texture)) {
+        features |= BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE;
+    }
+    features |= TEXTURE_USABLE(material->occlusion_texture) ? BVI_FEATURE_OCCLUSION_TEXTURE : 0;
+    features |= TEXTURE_USABLE(material->emissive_texture) ? BVI_FEATURE_EMISSIVE_TEXTURE : 0;
+#undef TEXTURE_USABLE
+    features |= primitive->colors ? BVI_FEATURE_VERTEX_COLOR : 0;
+    const bvi_texture_ref *slots[5];
+    material_slots(material, slots);
+    for (int s = 0; s < 5; s++) {
+        features |= (uses_uv1(slots[s]) && primitive->uv1) ? BVI_FEATURE_UV1 : 0;
+        features |= (slots[s]->image >= 0 && slots[s]->transform.present) ? BVI_FEATURE_TEXTURE_TRANSFORM : 0;
+    }
+    features |= material->alpha_mode == BVI_ALPHA_MASK ? BVI_FEATURE_ALPHA_MASK : 0;
+    features |= material->alpha_mode == BVI_ALPHA_BLEND ? BVI_FEATURE_ALPHA_BLEND : 0;
+    features |= material->unlit ? BVI_FEATURE_UNLIT : 0;
+    features |= material->double_sided ? BVI_FEATURE_DOUBLE_SIDED : 0;
+    return features;
+}
+
+static GLint gl_wrap(bvi_wrap wrap)
+{
+    switch (wrap) {
+    case BVI_WRAP_CLAMP_TO_EDGE: return GL_CLAMP_TO_EDGE;
+    case BVI_WRAP_MIRRORED_REPEAT: return GL_MIRRORED_REPEAT;
+    case BVI_WRAP_REPEAT: break;
+    }
+    return GL_REPEAT;
+}
+
+/* The sampler's filters where the file gives them (glTF's enums are OpenGL's), else trilinear. */
+static void bind_sampled(GLuint texture, const bvi_texture_ref *ref, GLenum unit)
+{
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(ref->wrap_s));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(ref->wrap_t));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                    ref->min_filter ? ref->min_filter : GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, ref->mag_filter ? ref->mag_filter : GL_LINEAR);
+}
+
+/* What a draw binds textures for: its primitive as placed, in its view. */
+typedef struct texture_use {
+    bv_scene *scene;
+    const bvi_draw *draw;
+    const bvi_material *material;
+    const view_setup *setup;
+} texture_use;
+
+/* The finest level of `ref`'s image that the draw can sample: 0 unless the view asks to skip. */
+static int first_level_for(const texture_use *use, const bvi_texture_ref *ref)
+{
+    if (!use->setup->desc->visible_texture_detail) {
+        return 0;
+    }
+    const bvi_scene_data *data = &use->scene->data;
+    const bvi_image *image = &data->images[ref->image];
+    const bvi_primitive *primitive = &data->primitives[use->draw->primitive];
+    /* As draw_one culls: back faces of single-sided materials, the winding flipped by a
+     * mirroring transform. */
+    bool double_sided = use->material->double_sided;
+    bool mirrored = bvi_mat4_determinant3(use->draw->world) < 0.0f;
+    bvi_detail_faces faces = double_sided ? BVI_DETAIL_BOTH_FACES
+                             : mirrored   ? BVI_DETAIL_CW_FACES
+                                          : BVI_DETAIL_CCW_FACES;
+    return bvi_texture_finest_level(primitive, use->draw->world, faces, &use->setup->detail, ref,
+                                    image->width, image->height);
+}
+
+static bv_result bind_color_texture(const texture_use *use, const bvi_texture_ref *ref,
+                                    bvi_color_space space, GLenum unit)
+{
+    GLuint texture = 0;
+    glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
+    bv_result result = bvi_scene_texture(use->scene, ref->image, space,
+                                         first_level_for(use, ref), &texture);
+    if (result == BV_SUCCESS) {
+        bind_sampled(texture, ref, unit);
+    }
+    return result;
+}
+
+static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_ref *ref)
+{
+    const bv_view_desc *desc = use->setup->desc;
+    bvi_normal_request request = {.format = desc->normal_format, .toksvig = desc->toksvig,
+                                  .reference = desc->view == BV_VIEW_ERROR,
+                                  .first_level = first_level_for(use, ref)};
+    bvi_normal_textures textures;
+    glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
+    bv_result result = bvi_scene_normal_texture(use->scene, ref->image, &request, &textures);
+    if (result == BV_SUCCESS) {
+        bind_sampled(textures.normal, ref, BVI_UNIT_NORMAL);
+        if (textures.toksvig) {
+            bind_sampled(textures.toksvig, ref, BVI_UNIT_TOKSVIG);
+        }
+        if (textures.reference) {
+            bind_sampled(textures.reference, ref, BVI_UNIT_REFERENCE_NORMAL);
+        }
+    }
+    return result;
+}
+
+static bv_result bind_material_textures(const texture_use *use, const bvi_material *m,
+                                        uint32_t features)
+{
+    bv_result result = BV_SUCCESS;
+    if (features & BVI_FEATURE_NORMAL_MAP) {
+        result = bind_normal_texture(use, &m->normal_texture);
+    }
+    if (result == BV_SUCCESS && (features & BVI_FEATURE_BASE_COLOR_TEXTURE)) {
+        result = bind_color_texture(use, &m->base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
+    }
+    if (result == BV_SUCCESS && (features & BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE)) {
+        result = bind_color_texture(use, &m->metallic_roughness_texture, BVI_LINEAR,
+                                    BVI_UNIT_METALLIC_ROUGHNESS);
+    }
+    if (result == BV_SUCCESS && (features & BVI_FEATURE_OCCLUSION_TEXTURE)) {
+        result = bind_color_texture(use, &m->occlusion_texture, BVI_LINEAR, BVI_UNIT_OCCLUSION);
+    }
+    if (result == BV_SUCCESS && (features & BVI_FEATURE_EMISSIVE_TEXTURE)) {
+        result = bind_color_texture(use, &m->emissive_texture, BVI_SRGB, BVI_UNIT_EMISSIVE);
+    }
+    return result;
+}
+
+/* KHR_texture_transform as a 3x3 matrix (column-major): T(offset) * R(rotation) * S(scale),
+ * the rotation counter-clockwise in UV space as the extension defines it. */
+static void texture_transform_matrix(const bvi_texture_transform *t, float out[9])
+{
+    if (!t->present) {
+        const float identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        memcpy(out, identity, sizeof identity);
+        return;
+    }
+    float c = cosf(t->rotation), s = sinf(t->rotation);
+    const float m[9] = {c * t->scale[0], -s * t->scale[0], 0.0f, s * t->scale[1], c * t->scale[1],
+                        0.0f, t->offset[0], t->offset[1], 1.0f};
+    memcpy(out, m, sizeof m);
+}
+
+static void set_material_uniforms(const bvi_program *p, const bvi_material *m)
+{
+    glUniform4fv(p->u_base_color, 1, m->base_color_factor);
+    glUniform1f(p->u_metallic, m->metallic_factor);
+    glUniform1f(p->u_roughness, m->roughness_factor);
+    glUniform1f(p->u_normal_scale, m->normal_scale);
+    glUniform1f(p->u_occlusion_strength, m->occlusion_strength);
+    float emissive[3];
+    for (int c = 0; c < 3; c++) {
+        emissive[c] = m->emissive_factor[c] * m->emissive_strength;
+    }
+    glUniform3fv(p->u_emissive, 1, emissive);
+    glUniform1f(p->u_alpha_cutoff, m->alpha_cutoff);
+    const bvi_texture_ref *slots[5];
+    material_slots(m, slots);
+    GLint sets[5];
+    float transforms[5][9];
+    for (int s = 0; s < 5; s++) {
+        sets[s] = slots[s]->texcoord == 1 ? 1 : 0;
+        texture_transform_matrix(&slots[s]->transform, transforms[s]);
+    }
+    glUniform1iv(p->u_uv_set, 5, sets);
+    glUniformMatrix3fv(p->u_uv_transform, 5, GL_FALSE, &transforms[0][0]);
+}
+
+static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
+{
+    const light_uniforms *l = &setup->lights;
+    bool pbr = setup->desc->shading == BV_SHADING_PBR;
+    glUniformMatrix4fv(p->u_view_projection, 1, GL_FALSE, setup->view_projection);
+    glUniform3fv(p->u_eye_position, 1, setup->eye);
+    glUniform1f(p->u_shininess, setup->shininess);
+    glUniform1f(p->u_ambient, pbr ? PBR_AMBIENT : PHONG_AMBIENT);
+    glUniform1f(p->u_error_scale, setup->error_scale);
+    glUniform1f(p->u_green_sign, setup->desc->flip_green ? -1.0f : 1.0f);
+    glUniform1i(p->u_light_count, l->count);
+    glUniform1iv(p->u_light_type, l->count, l->type);
+    glUniform3fv(p->u_light_position, l->count, &l->position[0][0]);
+    glUniform3fv(p->u_light_direction, l->count, &l->direction[0][0]);
+    glUniform3fv(p->u_light_radiance, l->count, &l->radiance[0][0]);
+    glUniform1fv(p->u_light_range, l->count, l->range);
+    glUniform2fv(p->u_light_cone, l->count, &l->cone[0][0]);
+}
+
+static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setup *setup)
+{
+    const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
+    bvi_material material = primitive->material >= 0 ? scene->data.materials[primitive->material]
+                                                     : bvi_material_default();
+    uint32_t features = draw_features(&material, primitive, setup->desc);
+    const bvi_program *program = NULL;
+    GLuint vertex_array = 0;
+    bv_render_stats *stats = &scene->render_stats;
+    double started = bvi_now_ms();
+    bv_result result = bvi_program_get(scene->context, features, &program);
+    double programmed = bvi_now_ms();
+    stats->program_ms += programmed - started;
+    if (result == BV_SUCCESS) {
+        result = bvi_scene_primitive_vertex_array(scene, draw->primitive, &vertex_array);
+    }
+    double uploaded = bvi_now_ms();
+    stats->geometry_upload_ms += uploaded - programmed;
+    if (result == BV_SUCCESS) {
+        texture_use use = {scene, draw, &material, setup};
+        result = bind_material_textures(&use, &material, features);
+    }
+    /* Texture time less its CPU part is the upload; both are summed per draw. */
+    stats->texture_upload_ms += bvi_now_ms() - uploaded;
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+
+    float normal_matrix[9];
+    bvi_mat4_normal_matrix(draw->world, normal_matrix);
+    glUseProgram(program->program);
+    glUniformMatrix4fv(program->u_model, 1, GL_FALSE, draw->world);
+    glUniformMatrix3fv(program->u_normal_matrix, 1, GL_FALSE, normal_matrix);
+    set_view_uniforms(program, setup);
+    set_material_uniforms(program, &material);
+
+    /* A mirroring transform turns counter-clockwise front faces clockwise (glTF 3.7.4). */
+    bool mirrored = bvi_mat4_determinant3(draw->world) < 0.0f;
+    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    if (material.double_sided) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+    }
+    glBindVertexArray(vertex_array);
+    /* Attributes a primitive lacks read these constants (generic attributes are not VAO state). */
+    bool ignore_tangents = setup->desc->ignore_tangents && primitive->tangents;
+    if (ignore_tangents) {
+        glDisableVertexAttribArray(BVI_ATTRIBUTE_TANGENT);
+    }
+    if (!primitive->tangents || ignore_tangents) {
+        glVertexAttrib4f(BVI_ATTRIBUTE_TANGENT, 1.0f, 0.0f, 0.0f, 1.0f);
+    }
+    if (!primitive->uv0) {
+        glVertexAttrib2f(BVI_ATTRIBUTE_UV0, 0.0f, 0.0f);
+    }
+    if (!primitive->uv1) {
+        glVertexAttrib2f(BVI_ATTRIBUTE_UV1, 0.0f, 0.0f);
+    }
+    if (!primitive->colors) {
+        glVertexAttrib4f(BVI_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f, 1.0f);
+    }
+    if (!primitive->normals) {
+        glVertexAttrib3f(BVI_ATTRIBUTE_NORMAL, 0.0f, 0.0f, 1.0f);
+    }
+    glDrawElements(GL_TRIANGLES, (GLsizei)primitive->index_count, GL_UNSIGNED_INT, NULL);
+    if (ignore_tangents) {
+        glEnableVertexAttribArray(BVI_ATTRIBUTE_TANGENT); /* the VAO keeps its own state */
+    }
+    glBindVertexArray(0);
+    return BV_SUCCESS;
+}
+
+/* ---- ordering --------------------------------------------------------------------------------- */
+
+typedef struct blended_draw {
+    uint32_t draw;
+    float depth; /* view-space z of the bounds' centre: more negative is farther */
+} blended_draw;
+
+static int farther_first(const void *a, const void *b)
+{
+    float da = ((const blended_draw *)a)->depth, db = ((const blended_draw *)b)->depth;
+    return (da > db) - (da < db);
+}
+
+static bool is_blended(const bv_scene *scene, const bvi_draw *draw)
+{
+    int material = scene->data.primitives[draw->primitive].material;
+    return material >= 0 && scene->data.materials[material].alpha_mode == BVI_ALPHA_BLEND;
+}
+
+/* Opaque and masked draws first, in file order; then the blended ones, back to front (glTF
+ * 3.9.4 leaves the order to the viewer; this is the usual approximation). */
+static bv_result draw_scene(bv_scene *scene, const view_setup *setup)
+{
+    const bvi_scene_data *data = &scene->data;
+    bv_result result = BV_SUCCESS;
+    uint32_t blended_count = 0;
+    for (uint32_t i = 0; i < data->draw_count && result == BV_SUCCESS; i++) {
+        if (is_blended(scene, &data->draws[i])) {
+            blended_count++;
+        } else {
+            result = draw_one(scene, &data->draws[i], setup);
+        }
+    }
+    if (result != BV_SUCCESS || blended_count == 0) {
+        return result;
+    }
+    blended_draw *order = malloc(blended_count * sizeof *order);
+    if (!order) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "render: out of memory");
+    }
+    uint32_t n = 0;
+    for (uint32_t i = 0; i < data->draw_count; i++) {
+        const bvi_draw *draw = &data->draws[i];
+        if (is_blended(scene, draw)) {
+            const bvi_primitive *p = &data->primitives[draw->primitive];
+            float center[3], world[3], view[3];
+            for (int axis = 0; axis < 3; axis++) {
+                center[axis] = 0.5f * (p->bounds_min[axis] + p->bounds_max[axis]);
+            }
+            bvi_mat4_transform_point(draw->world, center, world);
+            bvi_mat4_transform_point(setup->view, world, view);
+            order[n++] = (blended_draw){i, view[2]};
+        }
+    }
+    qsort(order, blended_count, sizeof *order, farther_first);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (uint32_t i = 0; i < blended_count && result == BV_SUCCESS; i++) {
+        result = draw_one(scene, &data->draws[order[i].draw], setup);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    free(order);
+    return result;
+}
+
+static float srgb_to_linear(float c)
+{
+    return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
+}
+
+bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms)
+{
+    if (!target || !out_ms || target->last_frame_ms < 0.0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "frame time: no target, or nothing rendered yet");
+    }
+    *out_ms = target->last_frame_ms;
+    return BV_SUCCESS;
+}
+
+bv_result bv_target_get_render_stats(const bv_target *target, bv_render_stats *out_stats)
+{
+    if (!target || !out_stats || target->last_frame_ms < 0.0) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "render stats: no target, or nothing rendered yet");
+    }
+    *out_stats = target->last_stats;
+    return BV_SUCCESS;
+}
+
+bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc)
+{
+    if (!target || !scene || !desc) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_render: NULL argument");
+    }
+    double started = bvi_now_ms();
+    scene->render_stats = (bv_render_stats){0};
+    bv_result result = check_view(desc, scene);
+    if (result == BV_SUCCESS) {
+        result = bvi_context_make_current(target->context);
+    }
+    if (result == BV_SUCCESS) {
+        result = bvi_scene_bind_context(scene, target->context);
+    }
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+
+    view_setup setup = {
+        .desc = desc,
+        .shininess = desc->shininess > 0.0f ? desc->shininess : DEFAULT_SHININESS,
+        .error_scale = desc->error_scale_deg > 0.0f ? desc->error_scale_deg : DEFAULT_ERROR_SCALE_DEG,
+    };
+    float aspect = (float)target->width / (float)target->height;
+    if (desc->camera.file_camera > 0) {
+        setup_file_camera(&scene->data.cameras[desc->camera.file_camera - 1], aspect, &setup);
+    } else {
+        setup_orbit(scene, &desc->camera, aspect, &setup);
+    }
+    setup.detail = (bvi_detail_view){setup.view_projection, target->width, target->height};
+    /* The key light always leads (Blinn-Phong lights with light 0 only); PBR uses the file's
+     * lights instead when it has any. */
+    if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {
+        add_file_lights(&scene->data, &setup.lights);
+    } else {
+        add_key_light(desc, &setup.lights);
+    }
+
+    const float *background = desc->custom_background ? desc->background : default_background;
+    glBindFramebuffer(GL_FRAMEBUFFER, target->draw_framebuffer);
+    glViewport(0, 0, target->width, target->height);
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_DEPTH_TEST);
+    glCullFace(GL_BACK);
+    glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
+                 srgb_to_linear(background[2]), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!target->timer_query) {
+        glGenQueries(1, &target->timer_query);
+    }
+    glBeginQuery(GL_TIME_ELAPSED, target->timer_query);
+    result = draw_scene(scene, &setup);
+    glEndQuery(GL_TIME_ELAPSED);
+    glUseProgram(0);
+    glFrontFace(GL_CCW);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    /* Waiting here makes the render's cost visible where it is spent, not in the read-back. */
+    glFinish();
+    bvi_large_trim(); /* the uploads are done: the blocks they freed go back */
+    GLuint64 elapsed_ns = 0;
+    glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
+    target->last_frame_ms = (double)elapsed_ns / 1e6;
+    bv_render_stats *stats = &scene->render_stats;
+    stats->total_ms = bvi_now_ms() - started;
+    stats->texture_upload_ms -= stats->texture_prepare_ms;
+    stats->draw_ms = stats->total_ms - stats->texture_prepare_ms - stats->texture_upload_ms -
+                     stats->geometry_upload_ms - stats->program_ms;
+    target->last_stats = *stats;
+    GLenum error = glGetError();
+    if (result == BV_SUCCESS && error != GL_NO_ERROR) {
+        result = bvi_fail(BV_ERROR_GL, "rendering failed (GL error 0x%x)", error);
+    }
+    return result;
+}
