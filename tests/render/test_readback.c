@@ -231,7 +231,9 @@ static void run_size(bv_context *context, bv_scene *scene, const char *scene_nam
               bv_last_error());
         return;
     }
-    if (strstr(context->gl_renderer, "llvmpipe")) {
+    bv_context_info info;
+    bv_context_get_info(context, &info);
+    if (strstr(info.gl_renderer, "llvmpipe")) {
         CHECK(target->resolve_in_shader == (target->samples > 1),
               "%s: on llvmpipe a %d-sample target should %s", scene_name, target->samples,
               target->samples > 1 ? "resolve in the shader" : "need no resolve");
@@ -289,7 +291,9 @@ int main(int argc, char **argv)
             continue;
         }
         if (s == 0) {
-            printf("renderer: %s\n", context->gl_renderer);
+            bv_context_info info;
+            bv_context_get_info(context, &info);
+            printf("renderer: %s\n", info.gl_renderer);
         }
         for (size_t i = 0; i < sizeof small_sizes / sizeof small_sizes[0]; i++) {
             run_size(context, scene, name, &small_sizes[i], c->every_view, out_dir, &t);

@@ -6,7 +6,7 @@
  * usage: test_texture_detail ASSETS_DIR      (exits 77, skipped, when the assets are absent) */
 #include "check.h"
 #include "render_util.h"
-#include "load/scene.h"
+#include "render/scene_gpu.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,8 +36,8 @@ static const detail_case cases[] = {
 static int levels_left_out(const bv_scene *scene)
 {
     int total = 0;
-    for (uint32_t i = 0; i < scene->data.image_count; i++) {
-        const bvi_gpu_image *gpu = &scene->gpu_images[i];
+    for (uint32_t i = 0; scene->gpu && i < scene->gpu->image_count; i++) {
+        const bvi_gpu_image *gpu = &scene->gpu->images[i];
         for (int s = 0; s < 2; s++) {
             total += gpu->color[s] ? gpu->color_first[s] : 0;
         }

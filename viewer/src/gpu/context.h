@@ -1,51 +1,51 @@
-/* Internal: the headless OpenGL context and what the renderer caches in it. */
+/* Internal: an OpenGL context, whatever made it, and what the renderer keeps in it.
+ *
+ * A context is made by a backend: gpu/egl_context.c (headless EGL, device or surfaceless) or
+ * window/window.c (a GLFW window). The backend hands over its state and a table of three
+ * functions; this file knows none of them, and they know nothing of each other. The context's
+ * fields are this file's own: other files read what they need through the functions below. */
 #ifndef BV_CONTEXT_H
 #define BV_CONTEXT_H
 
 #include "bumpview.h"
 #include "gl.h"
 #include "programs.h"
+#include "util/log.h"
 
-#include <EGL/egl.h>
-
-#define BVI_MAX_PROGRAMS 64
-
-struct GLFWwindow;
-
-struct bv_context {
-    struct GLFWwindow *window; /* a window's context (window.c): no EGL objects then */
-    EGLDisplay display;
-    EGLContext egl_context;
-    bv_platform platform;
-    bv_log_fn log;
-    void *log_user_data;
-    char egl_vendor[128];
+/* What the OpenGL context offers, read once when the context is made. */
+typedef struct bvi_gl_caps {
     char gl_version[256];
     char gl_renderer[256];
     int gl_major, gl_minor;
     bool texture_storage; /* glTexStorage2D: OpenGL 4.2 */
     int max_samples;
     const char *glsl_version_line; /* "#version 450 core\n" or "#version 330 core\n" */
-    bvi_program programs[BVI_MAX_PROGRAMS];
-    int program_count;
-    /* The MSAA resolve's program for resolve_samples samples (target_resolve.c), built on the
-     * first resolve that needs it, and the empty vertex array it draws with. */
-    GLuint resolve_program, resolve_vertex_array;
-    int resolve_samples;
-};
+} bvi_gl_caps;
 
+/* How a kind of context is made current on this thread, let go of, and destroyed. */
+typedef struct bvi_context_backend {
+    bv_result (*make_current)(void *state);
+    void (*detach)(void *state);
+    /* Called with the context's own GL objects already deleted. */
+    void (*destroy)(void *state);
+} bvi_context_backend;
+
+typedef struct bvi_context_desc {
+    const bvi_context_backend *backend;
+    void *state;          /* the backend's, destroyed with the context (or on failure here) */
+    const char *platform; /* bv_context_info.platform: "device", "surfaceless", "window" */
+    const char *vendor;   /* bv_context_info.egl_vendor */
+    bvi_log_sink log;
+} bvi_context_desc;
+
+/* A context from a backend whose OpenGL context is current on this thread: reads its
+ * capabilities, and fails below OpenGL 3.3. */
+bv_result bvi_context_create(const bvi_context_desc *desc, bv_context **out_context);
 /* Makes the context current on this thread (each call of the API may come from another). */
 bv_result bvi_context_make_current(bv_context *context);
-/* Reads the version, renderer and limits of the current context into `context`; fails below
- * OpenGL 3.3. egl_vendor is the caller's. */
-bv_result bvi_context_read_gl_info(bv_context *context);
-/* The window side of a context (window.c). */
-bv_result bvi_window_make_current(bv_context *context);
-void bvi_window_detach(bv_context *context);
-void bvi_log(const bv_context *context, bv_log_level level, const char *format, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
+const bvi_gl_caps *bvi_context_caps(const bv_context *context);
+const bvi_log_sink *bvi_context_log(const bv_context *context);
+/* The shader programs built in this context (programs.h). */
+bvi_program_cache *bvi_context_programs(bv_context *context);
 
 #endif

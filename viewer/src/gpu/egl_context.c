@@ -1,11 +1,10 @@
-/* Headless OpenGL through EGL: the device platform on hardware (NVIDIA), Mesa's surfaceless
- * platform (llvmpipe) otherwise. */
+/* The headless backend of a context (context.h): OpenGL through EGL, on the device platform on
+ * hardware (NVIDIA), on Mesa's surfaceless platform (llvmpipe) otherwise. */
 #include "context.h"
 #include "util/error.h"
-#include "programs.h"
 
+#include <EGL/egl.h>
 #include <EGL/eglext.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -151,147 +150,18 @@ static EGLContext create_gl_context(EGLDisplay display)
     return EGL_NO_CONTEXT;
 }
 
-static void copy_string(char *destination, size_t size, const char *source)
-{
-    snprintf(destination, size, "%s", source ? source : "(unknown)");
-}
+typedef struct egl_state {
+    EGLDisplay display;
+    EGLContext context;
+} egl_state;
 
-bv_result bvi_context_read_gl_info(bv_context *context)
+static bv_result egl_make_current(void *state)
 {
-    copy_string(context->gl_version, sizeof context->gl_version,
-                (const char *)glGetString(GL_VERSION));
-    copy_string(context->gl_renderer, sizeof context->gl_renderer,
-                (const char *)glGetString(GL_RENDERER));
-    glGetIntegerv(GL_MAJOR_VERSION, &context->gl_major);
-    glGetIntegerv(GL_MINOR_VERSION, &context->gl_minor);
-    glGetIntegerv(GL_MAX_SAMPLES, &context->max_samples);
-    if (context->gl_major * 10 + context->gl_minor < 33) {
-        return bvi_fail(BV_ERROR_NO_DISPLAY, "OpenGL %d.%d (%s): bumpview needs OpenGL 3.3 core",
-                        context->gl_major, context->gl_minor, context->gl_renderer);
-    }
-    context->texture_storage = context->gl_major * 10 + context->gl_minor >= 42;
-    context->glsl_version_line = (context->gl_major * 10 + context->gl_minor >= 45)
-                                     ? "#version 450 core\n"
-                                     : "#version 330 core\n";
-    return BV_SUCCESS;
-}
-
-bv_result bv_context_create(const bv_context_desc *desc, bv_context **out_context)
-{
-    if (!desc || !out_context) {
-        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_context_create: NULL argument");
-    }
-    *out_context = NULL;
-    bv_platform requested = desc->platform;
-    bv_result result = platform_from_environment(&requested);
-    if (result != BV_SUCCESS) {
-        return result;
-    }
-    bv_context *context = calloc(1, sizeof *context);
-    if (!context) {
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_context_create: out of memory");
-    }
-    context->log = desc->log;
-    context->log_user_data = desc->log_user_data;
-
-    result = get_display(requested, &context->platform, &context->display);
-    if (result != BV_SUCCESS) {
-        free(context);
-        return result;
-    }
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(context->display, &major, &minor)) {
-        free(context);
-        return bvi_fail(BV_ERROR_NO_DISPLAY, "no EGL display: eglInitialize failed (0x%x); %s",
-                        (unsigned)eglGetError(), SOFTWARE_RENDERING_HINT);
-    }
-    if (!eglBindAPI(EGL_OPENGL_API) ||
-        (context->egl_context = create_gl_context(context->display)) == EGL_NO_CONTEXT) {
-        result = bvi_fail(BV_ERROR_NO_DISPLAY,
-                          "no OpenGL context: the EGL driver (%s) offers no OpenGL 3.3+ core "
-                          "profile (0x%x); %s",
-                          eglQueryString(context->display, EGL_VENDOR), (unsigned)eglGetError(),
-                          SOFTWARE_RENDERING_HINT);
-        bv_context_destroy(context);
-        return result;
-    }
-    if (!eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, context->egl_context)) {
-        result = bvi_fail(BV_ERROR_NO_DISPLAY,
-                          "no OpenGL context: eglMakeCurrent without a surface failed (0x%x); "
-                          "the driver lacks EGL_KHR_surfaceless_context",
-                          (unsigned)eglGetError());
-        bv_context_destroy(context);
-        return result;
-    }
-    copy_string(context->egl_vendor, sizeof context->egl_vendor,
-                eglQueryString(context->display, EGL_VENDOR));
-    result = bvi_context_read_gl_info(context);
-    if (result != BV_SUCCESS) {
-        bv_context_destroy(context);
-        return result;
-    }
-    *out_context = context;
-    return BV_SUCCESS;
-}
-
-void bv_context_destroy(bv_context *context)
-{
-    if (!context) {
-        return;
-    }
-    if (context->window) {
-        /* The window is its owner's (bv_window_destroy), and so is its context. */
-        if (bvi_context_make_current(context) == BV_SUCCESS) {
-            bvi_programs_destroy(context);
-        }
-    } else if (context->egl_context != EGL_NO_CONTEXT) {
-        if (bvi_context_make_current(context) == BV_SUCCESS) {
-            bvi_programs_destroy(context);
-        }
-        eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(context->display, context->egl_context);
-    }
-    /* The display is not terminated: EGL displays are shared by the whole process, so
-     * eglTerminate would also end any other user's (the host application's, another
-     * bv_context's), and initializing it again later is a no-op. */
-    free(context);
-}
-
-void bv_context_get_info(const bv_context *context, bv_context_info *out_info)
-{
-    *out_info = (bv_context_info){
-        .platform = context->window                          ? "window"
-                    : bv_platform_name(context->platform),
-        .egl_vendor = context->egl_vendor,
-        .gl_version = context->gl_version,
-        .gl_renderer = context->gl_renderer,
-        .gl_major = context->gl_major,
-        .gl_minor = context->gl_minor,
-        .max_samples = context->max_samples,
-    };
-}
-
-void bv_context_detach(bv_context *context)
-{
-    if (!context) {
-        return;
-    }
-    if (context->window) {
-        bvi_window_detach(context);
-    } else if (eglGetCurrentContext() == context->egl_context) {
-        eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    }
-}
-
-bv_result bvi_context_make_current(bv_context *context)
-{
-    if (context->window) {
-        return bvi_window_make_current(context);
-    }
-    if (eglGetCurrentContext() == context->egl_context) {
+    egl_state *egl = state;
+    if (eglGetCurrentContext() == egl->context) {
         return BV_SUCCESS;
     }
-    if (!eglMakeCurrent(context->display, EGL_NO_SURFACE, EGL_NO_SURFACE, context->egl_context)) {
+    if (!eglMakeCurrent(egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl->context)) {
         EGLint error = eglGetError();
         if (error == EGL_BAD_ACCESS) {
             return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
@@ -303,16 +173,88 @@ bv_result bvi_context_make_current(bv_context *context)
     return BV_SUCCESS;
 }
 
-void bvi_log(const bv_context *context, bv_log_level level, const char *format, ...)
+static void egl_detach(void *state)
 {
-    char message[1024];
-    va_list args;
-    va_start(args, format);
-    vsnprintf(message, sizeof message, format, args);
-    va_end(args);
-    if (context && context->log) {
-        context->log(level, message, context->log_user_data);
-    } else if (level == BV_LOG_WARNING) {
-        fprintf(stderr, "bumpview: warning: %s\n", message);
+    egl_state *egl = state;
+    if (eglGetCurrentContext() == egl->context) {
+        eglMakeCurrent(egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
+}
+
+/* The display is not terminated: EGL displays are shared by the whole process, so eglTerminate
+ * would also end any other user's (the host application's, another bv_context's), and
+ * initializing it again later is a no-op. */
+static void egl_destroy(void *state)
+{
+    egl_state *egl = state;
+    if (egl->context != EGL_NO_CONTEXT) {
+        eglMakeCurrent(egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(egl->display, egl->context);
+    }
+    free(egl);
+}
+
+static const bvi_context_backend egl_backend = {
+    .make_current = egl_make_current,
+    .detach = egl_detach,
+    .destroy = egl_destroy,
+};
+
+/* An OpenGL context on the display, current on this thread without a surface. */
+static bv_result start_context(egl_state *egl)
+{
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(egl->display, &major, &minor)) {
+        return bvi_fail(BV_ERROR_NO_DISPLAY, "no EGL display: eglInitialize failed (0x%x); %s",
+                        (unsigned)eglGetError(), SOFTWARE_RENDERING_HINT);
+    }
+    if (!eglBindAPI(EGL_OPENGL_API) ||
+        (egl->context = create_gl_context(egl->display)) == EGL_NO_CONTEXT) {
+        return bvi_fail(BV_ERROR_NO_DISPLAY,
+                        "no OpenGL context: the EGL driver (%s) offers no OpenGL 3.3+ core "
+                        "profile (0x%x); %s",
+                        eglQueryString(egl->display, EGL_VENDOR), (unsigned)eglGetError(),
+                        SOFTWARE_RENDERING_HINT);
+    }
+    if (!eglMakeCurrent(egl->display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl->context)) {
+        return bvi_fail(BV_ERROR_NO_DISPLAY,
+                        "no OpenGL context: eglMakeCurrent without a surface failed (0x%x); "
+                        "the driver lacks EGL_KHR_surfaceless_context",
+                        (unsigned)eglGetError());
+    }
+    return BV_SUCCESS;
+}
+
+bv_result bv_context_create(const bv_context_desc *desc, bv_context **out_context)
+{
+    if (!desc || !out_context) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_context_create: NULL argument");
+    }
+    *out_context = NULL;
+    bv_platform platform = desc->platform;
+    bv_result result = platform_from_environment(&platform);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    egl_state *egl = calloc(1, sizeof *egl);
+    if (!egl) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_context_create: out of memory");
+    }
+    egl->context = EGL_NO_CONTEXT;
+    result = get_display(platform, &platform, &egl->display);
+    if (result == BV_SUCCESS) {
+        result = start_context(egl);
+    }
+    if (result != BV_SUCCESS) {
+        egl_destroy(egl);
+        return result;
+    }
+    bvi_context_desc context_desc = {
+        .backend = &egl_backend,
+        .state = egl,
+        .platform = bv_platform_name(platform),
+        .vendor = eglQueryString(egl->display, EGL_VENDOR),
+        .log = {desc->log, desc->log_user_data},
+    };
+    return bvi_context_create(&context_desc, out_context);
 }

@@ -13,8 +13,9 @@
  * per map, and the renderer's cache is keyed on its own features. */
 static bv_result build_program(const bv_context *context, bv_normal_format format, GLuint *out)
 {
-    const char *vertex_parts[] = {context->glsl_version_line, bvi_shader_normal_check_vert};
-    const char *fragment_parts[] = {context->glsl_version_line, bvi_normal_format_define(format),
+    const char *version = bvi_context_caps(context)->glsl_version_line;
+    const char *vertex_parts[] = {version, bvi_shader_normal_check_vert};
+    const char *fragment_parts[] = {version, bvi_normal_format_define(format),
                                     bvi_shader_normal_decode_glsl, bvi_shader_normal_check_frag};
     return bvi_program_build(vertex_parts, 2, fragment_parts, 4, "normal_check", out);
 }

@@ -78,7 +78,7 @@ static bv_result gpu_round_trip(const bv_normal_map_desc *desc, const bvi_encode
         return result;
     }
     GLuint texture = 0;
-    result = bvi_normal_map_upload(encoded, desc->context->texture_storage, &texture, &out->upload_ms);
+    result = bvi_normal_map_upload(encoded, bvi_context_caps(desc->context)->texture_storage, &texture, &out->upload_ms);
     if (result != BV_SUCCESS) {
         return result;
     }

@@ -1,6 +1,5 @@
 #include "programs.h"
 
-#include "context.h"
 #include "util/error.h"
 #include "shader_sources.h"
 
@@ -201,7 +200,7 @@ static void find_uniforms(bvi_program *program)
 }
 
 /* --verbose lists each variant with its features by name. */
-static void log_variant(const bv_context *context, uint32_t features)
+static void log_variant(const bvi_log_sink *log, uint32_t features)
 {
     char names[512] = "";
     size_t used = 0;
@@ -215,13 +214,13 @@ static void log_variant(const bv_context *context, uint32_t features)
         }
     }
     int view = (int)((features & BVI_FEATURE_VIEW_MASK) >> BVI_FEATURE_VIEW_SHIFT);
-    bvi_log(context, BV_LOG_INFO, "built shader variant 0x%x:%s%s%s", (unsigned)features, names,
+    bvi_log(log, BV_LOG_INFO, "built shader variant 0x%x:%s%s%s", (unsigned)features, names,
             view ? " view " : "", view ? bv_debug_view_name((bv_debug_view)view) : "");
 }
 
-static bv_result build_program(bv_context *context, uint32_t features, bvi_program *out)
+static bv_result build_program(const bvi_program_cache *cache, uint32_t features, bvi_program *out)
 {
-    const char *version = context->glsl_version_line;
+    const char *version = cache->glsl_version_line;
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
     const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
                                             bvi_shader_pbr_glsl, bvi_shader_bump_frag, NULL};
@@ -238,35 +237,39 @@ static bv_result build_program(bv_context *context, uint32_t features, bvi_progr
     }
     *out = (bvi_program){.features = features, .program = program};
     find_uniforms(out);
-    log_variant(context, features);
+    log_variant(&cache->log, features);
     return BV_SUCCESS;
 }
 
-bv_result bvi_program_get(bv_context *context, uint32_t features, const bvi_program **out_program)
+bv_result bvi_program_get(bvi_program_cache *cache, uint32_t features,
+                          const bvi_program **out_program)
 {
-    for (int i = 0; i < context->program_count; i++) {
-        if (context->programs[i].features == features) {
-            *out_program = &context->programs[i];
+    for (int i = 0; i < cache->program_count; i++) {
+        if (cache->programs[i].features == features) {
+            *out_program = &cache->programs[i];
             return BV_SUCCESS;
         }
     }
-    if (context->program_count == BVI_MAX_PROGRAMS) {
+    if (cache->program_count == BVI_MAX_PROGRAMS) {
         return bvi_fail(BV_ERROR_GL, "too many shader variants (%d)", BVI_MAX_PROGRAMS);
     }
-    bvi_program *program = &context->programs[context->program_count];
-    bv_result result = build_program(context, features, program);
+    bvi_program *program = &cache->programs[cache->program_count];
+    bv_result result = build_program(cache, features, program);
     if (result != BV_SUCCESS) {
         return result;
     }
-    context->program_count++;
+    cache->program_count++;
     *out_program = program;
     return BV_SUCCESS;
 }
 
-void bvi_programs_destroy(bv_context *context)
+void bvi_program_cache_release(bvi_program_cache *cache)
 {
-    for (int i = 0; i < context->program_count; i++) {
-        glDeleteProgram(context->programs[i].program);
+    for (int i = 0; i < cache->program_count; i++) {
+        glDeleteProgram(cache->programs[i].program);
     }
-    context->program_count = 0;
+    cache->program_count = 0;
+    glDeleteProgram(cache->resolve_program);
+    glDeleteVertexArrays(1, &cache->resolve_vertex_array);
+    cache->resolve_program = cache->resolve_vertex_array = 0;
 }

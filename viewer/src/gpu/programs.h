@@ -5,6 +5,7 @@
 
 #include "bumpview.h"
 #include "gl.h"
+#include "util/log.h"
 
 #include <stdint.h>
 
@@ -85,8 +86,24 @@ bv_result bvi_program_build(const char *const *vertex_parts, GLsizei vertex_coun
 /* The #define that selects a format's decode in shaders/normal_decode.glsl ("" for RGB8). */
 const char *bvi_normal_format_define(bv_normal_format format);
 
+#define BVI_MAX_PROGRAMS 64
+
+/* The programs built in one context (gpu/context.h keeps one per context). */
+typedef struct bvi_program_cache {
+    const char *glsl_version_line; /* the context's (bvi_gl_caps) */
+    bvi_log_sink log;              /* --verbose names each variant built */
+    bvi_program programs[BVI_MAX_PROGRAMS];
+    int program_count;
+    /* The MSAA resolve's program for resolve_samples samples (render/target_resolve.c), built on
+     * the first resolve that needs it, and the empty vertex array it draws with. */
+    GLuint resolve_program, resolve_vertex_array;
+    int resolve_samples;
+} bvi_program_cache;
+
 /* The program for `features`, compiled and cached on first use. */
-bv_result bvi_program_get(bv_context *context, uint32_t features, const bvi_program **out_program);
-void bvi_programs_destroy(bv_context *context);
+bv_result bvi_program_get(bvi_program_cache *cache, uint32_t features,
+                          const bvi_program **out_program);
+/* Deletes every program of the cache; its context must be current. */
+void bvi_program_cache_release(bvi_program_cache *cache);
 
 #endif

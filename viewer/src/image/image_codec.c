@@ -2,6 +2,7 @@
 #include "image_codec.h"
 
 #include "util/error.h"
+#include "util/large_alloc.h"
 
 #include <string.h>
 
@@ -52,4 +53,27 @@ bv_result bvi_image_probe(const char *name, const uint8_t *bytes, size_t size, u
                           bvi_image *out)
 {
     return decode(name, bytes, size, max_side, true, out);
+}
+
+bv_result bvi_image_decode_again(const bvi_image *image, uint32_t max_side, uint8_t **out_pixels)
+{
+    *out_pixels = NULL;
+    if (!image->encoded) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "an image without its file's bytes cannot be "
+                        "decoded again");
+    }
+    bvi_image decoded = {0};
+    bv_result result = bvi_image_decode(image->name, image->encoded, image->encoded_size, max_side,
+                                        &decoded);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    if (decoded.width != image->width || decoded.height != image->height ||
+        decoded.channels != image->channels) {
+        bvi_large_free(decoded.pixels);
+        return bvi_fail(BV_ERROR_INVALID_FILE, "%s: decoded again as %dx%d, %d channels",
+                        image->name, decoded.width, decoded.height, decoded.channels);
+    }
+    *out_pixels = decoded.pixels;
+    return BV_SUCCESS;
 }

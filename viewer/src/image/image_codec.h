@@ -7,7 +7,7 @@
 #define BV_IMAGE_CODEC_H
 
 #include "bumpview.h"
-#include "model/scene_data.h"
+#include "model/image_data.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -42,6 +42,10 @@ bv_result bvi_image_probe(const char *name, const uint8_t *bytes, size_t size, u
 typedef bool (*bvi_byte_sink)(void *user, const uint8_t *bytes, size_t size);
 bv_result bvi_png_encode(int width, int height, int channels, const uint8_t *pixels,
                          bvi_byte_sink write, void *user);
+
+/* The pixels of an image whose pixels were dropped, decoded again from its kept bytes into
+ * *out_pixels (the caller's, bvi_large_free); an error if they no longer match its size. */
+bv_result bvi_image_decode_again(const bvi_image *image, uint32_t max_side, uint8_t **out_pixels);
 
 /* Internal to the codecs. */
 bv_result bvi_png_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,

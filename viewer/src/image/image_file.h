@@ -3,7 +3,7 @@
 #define BV_IMAGE_FILE_H
 
 #include "bumpview.h"
-#include "model/scene_data.h"
+#include "model/image_data.h"
 
 bv_result bvi_image_read_file(const char *path, bvi_image *out);
 /* The format follows the extension: .png through libpng, anything else through OpenImageIO. */

@@ -147,9 +147,36 @@ void bv_scene_destroy(bv_scene *scene)
     if (!scene) {
         return;
     }
-    bvi_scene_release_gpu(scene);
+    if (scene->gpu) {
+        scene->release_gpu(scene->gpu);
+    }
     bvi_scene_data_free(&scene->data);
     free(scene);
+}
+
+bv_result bvi_scene_image_pixels(bv_scene *scene, int index, const bvi_image **out_image)
+{
+    bvi_image *image = &scene->data.images[index];
+    if (!image->pixels && image->encoded) {
+        bv_result result = bvi_image_decode_again(image, scene->max_image_side, &image->pixels);
+        if (result != BV_SUCCESS) {
+            return result;
+        }
+    }
+    if (!image->pixels) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "image %d: its pixels were not decoded", index);
+    }
+    *out_image = image;
+    return BV_SUCCESS;
+}
+
+void bvi_scene_image_uploaded(bv_scene *scene, int index)
+{
+    bvi_image *image = &scene->data.images[index];
+    if (scene->drop_decoded_images && image->encoded) {
+        bvi_large_free(image->pixels);
+        image->pixels = NULL;
+    }
 }
 
 static void extend_bounds(const bvi_draw *draw, const bvi_primitive *primitive, float min[3],

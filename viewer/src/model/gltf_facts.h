@@ -4,7 +4,7 @@
 #ifndef BV_GLTF_FACTS_H
 #define BV_GLTF_FACTS_H
 
-#include "image/image_tags.h"
+#include "image_data.h"
 
 #include <stdbool.h>
 #include <stdint.h>

@@ -5,6 +5,7 @@
 #define BV_SCENE_DATA_H
 
 #include "bumpview.h"
+#include "image_data.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -13,38 +14,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* How a scene's materials use an image, which decides the colour space of its upload and, for
- * linear colour, the channels kept (color_layout.h). */
-typedef enum bvi_image_use {
-    BVI_USE_SRGB = 1u << 0,   /* base colour, emissive */
-    BVI_USE_LINEAR = 1u << 1, /* normal, metallic-roughness, occlusion */
-    BVI_USE_NORMAL = 1u << 2, /* as a normal map (with BVI_USE_LINEAR) */
-    BVI_USE_OCCLUSION = 1u << 3,          /* reads R (with BVI_USE_LINEAR) */
-    BVI_USE_METALLIC_ROUGHNESS = 1u << 4, /* reads G and B (with BVI_USE_LINEAR) */
-} bvi_image_use;
-
-/* The space a colour texture's texels are in. */
-typedef enum bvi_color_space { BVI_LINEAR = 0, BVI_SRGB = 1 } bvi_color_space;
-
-/* An 8-bit image as decoded, top row first (pixels NULL where only its size was read, see
- * bvi_load_options.normal_map_pixels_only, or where they were dropped after an upload). */
-typedef struct bvi_image {
-    int width, height, channels;
-    uint8_t *pixels;
-    uint32_t uses; /* bvi_image_use bits */
-    /* With bvi_load_options.keep_encoded_images: the file's bytes and the image's name for
-     * messages, to decode it again (bvi_image_decode) once its pixels are dropped. */
-    uint8_t *encoded;
-    size_t encoded_size;
-    char *name;
-} bvi_image;
-
-/* Frees what the image owns. */
-void bvi_image_release(bvi_image *image);
-/* The pixels of an image whose pixels were dropped, decoded again from its kept bytes into
- * *out_pixels (the caller's, bvi_large_free); an error if they no longer match its size. */
-bv_result bvi_image_decode_again(const bvi_image *image, uint32_t max_side, uint8_t **out_pixels);
 
 typedef enum bvi_wrap {
     BVI_WRAP_REPEAT = 0,

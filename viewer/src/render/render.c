@@ -6,7 +6,7 @@
 #include "util/math3d.h"
 #include "gpu/programs.h"
 #include "render_defaults.h"
-#include "load/scene.h"
+#include "scene_gpu.h"
 #include "texture/texture_detail.h"
 #include "target.h"
 
@@ -492,9 +492,9 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     uint32_t features = draw_features(&material, primitive, setup->desc);
     const bvi_program *program = NULL;
     GLuint vertex_array = 0;
-    bv_render_stats *stats = &scene->render_stats;
+    bv_render_stats *stats = &scene->gpu->render_stats;
     double started = bvi_now_ms();
-    bv_result result = bvi_program_get(scene->context, features, &program);
+    bv_result result = bvi_program_get(bvi_context_programs(scene->gpu->context), features, &program);
     double programmed = bvi_now_ms();
     stats->program_ms += programmed - started;
     if (result == BV_SUCCESS) {
@@ -653,13 +653,13 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_render: NULL argument");
     }
     double started = bvi_now_ms();
-    scene->render_stats = (bv_render_stats){0};
+    bvi_scene_gpu *gpu = NULL;
     bv_result result = check_view(desc, scene);
     if (result == BV_SUCCESS) {
         result = bvi_context_make_current(target->context);
     }
     if (result == BV_SUCCESS) {
-        result = bvi_scene_bind_context(scene, target->context);
+        result = bvi_scene_gpu_begin(scene, target->context, &gpu);
     }
     if (result != BV_SUCCESS) {
         return result;
@@ -709,7 +709,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     GLuint64 elapsed_ns = 0;
     glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
     target->last_frame_ms = (double)elapsed_ns / 1e6;
-    bv_render_stats *stats = &scene->render_stats;
+    bv_render_stats *stats = &gpu->render_stats;
     stats->total_ms = bvi_now_ms() - started;
     stats->texture_upload_ms -= stats->texture_prepare_ms;
     stats->draw_ms = stats->total_ms - stats->texture_prepare_ms - stats->texture_upload_ms -

@@ -121,8 +121,9 @@ bv_result bv_target_create(bv_context *context, const bv_target_desc *desc, bv_t
                         desc->samples);
     }
     int samples = desc->samples ? desc->samples : DEFAULT_SAMPLES;
-    if (samples > context->max_samples) {
-        samples = context->max_samples;
+    int max_samples = bvi_context_caps(context)->max_samples;
+    if (samples > max_samples) {
+        samples = max_samples;
     }
 
     bv_target *target = calloc(1, sizeof *target);

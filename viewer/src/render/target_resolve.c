@@ -13,31 +13,30 @@
 
 bool bvi_resolve_in_shader_pays(const bv_context *context)
 {
-    return strstr(context->gl_renderer, "llvmpipe") != NULL;
+    return strstr(bvi_context_caps(context)->gl_renderer, "llvmpipe") != NULL;
 }
 
 /* The context's program for `samples`; false (bv_last_error says why) when it cannot be built. */
-static bool use_program(bv_context *context, int samples)
+static bool use_program(bvi_program_cache *cache, int samples)
 {
-    if (!context->resolve_program || context->resolve_samples != samples) {
-        glDeleteProgram(context->resolve_program);
-        context->resolve_program = 0;
+    if (!cache->resolve_program || cache->resolve_samples != samples) {
+        glDeleteProgram(cache->resolve_program);
+        cache->resolve_program = 0;
         char define[32];
         snprintf(define, sizeof define, "#define SAMPLES %d\n", samples);
-        const char *vertex_parts[] = {context->glsl_version_line, bvi_shader_normal_check_vert};
-        const char *fragment_parts[] = {context->glsl_version_line, define,
-                                        bvi_shader_resolve_frag};
+        const char *vertex_parts[] = {cache->glsl_version_line, bvi_shader_normal_check_vert};
+        const char *fragment_parts[] = {cache->glsl_version_line, define, bvi_shader_resolve_frag};
         if (bvi_program_build(vertex_parts, 2, fragment_parts, 3, "resolve",
-                              &context->resolve_program) != BV_SUCCESS) {
+                              &cache->resolve_program) != BV_SUCCESS) {
             return false;
         }
-        context->resolve_samples = samples;
-        if (!context->resolve_vertex_array) {
-            glGenVertexArrays(1, &context->resolve_vertex_array);
+        cache->resolve_samples = samples;
+        if (!cache->resolve_vertex_array) {
+            glGenVertexArrays(1, &cache->resolve_vertex_array);
         }
     }
-    glUseProgram(context->resolve_program);
-    glUniform1i(glGetUniformLocation(context->resolve_program, "u_source"), 0);
+    glUseProgram(cache->resolve_program);
+    glUniform1i(glGetUniformLocation(cache->resolve_program, "u_source"), 0);
     return true;
 }
 
@@ -46,7 +45,8 @@ static bool use_program(bv_context *context, int samples)
 static bool resolve_with_shader(bv_target *target)
 {
     bvi_gl_state saved = bvi_gl_state_save(GL_TEXTURE_2D_MULTISAMPLE);
-    bool built = use_program(target->context, target->samples);
+    bvi_program_cache *cache = bvi_context_programs(target->context);
+    bool built = use_program(cache, target->samples);
     if (built) {
         glBindFramebuffer(GL_FRAMEBUFFER, target->resolve_framebuffer);
         glViewport(0, 0, target->width, target->height);
@@ -54,7 +54,7 @@ static bool resolve_with_shader(bv_target *target)
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_CULL_FACE);
         glDisable(GL_SCISSOR_TEST);
-        glBindVertexArray(target->context->resolve_vertex_array);
+        glBindVertexArray(cache->resolve_vertex_array);
         glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, target->draw_color);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
@@ -73,7 +73,7 @@ void bvi_target_resolve(bv_target *target)
         if (target->resolve_in_shader) {
             drawn = resolve_with_shader(target);
             if (!drawn) {
-                bvi_log(target->context, BV_LOG_WARNING,
+                bvi_log(bvi_context_log(target->context), BV_LOG_WARNING,
                         "resolving in a shader failed, blitting instead: %s", bv_last_error());
             }
         }

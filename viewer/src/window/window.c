@@ -1,7 +1,8 @@
-/* A window with an OpenGL context of its own (GLFW), wrapped as a bv_context so that the
- * renderer draws for it unchanged: into a bv_target, which bv_window_present resolves into the
+/* A window with an OpenGL context of its own (GLFW), wrapped as a bv_context (the window backend
+ * of gpu/context.h) so that the renderer draws for it unchanged: into a bv_target, which bv_window_present resolves into the
  * window's back buffer. */
 #include "util/error.h"
+#include "gpu/context.h"
 #include "render/target.h"
 
 #define GLFW_INCLUDE_NONE
@@ -78,20 +79,52 @@ static bool has_srgb_back_buffer(void)
     return encoding == GL_SRGB;
 }
 
+/* The window's side of its context (gpu/context.h): the GLFW window is the state. */
+static bv_result window_make_current(void *state)
+{
+    GLFWwindow *glfw = state;
+    if (glfwGetCurrentContext() != glfw) {
+        glfwMakeContextCurrent(glfw);
+        if (glfwGetCurrentContext() != glfw) {
+            return bvi_fail(BV_ERROR_GL, "cannot make the window's context current");
+        }
+    }
+    return BV_SUCCESS;
+}
+
+static void window_detach(void *state)
+{
+    if (glfwGetCurrentContext() == state) {
+        glfwMakeContextCurrent(NULL);
+    }
+}
+
+/* The window and its GL context are bv_window_destroy's to end. */
+static void window_keep(void *state)
+{
+    (void)state;
+}
+
+static const bvi_context_backend window_backend = {
+    .make_current = window_make_current,
+    .detach = window_detach,
+    .destroy = window_keep,
+};
+
 static bv_result make_context(bv_window *window, const bv_window_desc *desc)
 {
-    bv_context *context = calloc(1, sizeof *context);
-    if (!context) {
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_window_create: out of memory");
-    }
-    context->window = window->glfw;
-    context->log = desc->log;
-    context->log_user_data = desc->log_user_data;
-    snprintf(context->egl_vendor, sizeof context->egl_vendor, "GLFW %s", glfwGetVersionString());
+    char vendor[128];
+    snprintf(vendor, sizeof vendor, "GLFW %s", glfwGetVersionString());
     glfwMakeContextCurrent(window->glfw);
     glfwSwapInterval(desc->no_vsync ? 0 : 1);
-    window->context = context;
-    bv_result result = bvi_context_read_gl_info(context);
+    bvi_context_desc context_desc = {
+        .backend = &window_backend,
+        .state = window->glfw,
+        .platform = "window",
+        .vendor = vendor,
+        .log = {desc->log, desc->log_user_data},
+    };
+    bv_result result = bvi_context_create(&context_desc, &window->context);
     if (result == BV_SUCCESS) {
         window->srgb_framebuffer = has_srgb_back_buffer();
     }
@@ -164,24 +197,6 @@ void bv_window_get_framebuffer_size(const bv_window *window, int *out_width, int
 void *bv_window_get_glfw_window(bv_window *window)
 {
     return window ? window->glfw : NULL;
-}
-
-bv_result bvi_window_make_current(bv_context *context)
-{
-    if (glfwGetCurrentContext() != context->window) {
-        glfwMakeContextCurrent(context->window);
-        if (glfwGetCurrentContext() != context->window) {
-            return bvi_fail(BV_ERROR_GL, "cannot make the window's context current");
-        }
-    }
-    return BV_SUCCESS;
-}
-
-void bvi_window_detach(bv_context *context)
-{
-    if (glfwGetCurrentContext() == context->window) {
-        glfwMakeContextCurrent(NULL);
-    }
 }
 
 /* The target holds sRGB-encoded values. A blit decodes them on the way out when

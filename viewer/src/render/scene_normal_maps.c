@@ -1,12 +1,12 @@
 /* A scene image as a normal map: its mip chain built from renormalized means and encoded in the
  * storage formats the view asks for in one pass (bvi_normal_maps_encode), uploaded. Each
  * (image, format) pair is made once per scene and kept. */
-#include "load/scene.h"
+#include "scene_gpu.h"
 
 #include "util/clock.h"
 #include "util/error.h"
 #include "normalmap/normal_formats.h"
-#include "normal_upload.h"
+#include "gpu/normal_upload.h"
 
 
 /* What the source looked like, said once per image: a grey image is a height map given as a
@@ -14,14 +14,14 @@
 static void log_source_problems(const bv_scene *scene, int image, const bvi_normal_source_stats *stats)
 {
     if (stats->grey) {
-        bvi_log(scene->context, BV_LOG_WARNING,
+        bvi_log(bvi_context_log(scene->gpu->context), BV_LOG_WARNING,
                 "image %d is grey (red = green = blue everywhere): a height map used as a normal "
                 "map? It shades as normals (2c - 1) all along (1, 1, 1)", image);
     }
     /* A few texels below the horizon are compression noise (DamagedHelmet's JPEG has 25 of
      * 4 million); a thousandth of the map is a real problem. */
     if (stats->below_horizon > stats->texels / 1000) {
-        bvi_log(scene->context, BV_LOG_WARNING,
+        bvi_log(bvi_context_log(scene->gpu->context), BV_LOG_WARNING,
                 "image %d as a normal map: %llu of %llu texels point below the surface (z < 0)",
                 image, (unsigned long long)stats->below_horizon, (unsigned long long)stats->texels);
     }
@@ -38,9 +38,9 @@ static bool needs_making(GLuint texture, int first, int first_level)
 static bv_result make_textures(bv_scene *scene, int image, const bv_normal_format *formats,
                                int format_count, bool toksvig, int first_level)
 {
-    bvi_gpu_image *gpu = &scene->gpu_images[image];
+    bvi_gpu_image *gpu = &scene->gpu->images[image];
     const bvi_image *source = NULL;
-    bv_result result = bvi_scene_image_pixels(scene, image, &source);
+    bv_result result = bvi_scene_gpu_image_pixels(scene, image, &source);
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -55,7 +55,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
     bvi_normal_encoded encoded;
     result = bvi_normal_maps_encode(source, &desc, &encoded);
     double made = bvi_now_ms();
-    scene->render_stats.texture_prepare_ms += made - started;
+    scene->gpu->render_stats.texture_prepare_ms += made - started;
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -63,17 +63,17 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
         log_source_problems(scene, image, &encoded.stats);
         gpu->checked_as_normal_map = true;
     }
-    bool immutable = scene->context->texture_storage;
+    bool immutable = bvi_context_caps(scene->gpu->context)->texture_storage;
     for (int f = 0; f < desc.format_count && result == BV_SUCCESS; f++) {
         const bvi_encoded_map *map = &encoded.maps[f];
         bv_normal_format format = desc.formats[f];
         glDeleteTextures(1, &gpu->normal[format]);
         gpu->normal[format] = 0;
-        scene->render_stats.texture_levels_uploaded += (uint32_t)(map->level_count - map->first_level);
-        scene->render_stats.texture_levels_left_out += (uint32_t)map->first_level;
+        scene->gpu->render_stats.texture_levels_uploaded += (uint32_t)(map->level_count - map->first_level);
+        scene->gpu->render_stats.texture_levels_left_out += (uint32_t)map->first_level;
         result = bvi_normal_map_upload(map, immutable, &gpu->normal[format], NULL);
         gpu->normal_first[format] = map->first_level;
-        bvi_log(scene->context, BV_LOG_INFO,
+        bvi_log(bvi_context_log(scene->gpu->context), BV_LOG_INFO,
                 "normal map image %d (%dx%d, levels %d to %d) as %s: made in %.1f ms (with the "
                 "other formats of this draw), uploaded in %.1f ms", image, source->width,
                 source->height, map->first_level, map->level_count - 1,
@@ -93,7 +93,7 @@ static bv_result make_textures(bv_scene *scene, int image, const bv_normal_forma
 bv_result bvi_scene_normal_texture(bv_scene *scene, int image, const bvi_normal_request *request,
                                    bvi_normal_textures *out)
 {
-    bvi_gpu_image *gpu = &scene->gpu_images[image];
+    bvi_gpu_image *gpu = &scene->gpu->images[image];
     bv_normal_format formats[2] = {request->format, BV_NORMAL_FORMAT_RGB16F};
     int format_count = request->reference ? 2 : 1;
     int first = request->first_level;

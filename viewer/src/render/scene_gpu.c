@@ -1,40 +1,47 @@
 /* GPU upload of a scene, on demand: a primitive when it is first drawn, an image when a drawn
  * material first samples it, in the colour space of that use. */
-#include "load/scene.h"
+#include "scene_gpu.h"
 
 #include "util/clock.h"
 #include "texture/color_chain.h"
-#include "color_layout.h"
+#include "gpu/color_layout.h"
 #include "util/error.h"
 #include "image/image_codec.h"
 #include "util/large_alloc.h"
-#include "texture_upload.h"
+#include "gpu/texture_upload.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-bv_result bvi_scene_bind_context(bv_scene *scene, bv_context *context)
+static void release(bvi_scene_gpu *gpu);
+
+bv_result bvi_scene_gpu_begin(bv_scene *scene, bv_context *context, bvi_scene_gpu **out_gpu)
 {
-    if (scene->context == context) {
-        return BV_SUCCESS;
-    }
-    if (scene->context) {
+    bvi_scene_gpu *gpu = scene->gpu;
+    if (gpu && gpu->context != context) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
                         "a scene renders in the context it was first rendered in");
     }
-    const bvi_scene_data *data = &scene->data;
-    scene->gpu_primitives = calloc(data->primitive_count ? data->primitive_count : 1,
-                                   sizeof *scene->gpu_primitives);
-    scene->gpu_images = calloc(data->image_count ? data->image_count : 1,
-                               sizeof *scene->gpu_images);
-    if (!scene->gpu_primitives || !scene->gpu_images) {
-        free(scene->gpu_primitives);
-        free(scene->gpu_images);
-        scene->gpu_primitives = NULL;
-        scene->gpu_images = NULL;
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "scene upload: out of memory");
+    if (!gpu) {
+        const bvi_scene_data *data = &scene->data;
+        gpu = calloc(1, sizeof *gpu);
+        if (gpu) {
+            gpu->primitives = calloc(data->primitive_count ? data->primitive_count : 1,
+                                     sizeof *gpu->primitives);
+            gpu->images = calloc(data->image_count ? data->image_count : 1, sizeof *gpu->images);
+        }
+        if (!gpu || !gpu->primitives || !gpu->images) {
+            release(gpu);
+            return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "scene upload: out of memory");
+        }
+        gpu->context = context;
+        gpu->primitive_count = data->primitive_count;
+        gpu->image_count = data->image_count;
+        scene->gpu = gpu;
+        scene->release_gpu = release;
     }
-    scene->context = context;
+    gpu->render_stats = (bv_render_stats){0};
+    *out_gpu = gpu;
     return BV_SUCCESS;
 }
 
@@ -88,7 +95,7 @@ static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
 
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out)
 {
-    bvi_gpu_primitive *gpu = &scene->gpu_primitives[primitive];
+    bvi_gpu_primitive *gpu = &scene->gpu->primitives[primitive];
     if (!gpu->uploaded) {
         upload_primitive(&scene->data.primitives[primitive], gpu);
         GLenum error = glGetError();
@@ -101,31 +108,12 @@ bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, 
     return BV_SUCCESS;
 }
 
-bv_result bvi_scene_image_pixels(bv_scene *scene, int index, const bvi_image **out_image)
+bv_result bvi_scene_gpu_image_pixels(bv_scene *scene, int image, const bvi_image **out_image)
 {
-    bvi_image *image = &scene->data.images[index];
-    if (!image->pixels && image->encoded) {
-        double started = bvi_now_ms();
-        bv_result result = bvi_image_decode_again(image, scene->max_image_side, &image->pixels);
-        scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
-        if (result != BV_SUCCESS) {
-            return result;
-        }
-    }
-    if (!image->pixels) {
-        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "image %d: its pixels were not decoded", index);
-    }
-    *out_image = image;
-    return BV_SUCCESS;
-}
-
-void bvi_scene_image_uploaded(bv_scene *scene, int index)
-{
-    bvi_image *image = &scene->data.images[index];
-    if (scene->drop_decoded_images && image->encoded) {
-        bvi_large_free(image->pixels);
-        image->pixels = NULL;
-    }
+    double started = bvi_now_ms();
+    bv_result result = bvi_scene_image_pixels(scene, image, out_image);
+    scene->gpu->render_stats.texture_prepare_ms += bvi_now_ms() - started;
+    return result;
 }
 
 /* Colour data (base colour, emissive, occlusion, metallic-roughness): its mip chain is made on
@@ -142,13 +130,13 @@ static bv_result upload_chain(bv_scene *scene, const bvi_image *image, const bvi
     if (result == BV_SUCCESS) {
         result = bvi_color_chain_build(layout->copy ? &stored : image, srgb, first_level, &chain);
     }
-    scene->render_stats.texture_prepare_ms += bvi_now_ms() - started;
+    scene->gpu->render_stats.texture_prepare_ms += bvi_now_ms() - started;
     if (result != BV_SUCCESS) {
         bvi_large_free(stored.pixels);
         return result;
     }
-    scene->render_stats.texture_levels_uploaded += (uint32_t)(chain.level_count - chain.first_level);
-    scene->render_stats.texture_levels_left_out += (uint32_t)chain.first_level;
+    scene->gpu->render_stats.texture_levels_uploaded += (uint32_t)(chain.level_count - chain.first_level);
+    scene->gpu->render_stats.texture_levels_left_out += (uint32_t)chain.first_level;
     bvi_encoded_level levels[BVI_MAX_MIP_LEVELS];
     for (int i = 0; i < chain.level_count; i++) {
         const bvi_color_level *level = &chain.levels[i];
@@ -160,7 +148,7 @@ static bv_result upload_chain(bv_scene *scene, const bvi_image *image, const bvi
     glGenTextures(1, texture);
     glBindTexture(GL_TEXTURE_2D, *texture);
     bvi_texture_store_levels(&(bvi_gl_layout){layout->internal, layout->format, GL_UNSIGNED_BYTE},
-                             scene->context->texture_storage, levels, chain.first_level,
+                             bvi_context_caps(scene->gpu->context)->texture_storage, levels, chain.first_level,
                              chain.level_count);
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, layout->swizzle);
     glBindTexture(GL_TEXTURE_2D, 0);
@@ -176,7 +164,7 @@ static bv_result upload_chain(bv_scene *scene, const bvi_image *image, const bvi
 bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space space,
                             int first_level, GLuint *out)
 {
-    bvi_gpu_image *gpu = &scene->gpu_images[image_index];
+    bvi_gpu_image *gpu = &scene->gpu->images[image_index];
     GLuint *texture = &gpu->color[space];
     if (*texture && gpu->color_first[space] <= first_level) {
         *out = *texture;
@@ -185,7 +173,7 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     glDeleteTextures(1, texture); /* too coarse for this draw, or none yet */
     *texture = 0;
     const bvi_image *image = NULL;
-    bv_result result = bvi_scene_image_pixels(scene, image_index, &image);
+    bv_result result = bvi_scene_gpu_image_pixels(scene, image_index, &image);
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -195,14 +183,14 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
                         image->channels);
     }
     double started = bvi_now_ms();
-    double prepared = scene->render_stats.texture_prepare_ms;
+    double prepared = scene->gpu->render_stats.texture_prepare_ms;
     result = upload_chain(scene, image, &layout, space == BVI_SRGB, first_level, texture,
                           &gpu->color_first[space]);
     if (result != BV_SUCCESS) {
         return result;
     }
-    double made = scene->render_stats.texture_prepare_ms - prepared;
-    bvi_log(scene->context, BV_LOG_INFO,
+    double made = scene->gpu->render_stats.texture_prepare_ms - prepared;
+    bvi_log(bvi_context_log(scene->gpu->context), BV_LOG_INFO,
             "colour image %d (%dx%d, %d channels%s) as %s, levels %d to %d: made in %.1f ms, "
             "uploaded in %.1f ms", image_index, image->width, image->height, image->channels,
             space == BVI_SRGB ? ", sRGB" : "", bvi_color_layout_name(&layout),
@@ -218,27 +206,27 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     return BV_SUCCESS;
 }
 
-void bvi_scene_release_gpu(bv_scene *scene)
+static void release(bvi_scene_gpu *gpu)
 {
-    if (scene->context && bvi_context_make_current(scene->context) == BV_SUCCESS) {
-        for (uint32_t i = 0; i < scene->data.primitive_count; i++) {
-            bvi_gpu_primitive *gpu = &scene->gpu_primitives[i];
-            if (gpu->uploaded) {
-                glDeleteVertexArrays(1, &gpu->vertex_array);
-                glDeleteBuffers(1, &gpu->vertex_buffer);
-                glDeleteBuffers(1, &gpu->index_buffer);
+    if (gpu && gpu->context && bvi_context_make_current(gpu->context) == BV_SUCCESS) {
+        for (uint32_t i = 0; i < gpu->primitive_count; i++) {
+            bvi_gpu_primitive *primitive = &gpu->primitives[i];
+            if (primitive->uploaded) {
+                glDeleteVertexArrays(1, &primitive->vertex_array);
+                glDeleteBuffers(1, &primitive->vertex_buffer);
+                glDeleteBuffers(1, &primitive->index_buffer);
             }
         }
-        for (uint32_t i = 0; i < scene->data.image_count; i++) {
-            bvi_gpu_image *gpu = &scene->gpu_images[i];
-            glDeleteTextures(2, gpu->color);
-            glDeleteTextures(BV_NORMAL_FORMAT_COUNT, gpu->normal);
-            glDeleteTextures(1, &gpu->toksvig);
+        for (uint32_t i = 0; i < gpu->image_count; i++) {
+            bvi_gpu_image *image = &gpu->images[i];
+            glDeleteTextures(2, image->color);
+            glDeleteTextures(BV_NORMAL_FORMAT_COUNT, image->normal);
+            glDeleteTextures(1, &image->toksvig);
         }
     }
-    free(scene->gpu_primitives);
-    free(scene->gpu_images);
-    scene->gpu_primitives = NULL;
-    scene->gpu_images = NULL;
-    scene->context = NULL;
+    if (gpu) {
+        free(gpu->primitives);
+        free(gpu->images);
+    }
+    free(gpu);
 }
