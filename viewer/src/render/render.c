@@ -5,6 +5,7 @@
 #include "util/large_alloc.h"
 #include "util/math3d.h"
 #include "gpu/programs.h"
+#include "camera.h"
 #include "render_defaults.h"
 #include "scene_gpu.h"
 #include "texture/texture_detail.h"
@@ -21,7 +22,6 @@
  * surface facing it is pi, so that a white Lambertian surface there reflects 1. */
 #define PBR_AMBIENT 0.25f
 #define KEY_LIGHT_INTENSITY 3.14159265f
-#define DEG_TO_RAD 0.017453292519943295f
 
 /* The key light when the view gives none: from the upper left, in front of the scene. */
 const float bvi_default_light_direction[3] = {-0.45f, 0.55f, 0.70f};
@@ -38,8 +38,7 @@ typedef struct light_uniforms {
 typedef struct view_setup {
     const bv_view_desc *desc;
     bvi_detail_view detail; /* for desc->visible_texture_detail */
-    float view[16], view_projection[16];
-    float eye[3];
+    bvi_view_matrices camera;
     float shininess, error_scale;
     light_uniforms lights; /* the file's (PBR) or the key light */
 } view_setup;
@@ -84,147 +83,6 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
         }
     }
     return BV_SUCCESS;
-}
-
-/* ---- camera ----------------------------------------------------------------------------------- */
-
-typedef struct orbit_frame {
-    float center[3], toward[3], right[3], up[3];
-    float radius;
-} orbit_frame;
-
-static orbit_frame orbit_about_bounds(const bv_scene *scene, const bv_camera *camera)
-{
-    bv_scene_info info;
-    bv_scene_get_info(scene, &info);
-    orbit_frame o;
-    float radius_sq = 0.0f;
-    float offset_sq = 0.0f;
-    for (int axis = 0; axis < 3; axis++) {
-        o.center[axis] = 0.5f * (info.bounds_min[axis] + info.bounds_max[axis]);
-        float half = 0.5f * (info.bounds_max[axis] - info.bounds_min[axis]);
-        radius_sq += half * half;
-        offset_sq += camera->center_offset[axis] * camera->center_offset[axis];
-    }
-    o.radius = radius_sq > 0.0f ? sqrtf(radius_sq) : 1.0f;
-    /* A panned centre: the bounds still lie within `radius` of the bounds' centre, so within
-     * radius + |offset| of the new one (the clip planes need that). */
-    o.radius += sqrtf(offset_sq);
-    for (int axis = 0; axis < 3; axis++) {
-        o.center[axis] += camera->center_offset[axis];
-    }
-    /* Just short of the poles, where "up" would be undefined. */
-    float pitch = fmaxf(-89.5f, fminf(89.5f, camera->pitch_deg)) * DEG_TO_RAD;
-    float yaw = camera->yaw_deg * DEG_TO_RAD;
-    o.toward[0] = cosf(pitch) * sinf(yaw);
-    o.toward[1] = sinf(pitch);
-    o.toward[2] = cosf(pitch) * cosf(yaw);
-    bvi_vec3_cross((const float[3]){0.0f, 1.0f, 0.0f}, o.toward, o.right);
-    bvi_vec3_normalize(o.right);
-    bvi_vec3_cross(o.toward, o.right, o.up);
-    return o;
-}
-
-/* Each corner of the bounds relative to the centre, in the orbit's axes: depth toward the eye,
- * lateral x and y. */
-static void corner_in_frame(const bv_scene_info *info, const orbit_frame *o, int corner, float out[3])
-{
-    float d[3];
-    for (int axis = 0; axis < 3; axis++) {
-        d[axis] = ((corner >> axis & 1) ? info->bounds_max[axis] : info->bounds_min[axis]) - o->center[axis];
-    }
-    out[0] = bvi_vec3_dot(d, o->right);
-    out[1] = bvi_vec3_dot(d, o->up);
-    out[2] = bvi_vec3_dot(d, o->toward);
-}
-
-/* The distance at which every corner of the bounds lies inside the frustum: a corner at depth z
- * and lateral x, y needs distance >= z + max(|x| / tan(half_fov_x), |y| / tan(half_fov_y)). */
-static float framing_distance(const bv_scene *scene, const orbit_frame *o, float tan_half_x,
-                              float tan_half_y)
-{
-    bv_scene_info info;
-    bv_scene_get_info(scene, &info);
-    float distance = 0.0f;
-    for (int corner = 0; corner < 8; corner++) {
-        float c[3];
-        corner_in_frame(&info, o, corner, c);
-        distance = fmaxf(distance, c[2] + fmaxf(fabsf(c[0]) / tan_half_x, fabsf(c[1]) / tan_half_y));
-    }
-    return distance * 1.06f; /* a small margin, so that nothing touches the edge */
-}
-
-/* The half height an orthographic view needs to hold every corner. */
-static float framing_half_height(const bv_scene *scene, const orbit_frame *o, float aspect)
-{
-    bv_scene_info info;
-    bv_scene_get_info(scene, &info);
-    float half = 0.0f;
-    for (int corner = 0; corner < 8; corner++) {
-        float c[3];
-        corner_in_frame(&info, o, corner, c);
-        half = fmaxf(half, fmaxf(fabsf(c[0]) / aspect, fabsf(c[1])));
-    }
-    return half > 0.0f ? half * 1.06f : 1.0f;
-}
-
-static float orbit_distance(const bv_scene *scene, const bv_camera *camera, const orbit_frame *o,
-                            float aspect)
-{
-    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
-    float tan_half_y = tanf(fov * 0.5f), tan_half_x = tan_half_y * aspect;
-    float distance = camera->orthographic ? 2.0f * o->radius
-                                          : framing_distance(scene, o, tan_half_x, tan_half_y);
-    return distance > 0.0f ? distance : 1.0f; /* 1: an empty or point-like scene */
-}
-
-float bv_camera_framing_distance(const bv_scene *scene, const bv_camera *camera, float aspect)
-{
-    if (!scene || !camera || !(aspect > 0.0f)) {
-        return 1.0f;
-    }
-    orbit_frame o = orbit_about_bounds(scene, camera);
-    return orbit_distance(scene, camera, &o, aspect);
-}
-
-static void setup_orbit(const bv_scene *scene, const bv_camera *camera, float aspect, view_setup *setup)
-{
-    orbit_frame o = orbit_about_bounds(scene, camera);
-    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
-    float distance = camera->distance > 0.0f ? camera->distance : orbit_distance(scene, camera, &o, aspect);
-    for (int axis = 0; axis < 3; axis++) {
-        setup->eye[axis] = o.center[axis] + distance * o.toward[axis];
-    }
-    float near_z = fmaxf(distance - 1.5f * o.radius, distance * 1e-3f);
-    float far_z = distance + 1.5f * o.radius;
-    float projection[16];
-    bvi_mat4_look_at(setup->eye, o.center, (const float[3]){0.0f, 1.0f, 0.0f}, setup->view);
-    if (camera->orthographic) {
-        float half_height = framing_half_height(scene, &o, aspect);
-        bvi_mat4_orthographic(half_height * aspect, half_height, near_z, far_z, projection);
-    } else {
-        bvi_mat4_perspective(fov, aspect, near_z, far_z, projection);
-    }
-    bvi_mat4_multiply(projection, setup->view, setup->view_projection);
-}
-
-/* glTF 3.10: the camera looks down its node's -Z; a zero aspect ratio follows the viewport. */
-static void setup_file_camera(const bvi_camera *camera, float aspect, view_setup *setup)
-{
-    float projection[16];
-    bvi_mat4_affine_inverse(camera->world, setup->view);
-    for (int axis = 0; axis < 3; axis++) {
-        setup->eye[axis] = camera->world[12 + axis];
-    }
-    float near_z = camera->znear > 0.0f ? camera->znear : 0.01f;
-    float far_z = camera->zfar > near_z ? camera->zfar : near_z * 1e6f;
-    if (camera->type == BVI_CAMERA_ORTHOGRAPHIC) {
-        bvi_mat4_orthographic(camera->xmag, camera->ymag, near_z, far_z, projection);
-    } else {
-        float file_aspect = camera->aspect_ratio > 0.0f ? camera->aspect_ratio : aspect;
-        bvi_mat4_perspective(camera->yfov, file_aspect, near_z, far_z, projection);
-    }
-    bvi_mat4_multiply(projection, setup->view, setup->view_projection);
 }
 
 /* ---- lights ----------------------------------------------------------------------------------- */
@@ -469,8 +327,8 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
 {
     const light_uniforms *l = &setup->lights;
     bool pbr = setup->desc->shading == BV_SHADING_PBR;
-    glUniformMatrix4fv(p->u_view_projection, 1, GL_FALSE, setup->view_projection);
-    glUniform3fv(p->u_eye_position, 1, setup->eye);
+    glUniformMatrix4fv(p->u_view_projection, 1, GL_FALSE, setup->camera.view_projection);
+    glUniform3fv(p->u_eye_position, 1, setup->camera.eye);
     glUniform1f(p->u_shininess, setup->shininess);
     glUniform1f(p->u_ambient, pbr ? PBR_AMBIENT : PHONG_AMBIENT);
     glUniform1f(p->u_error_scale, setup->error_scale);
@@ -484,30 +342,63 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
     glUniform2fv(p->u_light_cone, l->count, &l->cone[0][0]);
 }
 
+/* Attributes a primitive lacks read these constants (generic attributes are not VAO state). */
+static void set_missing_attributes(const bvi_primitive *primitive, bool ignore_tangents)
+{
+    if (ignore_tangents) {
+        glDisableVertexAttribArray(BVI_ATTRIBUTE_TANGENT);
+    }
+    if (!primitive->tangents || ignore_tangents) {
+        glVertexAttrib4f(BVI_ATTRIBUTE_TANGENT, 1.0f, 0.0f, 0.0f, 1.0f);
+    }
+    if (!primitive->uv0) {
+        glVertexAttrib2f(BVI_ATTRIBUTE_UV0, 0.0f, 0.0f);
+    }
+    if (!primitive->uv1) {
+        glVertexAttrib2f(BVI_ATTRIBUTE_UV1, 0.0f, 0.0f);
+    }
+    if (!primitive->colors) {
+        glVertexAttrib4f(BVI_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f, 1.0f);
+    }
+    if (!primitive->normals) {
+        glVertexAttrib3f(BVI_ATTRIBUTE_NORMAL, 0.0f, 0.0f, 1.0f);
+    }
+}
+
+/* The draw's program, vertex array and textures, each made on first use and timed. */
+static bv_result prepare_draw(bv_scene *scene, const bvi_draw *draw, const bvi_material *material,
+                              const view_setup *setup, const bvi_program **program,
+                              GLuint *vertex_array)
+{
+    const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
+    uint32_t features = draw_features(material, primitive, setup->desc);
+    bv_render_stats *stats = &scene->gpu->render_stats;
+    double started = bvi_now_ms();
+    bv_result result = bvi_program_get(bvi_context_programs(scene->gpu->context), features, program);
+    double programmed = bvi_now_ms();
+    stats->program_ms += programmed - started;
+    if (result == BV_SUCCESS) {
+        result = bvi_scene_primitive_vertex_array(scene, draw->primitive, vertex_array);
+    }
+    double uploaded = bvi_now_ms();
+    stats->geometry_upload_ms += uploaded - programmed;
+    if (result == BV_SUCCESS) {
+        texture_use use = {scene, draw, material, setup};
+        result = bind_material_textures(&use, material, features);
+    }
+    /* Texture time less its CPU part is the upload; both are summed per draw. */
+    stats->texture_upload_ms += bvi_now_ms() - uploaded;
+    return result;
+}
+
 static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setup *setup)
 {
     const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
     bvi_material material = primitive->material >= 0 ? scene->data.materials[primitive->material]
                                                      : bvi_material_default();
-    uint32_t features = draw_features(&material, primitive, setup->desc);
     const bvi_program *program = NULL;
     GLuint vertex_array = 0;
-    bv_render_stats *stats = &scene->gpu->render_stats;
-    double started = bvi_now_ms();
-    bv_result result = bvi_program_get(bvi_context_programs(scene->gpu->context), features, &program);
-    double programmed = bvi_now_ms();
-    stats->program_ms += programmed - started;
-    if (result == BV_SUCCESS) {
-        result = bvi_scene_primitive_vertex_array(scene, draw->primitive, &vertex_array);
-    }
-    double uploaded = bvi_now_ms();
-    stats->geometry_upload_ms += uploaded - programmed;
-    if (result == BV_SUCCESS) {
-        texture_use use = {scene, draw, &material, setup};
-        result = bind_material_textures(&use, &material, features);
-    }
-    /* Texture time less its CPU part is the upload; both are summed per draw. */
-    stats->texture_upload_ms += bvi_now_ms() - uploaded;
+    bv_result result = prepare_draw(scene, draw, &material, setup, &program, &vertex_array);
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -529,26 +420,8 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
         glEnable(GL_CULL_FACE);
     }
     glBindVertexArray(vertex_array);
-    /* Attributes a primitive lacks read these constants (generic attributes are not VAO state). */
     bool ignore_tangents = setup->desc->ignore_tangents && primitive->tangents;
-    if (ignore_tangents) {
-        glDisableVertexAttribArray(BVI_ATTRIBUTE_TANGENT);
-    }
-    if (!primitive->tangents || ignore_tangents) {
-        glVertexAttrib4f(BVI_ATTRIBUTE_TANGENT, 1.0f, 0.0f, 0.0f, 1.0f);
-    }
-    if (!primitive->uv0) {
-        glVertexAttrib2f(BVI_ATTRIBUTE_UV0, 0.0f, 0.0f);
-    }
-    if (!primitive->uv1) {
-        glVertexAttrib2f(BVI_ATTRIBUTE_UV1, 0.0f, 0.0f);
-    }
-    if (!primitive->colors) {
-        glVertexAttrib4f(BVI_ATTRIBUTE_COLOR, 1.0f, 1.0f, 1.0f, 1.0f);
-    }
-    if (!primitive->normals) {
-        glVertexAttrib3f(BVI_ATTRIBUTE_NORMAL, 0.0f, 0.0f, 1.0f);
-    }
+    set_missing_attributes(primitive, ignore_tangents);
     glDrawElements(GL_TRIANGLES, (GLsizei)primitive->index_count, GL_UNSIGNED_INT, NULL);
     if (ignore_tangents) {
         glEnableVertexAttribArray(BVI_ATTRIBUTE_TANGENT); /* the VAO keeps its own state */
@@ -607,7 +480,7 @@ static bv_result draw_scene(bv_scene *scene, const view_setup *setup)
                 center[axis] = 0.5f * (p->bounds_min[axis] + p->bounds_max[axis]);
             }
             bvi_mat4_transform_point(draw->world, center, world);
-            bvi_mat4_transform_point(setup->view, world, view);
+            bvi_mat4_transform_point(setup->camera.view, world, view);
             order[n++] = (blended_draw){i, view[2]};
         }
     }
@@ -647,6 +520,59 @@ bv_result bv_target_get_render_stats(const bv_target *target, bv_render_stats *o
     return BV_SUCCESS;
 }
 
+/* The camera, the lights and the defaults of a view. */
+static void setup_view(const bv_target *target, const bv_scene *scene, const bv_view_desc *desc,
+                       view_setup *setup)
+{
+    *setup = (view_setup){
+        .desc = desc,
+        .shininess = desc->shininess > 0.0f ? desc->shininess : DEFAULT_SHININESS,
+        .error_scale = desc->error_scale_deg > 0.0f ? desc->error_scale_deg : DEFAULT_ERROR_SCALE_DEG,
+    };
+    float aspect = (float)target->width / (float)target->height;
+    if (desc->camera.file_camera > 0) {
+        bvi_camera_from_file(&scene->data.cameras[desc->camera.file_camera - 1], aspect,
+                             &setup->camera);
+    } else {
+        bvi_camera_orbit(scene, &desc->camera, aspect, &setup->camera);
+    }
+    setup->detail = (bvi_detail_view){setup->camera.view_projection, target->width, target->height};
+    /* The key light always leads (Blinn-Phong lights with light 0 only); PBR uses the file's
+     * lights instead when it has any. */
+    if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {
+        add_file_lights(&scene->data, &setup->lights);
+    } else {
+        add_key_light(desc, &setup->lights);
+    }
+}
+
+static void clear_target(const bv_target *target, const bv_view_desc *desc)
+{
+    const float *background = desc->custom_background ? desc->background : default_background;
+    glBindFramebuffer(GL_FRAMEBUFFER, target->draw_framebuffer);
+    glViewport(0, 0, target->width, target->height);
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_DEPTH_TEST);
+    glCullFace(GL_BACK);
+    glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
+                 srgb_to_linear(background[2]), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+/* The GPU's time of the draws, and the render's phases (the texture time less its CPU part is
+ * the upload). */
+static void record_times(bv_target *target, bv_render_stats *stats, double started)
+{
+    GLuint64 elapsed_ns = 0;
+    glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
+    target->last_frame_ms = (double)elapsed_ns / 1e6;
+    stats->total_ms = bvi_now_ms() - started;
+    stats->texture_upload_ms -= stats->texture_prepare_ms;
+    stats->draw_ms = stats->total_ms - stats->texture_prepare_ms - stats->texture_upload_ms -
+                     stats->geometry_upload_ms - stats->program_ms;
+    target->last_stats = *stats;
+}
+
 bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc)
 {
     if (!target || !scene || !desc) {
@@ -665,35 +591,9 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
         return result;
     }
 
-    view_setup setup = {
-        .desc = desc,
-        .shininess = desc->shininess > 0.0f ? desc->shininess : DEFAULT_SHININESS,
-        .error_scale = desc->error_scale_deg > 0.0f ? desc->error_scale_deg : DEFAULT_ERROR_SCALE_DEG,
-    };
-    float aspect = (float)target->width / (float)target->height;
-    if (desc->camera.file_camera > 0) {
-        setup_file_camera(&scene->data.cameras[desc->camera.file_camera - 1], aspect, &setup);
-    } else {
-        setup_orbit(scene, &desc->camera, aspect, &setup);
-    }
-    setup.detail = (bvi_detail_view){setup.view_projection, target->width, target->height};
-    /* The key light always leads (Blinn-Phong lights with light 0 only); PBR uses the file's
-     * lights instead when it has any. */
-    if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {
-        add_file_lights(&scene->data, &setup.lights);
-    } else {
-        add_key_light(desc, &setup.lights);
-    }
-
-    const float *background = desc->custom_background ? desc->background : default_background;
-    glBindFramebuffer(GL_FRAMEBUFFER, target->draw_framebuffer);
-    glViewport(0, 0, target->width, target->height);
-    glEnable(GL_FRAMEBUFFER_SRGB);
-    glEnable(GL_DEPTH_TEST);
-    glCullFace(GL_BACK);
-    glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
-                 srgb_to_linear(background[2]), 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    view_setup setup;
+    setup_view(target, scene, desc, &setup);
+    clear_target(target, desc);
     if (!target->timer_query) {
         glGenQueries(1, &target->timer_query);
     }
@@ -706,15 +606,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     /* Waiting here makes the render's cost visible where it is spent, not in the read-back. */
     glFinish();
     bvi_large_trim(); /* the uploads are done: the blocks they freed go back */
-    GLuint64 elapsed_ns = 0;
-    glGetQueryObjectui64v(target->timer_query, GL_QUERY_RESULT, &elapsed_ns);
-    target->last_frame_ms = (double)elapsed_ns / 1e6;
-    bv_render_stats *stats = &gpu->render_stats;
-    stats->total_ms = bvi_now_ms() - started;
-    stats->texture_upload_ms -= stats->texture_prepare_ms;
-    stats->draw_ms = stats->total_ms - stats->texture_prepare_ms - stats->texture_upload_ms -
-                     stats->geometry_upload_ms - stats->program_ms;
-    target->last_stats = *stats;
+    record_times(target, &gpu->render_stats, started);
     GLenum error = glGetError();
     if (result == BV_SUCCESS && error != GL_NO_ERROR) {
         result = bvi_fail(BV_ERROR_GL, "rendering failed (GL error 0x%x)", error);
