@@ -68,3 +68,8 @@ add_test(NAME golden.other_rasterizer
                  ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/golden-softpipe-work)
 set_tests_properties(golden.other_rasterizer PROPERTIES SKIP_RETURN_CODE 77
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
+
+# The layout of viewer/ (docs/architecture.md): no cycle between folders or files, each folder
+# includes only what its README.md allows, none holds more than 20 files, and the drawn graph is
+# current.
+add_test(NAME layout.include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include-graph --check)

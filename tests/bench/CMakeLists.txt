@@ -11,7 +11,7 @@ target_link_libraries(load_bench PRIVATE bumpview_core bv_unused_scene)
 # The baseline: tinygltf's default loading (built-in stb_image decoding) through Debian's shared
 # library, as packaged; nothing of bumpview is linked in.
 find_package(TinyGLTF CONFIG REQUIRED)
-add_executable(bench_tinygltf_default ${PROJECT_SOURCE_DIR}/third_party_glue/bench_tinygltf_default.cpp)
+add_executable(bench_tinygltf_default bench_tinygltf_default.cpp)
 target_compile_options(bench_tinygltf_default PRIVATE ${BV_WARNINGS})
 target_link_libraries(bench_tinygltf_default PRIVATE TinyGLTF::TinyGLTF)
 
@@ -33,11 +33,11 @@ target_link_libraries(page_bench PRIVATE bumpview_core)
 find_path(BV_SQUISH_INCLUDE_DIR squish.h REQUIRED)
 find_library(BV_SQUISH_LIBRARY squish REQUIRED)
 find_path(BV_STB_INCLUDE_DIR stb_dxt.h PATH_SUFFIXES stb REQUIRED)
-add_executable(bc5_bench bc5_bench.c bc5_stb.c ${PROJECT_SOURCE_DIR}/third_party_glue/bench_squish.cpp)
+add_executable(bc5_bench bc5_bench.c bc5_stb.c bench_squish.cpp)
 target_compile_options(bc5_bench PRIVATE ${BV_WARNINGS})
 set_source_files_properties(bc5_stb.c PROPERTIES COMPILE_OPTIONS "-w")
 target_compile_definitions(bc5_bench PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
-target_include_directories(bc5_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src ${PROJECT_SOURCE_DIR}/third_party_glue
+target_include_directories(bc5_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src
                            ${BV_SQUISH_INCLUDE_DIR} ${BV_STB_INCLUDE_DIR})
 target_link_libraries(bc5_bench PRIVATE bumpview_core ${BV_SQUISH_LIBRARY} m)
 # Instruction counts of one encoding under callgrind (tests/bench/bc5_bench.sh ... count): our

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The goldens: every job of tests/golden/jobs.json rendered in one batch and compared with its
-# reference image here (YIQ PSNR, threshold 40 dB: see README, "Goldens").
+# reference image here (YIQ PSNR, threshold 40 dB: see docs/testing.md, "Goldens").
 # usage: golden_test.sh BUMPVIEW ASSETS_DIR WORK_DIR
 set -u
 bumpview=$1 assets=$2 work=$3

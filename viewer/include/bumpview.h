@@ -141,7 +141,7 @@ typedef struct bv_load_report {
     int image_threads;
     double tangents_ms;        /* MikkTSpace generation, over all primitives that needed it */
     uint32_t tangent_primitives;    /* primitives whose tangents were generated */
-    uint32_t tangent_fallback_corners; /* corners without a defined tangent (see README) */
+    uint32_t tangent_fallback_corners; /* corners without a defined tangent (docs/tangents.md) */
 } bv_load_report;
 
 typedef struct bv_scene_info {
@@ -204,11 +204,17 @@ typedef enum bv_normal_format {
 const char *bv_normal_format_name(bv_normal_format format);
 bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format);
 
+/* What the renderer takes where a view leaves a field zero, for code that needs the value
+ * itself (the viewer starts dragging the light from it): the vertical field of view, and the
+ * direction toward the key light (world space, not normalized: from the upper left, in front). */
+#define BV_DEFAULT_FOV_DEG 45.0f
+#define BV_DEFAULT_LIGHT_DIRECTION {-0.45f, 0.55f, 0.70f}
+
 typedef struct bv_camera {
     float yaw_deg;    /* orbit about +Y, 0: looking from +Z toward -Z (glTF's front) */
     float pitch_deg;  /* orbit elevation, positive looks down from above */
     float distance;   /* from the target; 0: framed on the drawn scene's bounds */
-    float fov_deg;    /* vertical field of view; 0: 45 */
+    float fov_deg;    /* vertical field of view; 0: BV_DEFAULT_FOV_DEG */
     bool orthographic; /* orbit with an orthographic projection, framed on the bounds */
     /* The file's camera number `file_camera - 1` (as placed in the drawn scene) instead of the
      * orbit: 0 orbits. */
@@ -365,7 +371,7 @@ typedef struct bv_viewer_desc {
     bv_scene_desc scene;        /* the first scene (path NULL: the built-in sample) */
     bv_view_desc view;          /* the first view; the keys change it from there */
     bv_window_desc window;
-    /* Input from a file instead of (before) the user's (README, "Viewing"): each line one key,
+    /* Input from a file instead of (before) the user's (docs/commands.md, "Viewing"): each line one key,
      * drag, scroll, drop, shot, sleep or quit, run in order; the window closes at its end.
      * Read whole before the window opens: a bad line fails with the window never shown. */
     const char *script_path;
@@ -399,7 +405,7 @@ const char *bv_viewer_help_text(void);
 typedef struct bv_compare_report {
     /* 10 log10(35215 / mean difference): infinite for identical images. Above 50 dB no
      * difference shows; 40 to 50 dB is a small one (another normal-map format, another
-     * driver's rasterization); below 40 dB the images differ (README, "Comparing images"). */
+     * driver's rasterization); below 40 dB the images differ (docs/commands.md, "Comparing images"). */
     double psnr_db;
     double max_difference;     /* sqrt of the largest pixel difference over 35215: 0 to 1 */
     uint64_t differing_pixels; /* pixels over pixelmatch's default threshold (0.1) */
@@ -416,7 +422,7 @@ bv_result bv_image_compare(const bv_image *a, const bv_image *b, bv_compare_repo
 
 /* ---- batch ----------------------------------------------------------------------------------------- */
 
-/* Runs a jobs file (README, "Batch runs"): every job rendered in `context`, each asset loaded
+/* Runs a jobs file (docs/commands.md, "Batch runs"): every job rendered in `context`, each asset loaded
  * once, PNG encoding and comparison overlapped with the next render. BV_SUCCESS when the batch
  * ran, whatever its jobs' outcomes (see the report); an error for an unreadable jobs file or
  * summary. */
@@ -504,7 +510,7 @@ bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_rep
 
 /* ---- inspection ---------------------------------------------------------------------------------- */
 
-/* What is in a glTF file and what is wrong with it, for artists (README, "Inspecting an asset"):
+/* What is in a glTF file and what is wrong with it, for artists (docs/commands.md, "Inspecting an asset"):
  * counts and sizes, each normal-mapped primitive's UVs, normals and tangents (against MikkTSpace
  * computed on the same mesh), each normal map's texels, colour tags and green-channel
  * convention, and the extensions the renderer ignores. Problems are findings in the report, not
@@ -694,7 +700,7 @@ void bv_inspect_report_free(bv_inspect_report *report);
 
 typedef enum bv_inspect_style {
     BV_INSPECT_TEXT = 0, /* for people: what `bumpview inspect` prints */
-    BV_INSPECT_JSON,     /* one JSON object (README, "Inspecting an asset") */
+    BV_INSPECT_JSON,     /* one JSON object (docs/commands.md, "Inspecting an asset") */
 } bv_inspect_style;
 
 /* Receives the text in pieces, in order. */

@@ -1,7 +1,6 @@
 /* The viewer's keys and mouse: each input changes the view descriptor that the next frame draws. */
 #include "viewer_state.h"
 
-#include "render/render_defaults.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -49,10 +48,12 @@ const char *bvi_tangent_source_name(bvi_tangent_source source)
     return (unsigned)source < BVI_TANGENT_SOURCE_COUNT ? tangent_source_names[source] : "?";
 }
 
+static const float default_light_direction[3] = BV_DEFAULT_LIGHT_DIRECTION;
+
 static void light_angles(const float direction[3], float *azimuth_deg, float *elevation_deg)
 {
     bool given = direction[0] != 0.0f || direction[1] != 0.0f || direction[2] != 0.0f;
-    const float *d = given ? direction : bvi_default_light_direction;
+    const float *d = given ? direction : default_light_direction;
     float length = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     *azimuth_deg = atan2f(d[0], d[2]) * RAD_TO_DEG;
     *elevation_deg = asinf(d[1] / length) * RAD_TO_DEG;
@@ -221,7 +222,7 @@ unsigned bvi_viewer_drag(bvi_viewer_state *state, bvi_drag drag, float dx, float
     if (drag == BVI_DRAG_PAN && viewport_height > 0) {
         /* A pixel at the orbit's centre spans this much of the world: the scene there moves
          * with the mouse. */
-        float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+        float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BV_DEFAULT_FOV_DEG) * DEG_TO_RAD;
         float per_pixel = 2.0f * camera->distance * tanf(0.5f * fov) / (float)viewport_height;
         float right[3], up[3];
         orbit_axes(camera, right, up);

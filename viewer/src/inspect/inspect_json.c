@@ -1,4 +1,4 @@
-/* bv_inspect_report as one JSON object (README, "Inspecting an asset", lists its fields). */
+/* bv_inspect_report as one JSON object (docs/commands.md, "Inspecting an asset", lists its fields). */
 #include "inspect_write.h"
 
 #include "util/json_write.h"

@@ -2,7 +2,6 @@
  * corner is inside the frustum), or a camera of the file. */
 #include "camera.h"
 
-#include "render_defaults.h"
 #include "util/math3d.h"
 
 #include <math.h>
@@ -92,7 +91,7 @@ static float framing_half_height(const bv_scene *scene, const orbit_frame *o, fl
 static float orbit_distance(const bv_scene *scene, const bv_camera *camera, const orbit_frame *o,
                             float aspect)
 {
-    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BV_DEFAULT_FOV_DEG) * DEG_TO_RAD;
     float tan_half_y = tanf(fov * 0.5f), tan_half_x = tan_half_y * aspect;
     float distance = camera->orthographic ? 2.0f * o->radius
                                           : framing_distance(scene, o, tan_half_x, tan_half_y);
@@ -112,7 +111,7 @@ void bvi_camera_orbit(const bv_scene *scene, const bv_camera *camera, float aspe
                       bvi_view_matrices *setup)
 {
     orbit_frame o = orbit_about_bounds(scene, camera);
-    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BVI_DEFAULT_FOV_DEG) * DEG_TO_RAD;
+    float fov = (camera->fov_deg > 0.0f ? camera->fov_deg : BV_DEFAULT_FOV_DEG) * DEG_TO_RAD;
     float distance = camera->distance > 0.0f ? camera->distance : orbit_distance(scene, camera, &o, aspect);
     for (int axis = 0; axis < 3; axis++) {
         setup->eye[axis] = o.center[axis] + distance * o.toward[axis];

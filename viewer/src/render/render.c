@@ -6,7 +6,6 @@
 #include "util/math3d.h"
 #include "gpu/programs.h"
 #include "camera.h"
-#include "render_defaults.h"
 #include "scene_gpu.h"
 #include "texture/texture_detail.h"
 #include "target.h"
@@ -24,7 +23,7 @@
 #define KEY_LIGHT_INTENSITY 3.14159265f
 
 /* The key light when the view gives none: from the upper left, in front of the scene. */
-const float bvi_default_light_direction[3] = {-0.45f, 0.55f, 0.70f};
+static const float default_light_direction[3] = BV_DEFAULT_LIGHT_DIRECTION;
 /* Clear colour (sRGB): a dark grey that neither black nor white objects vanish into. */
 static const float default_background[3] = {0.21f, 0.22f, 0.25f};
 
@@ -93,7 +92,7 @@ static void add_key_light(const bv_view_desc *desc, light_uniforms *lights)
     bool given = light[0] != 0.0f || light[1] != 0.0f || light[2] != 0.0f;
     int i = lights->count++;
     lights->type[i] = BVI_LIGHT_DIRECTIONAL;
-    memcpy(lights->direction[i], given ? light : bvi_default_light_direction, sizeof lights->direction[i]);
+    memcpy(lights->direction[i], given ? light : default_light_direction, sizeof lights->direction[i]);
     bvi_vec3_normalize(lights->direction[i]);
     float intensity = desc->shading == BV_SHADING_PBR ? KEY_LIGHT_INTENSITY : 1.0f;
     for (int c = 0; c < 3; c++) {
