@@ -38,9 +38,7 @@ static const char *asset(const char *relative)
 
 static double now_ms(void)
 {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
+    return bv_now_ms();
 }
 
 /* Loads with the given descriptor (its path set here); NULL, with a failed check, on error. */

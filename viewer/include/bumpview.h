@@ -42,6 +42,10 @@ const char *bv_result_string(bv_result result);
 /* The message of the last call on this thread that failed; "" if none has. */
 const char *bv_last_error(void);
 
+/* Milliseconds on the monotonic clock that every time the API reports is measured with, so that
+ * a caller's own phases add up with bv_render_stats and the load report. */
+double bv_now_ms(void);
+
 /* ---- logging ------------------------------------------------------------------------------ */
 
 typedef enum bv_log_level {

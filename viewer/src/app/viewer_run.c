@@ -1,6 +1,7 @@
 /* The interactive viewer: a window's events (or a script's steps) change the view state, and a
  * frame is drawn only when something changed; between events the loop sleeps in GLFW, waking
  * every poll interval to stat the scene's files. */
+#include "util/clock.h"
 #include "util/error.h"
 #include "viewer_script.h"
 #include "viewer_state.h"
@@ -14,7 +15,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 _Static_assert(BVI_MOD_SHIFT == GLFW_MOD_SHIFT && BVI_MOD_CONTROL == GLFW_MOD_CONTROL &&
@@ -53,9 +53,7 @@ typedef struct viewer {
 
 static double now_s(void)
 {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+    return bvi_now_ms() * 1e-3;
 }
 
 static void viewer_log(const viewer *v, bv_log_level level, const char *format, ...)

@@ -3,6 +3,7 @@
  * measures (inspect_findings.c). */
 #include "bumpview.h"
 
+#include "util/clock.h"
 #include "util/error.h"
 #include "model/gltf_facts.h"
 #include "inspect_extensions.h"
@@ -18,17 +19,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #define DEFAULT_TANGENT_THRESHOLD_DEG 10.0f
 #define DEFAULT_GREEN_MIN_CONFIDENCE 0.25
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 typedef struct inspection {
     bvi_inspect_owner *owner;
@@ -275,7 +268,7 @@ bv_result bv_inspect_file(const bv_inspect_desc *desc, bv_inspect_report **out_r
     if (result != BV_SUCCESS) {
         return result;
     }
-    double started = now_ms();
+    double started = bvi_now_ms();
     inspection in = {
         .owner = bvi_inspect_owner_create(),
         .threads = desc->threads ? desc->threads : bvi_core_count(),
@@ -303,7 +296,7 @@ bv_result bv_inspect_file(const bv_inspect_desc *desc, bv_inspect_report **out_r
     if (result == BV_SUCCESS) {
         bvi_inspect_find(in.owner, &in.data, &in.facts);
         bvi_inspect_sort_findings(in.owner);
-        in.owner->report.inspect_ms = now_ms() - started;
+        in.owner->report.inspect_ms = bvi_now_ms() - started;
     }
     if (result == BV_SUCCESS && in.owner->out_of_memory) {
         result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", desc->scene.path);

@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include "util/clock.h"
 #include "util/error.h"
 #include "flat_normals.h"
 #include "glue.h"
@@ -12,7 +13,6 @@
 
 #include <float.h>
 #include <math.h>
-#include <time.h>
 #include <stdlib.h>
 
 #define DEFAULT_MAX_BUFFER_BYTES (1ull << 30)
@@ -81,8 +81,7 @@ static bv_result add_missing_normals(bvi_scene_data *data)
 static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplied,
                                       bv_load_report *report)
 {
-    struct timespec started;
-    clock_gettime(CLOCK_MONOTONIC, &started);
+    double started = bvi_now_ms();
     for (uint32_t i = 0; i < data->primitive_count; i++) {
         bvi_primitive *primitive = &data->primitives[i];
         if (primitive->material < 0 || data->materials[primitive->material].normal_texture.image < 0) {
@@ -107,10 +106,7 @@ static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplie
         report->tangent_primitives++;
         report->tangent_fallback_corners += stats.fallback_corners;
     }
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    report->tangents_ms = (double)(now.tv_sec - started.tv_sec) * 1e3 +
-                          (double)(now.tv_nsec - started.tv_nsec) * 1e-6;
+    report->tangents_ms = bvi_now_ms() - started;
     return BV_SUCCESS;
 }
 

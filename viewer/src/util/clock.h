@@ -1,4 +1,5 @@
-/* Internal: wall-clock milliseconds for the timings the API reports. */
+/* Internal: wall-clock milliseconds for the timings the API reports (bv_now_ms, clock.c, is the
+ * same clock for callers); inline, since hot paths read it per draw. */
 #ifndef BV_CLOCK_H
 #define BV_CLOCK_H
 
