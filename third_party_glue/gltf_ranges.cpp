@@ -268,6 +268,57 @@ void rewrite_views(json &views, const std::vector<size_t> &on_buffer, const std:
 
 } // namespace
 
+// Which views lie on each buffer, and which of them the drawn scene needs.
+struct buffer_views {
+    const std::vector<std::vector<size_t>> &on_buffer, &needed_on;
+    const std::vector<bool> &needed;
+};
+
+// Buffer b cut down to the ranges the drawn scene's views need, read now, its views rewritten
+// to point into the cut; false (and nothing changed) where it stays as it is.
+static bool compact_buffer(json &doc, size_t b, const buffer_views &where, const bvi_glb_bin *bin,
+                           size_t bin_buffers, const bvi_sandbox &sandbox, bvi_buffer_plan &plan)
+{
+    const json &views = top(doc, "bufferViews");
+    json &buffer = doc["buffers"][b];
+    auto uri = buffer.find("uri");
+    bool bin_chunk = uri == buffer.end();
+    bool data_uri = !bin_chunk && uri->get_ref<const std::string &>().compare(0, 5, "data:") == 0;
+    if (bin_chunk ? !bin || bin_buffers != 1 : data_uri) {
+        return false; // a data: URI is in memory already; BIN chunks shared by buffers are rare
+    }
+    uint64_t length = buffer["byteLength"].get<uint64_t>(), compacted_size = 0;
+    std::vector<range> ranges;
+    if (!plan_ranges(views, where.needed_on[b], length, ranges, compacted_size)) {
+        return false;
+    }
+    bvi_buffer_plan::compacted record{b, bin_chunk ? "" : uri->get<std::string>(), marker_stem + std::to_string(b), {}};
+    bool got = bin_chunk ? read_compacted(sandbox, bin->path, bin->file_size, bin->at, ranges, compacted_size, record.data)
+                          : read_compacted(sandbox, bvi_sandbox_buffer_path(sandbox, record.uri), length, 0, ranges,
+                                           compacted_size, record.data);
+    if (!got) {
+        return false;
+    }
+    plan.bin_chunk_read |= bin_chunk;
+    buffer["uri"] = record.marker;
+    buffer["byteLength"] = compacted_size;
+    if (!where.on_buffer[b].empty()) { // (a file without bufferViews must not get a null one)
+        rewrite_views(doc["bufferViews"], where.on_buffer[b], where.needed, ranges, plan);
+    }
+    uint64_t read = 0;
+    for (const range &r : ranges) {
+        read += r.length;
+    }
+    plan.counts.loaded_bytes -= length - read;
+    plan.counts.skipped_bytes += length - read;
+    if (read == 0) {
+        plan.counts.loaded--;
+        plan.counts.skipped++;
+    }
+    plan.buffers.push_back(std::move(record));
+    return true;
+}
+
 bool bvi_plan_buffers(json &doc, int scene, const bvi_glb_bin *bin, const bvi_sandbox &sandbox,
                       bvi_buffer_plan &plan)
 {
@@ -308,44 +359,9 @@ bool bvi_plan_buffers(json &doc, int scene, const bvi_glb_bin *bin, const bvi_sa
         }
     }
     bool changed = false;
+    buffer_views where{on_buffer, needed_on, needed};
     for (size_t b = 0; b < buffers.size(); b++) {
-        json &buffer = doc["buffers"][b];
-        auto uri = buffer.find("uri");
-        bool bin_chunk = uri == buffer.end();
-        bool data_uri = !bin_chunk && uri->get_ref<const std::string &>().compare(0, 5, "data:") == 0;
-        if (bin_chunk ? !bin || bin_buffers != 1 : data_uri) {
-            continue; // a data: URI is in memory already; BIN chunks shared by buffers are rare
-        }
-        uint64_t length = buffer["byteLength"].get<uint64_t>(), compacted_size = 0;
-        std::vector<range> ranges;
-        if (!plan_ranges(views, needed_on[b], length, ranges, compacted_size)) {
-            continue;
-        }
-        bvi_buffer_plan::compacted record{b, bin_chunk ? "" : uri->get<std::string>(), marker_stem + std::to_string(b), {}};
-        bool got = bin_chunk ? read_compacted(sandbox, bin->path, bin->file_size, bin->at, ranges, compacted_size, record.data)
-                              : read_compacted(sandbox, bvi_sandbox_buffer_path(sandbox, record.uri), length, 0, ranges,
-                                               compacted_size, record.data);
-        if (!got) {
-            continue;
-        }
-        plan.bin_chunk_read |= bin_chunk;
-        buffer["uri"] = record.marker;
-        buffer["byteLength"] = compacted_size;
-        if (!on_buffer[b].empty()) { // (a file without bufferViews must not get a null one)
-            rewrite_views(doc["bufferViews"], on_buffer[b], needed, ranges, plan);
-        }
-        uint64_t read = 0;
-        for (const range &r : ranges) {
-            read += r.length;
-        }
-        plan.counts.loaded_bytes -= length - read;
-        plan.counts.skipped_bytes += length - read;
-        if (read == 0) {
-            plan.counts.loaded--;
-            plan.counts.skipped++;
-        }
-        plan.buffers.push_back(std::move(record));
-        changed = true;
+        changed |= compact_buffer(doc, b, where, bin, bin_buffers, sandbox, plan);
     }
     return changed;
 }

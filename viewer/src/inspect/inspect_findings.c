@@ -15,10 +15,10 @@ static bv_finding_severity by_share(uint64_t part, uint64_t whole, double warnin
     return (double)part >= warning_share * (double)whole ? BV_FINDING_WARNING : BV_FINDING_NOTE;
 }
 
-static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primitive *p, int texcoord)
+/* The primitive's normals and triangles, whether it is normal-mapped or not. */
+static void find_in_geometry(bvi_inspect_owner *owner, const bv_inspect_primitive *p,
+                             const char *subject)
 {
-    char subject[64];
-    snprintf(subject, sizeof subject, "meshes[%d].primitives[%d]", p->mesh, p->primitive);
     if (!p->normals_supplied) {
         bvi_inspect_add_finding(owner, p->normal_mapped || p->tangents_supplied ? BV_FINDING_WARNING : BV_FINDING_NOTE,
                                 BV_FINDING_MISSING_NORMALS, subject,
@@ -38,15 +38,12 @@ static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primiti
                                 "have no tangent of their own", p->degenerate_triangles, p->triangles,
                                 percent(p->degenerate_triangles, p->triangles));
     }
-    if (!p->normal_mapped) {
-        return;
-    }
-    if (!p->uvs_present) {
-        bvi_inspect_add_finding(owner, BV_FINDING_WARNING, BV_FINDING_MISSING_UVS, subject,
-                                "normal-mapped, but TEXCOORD_%d, which its normalTexture samples, is "
-                                "missing: the normal map is not applied", texcoord);
-        return;
-    }
+}
+
+/* The layout of the normal map's UVs. */
+static void find_in_uvs(bvi_inspect_owner *owner, const bv_inspect_primitive *p,
+                        const char *subject, int texcoord)
+{
     if (p->zero_uv_area_triangles) {
         uint32_t triangles = p->triangles - p->degenerate_triangles;
         bvi_inspect_add_finding(owner, by_share(p->zero_uv_area_triangles, triangles, BVI_WARNING_SHARE), BV_FINDING_ZERO_UV_AREA,
@@ -63,6 +60,12 @@ static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primiti
                                 "with MikkTSpace tangents, which flip the bitangent there; wrong in "
                                 "tools that ignore w", p->mirrored_uv_islands, p->uv_islands);
     }
+}
+
+/* The supplied tangents, against the normals and against MikkTSpace's on the same mesh. */
+static void find_in_tangents(bvi_inspect_owner *owner, const bv_inspect_primitive *p,
+                             const char *subject)
+{
     if (p->non_perpendicular_tangents) {
         bvi_inspect_add_finding(owner, by_share(p->non_perpendicular_tangents, p->vertices, BVI_WARNING_SHARE),
                                 BV_FINDING_TANGENTS_NOT_PERPENDICULAR, subject,
@@ -89,6 +92,24 @@ static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primiti
                                 "is read upside down there", p->tangent_w_corners, p->compared_corners,
                                 percent(p->tangent_w_corners, p->compared_corners));
     }
+}
+
+static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primitive *p, int texcoord)
+{
+    char subject[64];
+    snprintf(subject, sizeof subject, "meshes[%d].primitives[%d]", p->mesh, p->primitive);
+    find_in_geometry(owner, p, subject);
+    if (!p->normal_mapped) {
+        return;
+    }
+    if (!p->uvs_present) {
+        bvi_inspect_add_finding(owner, BV_FINDING_WARNING, BV_FINDING_MISSING_UVS, subject,
+                                "normal-mapped, but TEXCOORD_%d, which its normalTexture samples, is "
+                                "missing: the normal map is not applied", texcoord);
+        return;
+    }
+    find_in_uvs(owner, p, subject, texcoord);
+    find_in_tangents(owner, p, subject);
 }
 
 static void find_in_normal_map(bvi_inspect_owner *owner, const bv_inspect_normal_map *m)

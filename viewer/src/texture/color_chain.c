@@ -193,6 +193,80 @@ void bvi_color_chain_free(bvi_color_chain *chain)
     *chain = (bvi_color_chain){0};
 }
 
+/* What making a chain's levels shares: the float means of two levels, the one being made and
+ * the one above (odd levels in means[1], level 1 the largest; even ones in means[0], level 2 the
+ * largest; the last level keeps none), and the filter taps of one level. */
+typedef struct chain_scratch {
+    float *means[2];
+    bvi_axis_taps *taps;
+    const float *above; /* the means of the level above the one being made */
+} chain_scratch;
+
+static bv_result alloc_scratch(const bvi_image *source, int levels, chain_scratch *scratch)
+{
+    int width1 = bvi_mip_next_size(source->width), height1 = bvi_mip_next_size(source->height);
+    size_t level1 = (size_t)width1 * (size_t)height1 * (size_t)source->channels;
+    size_t level2 = (size_t)bvi_mip_next_size(width1) * (size_t)bvi_mip_next_size(height1) *
+                    (size_t)source->channels;
+    *scratch = (chain_scratch){
+        .means = {levels > 3 ? bvi_large_alloc(level2 * sizeof(float)) : NULL,
+                  levels > 2 ? bvi_large_alloc(level1 * sizeof(float)) : NULL},
+        .taps = bvi_large_alloc((size_t)(source->width + source->height) * sizeof *scratch->taps),
+    };
+    if (!scratch->taps || (levels > 3 && !scratch->means[0]) || (levels > 2 && !scratch->means[1])) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "mip chain of a %dx%d texture: out of memory",
+                        source->width, source->height);
+    }
+    return BV_SUCCESS;
+}
+
+static void free_scratch(chain_scratch *scratch)
+{
+    bvi_large_free(scratch->taps);
+    bvi_large_free(scratch->means[0]);
+    bvi_large_free(scratch->means[1]);
+}
+
+/* Level i from level i - 1: from the source's bytes for level 1, from the means above after;
+ * its bytes are kept only from the first level on. */
+static bv_result make_level(const bvi_image *source, bool srgb, int i, chain_scratch *scratch,
+                            bvi_color_chain *out)
+{
+    const bvi_color_level *previous = &out->levels[i - 1];
+    int width = bvi_mip_next_size(previous->width);
+    int height = bvi_mip_next_size(previous->height);
+    uint8_t *bytes = NULL;
+    if (i >= out->first_level) {
+        bytes = bvi_large_alloc((size_t)width * (size_t)height * (size_t)source->channels);
+        if (!bytes) {
+            return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "mip level %d: out of memory", i);
+        }
+        out->owned[i] = bytes;
+    }
+    bvi_axis_taps *taps_x = scratch->taps, *taps_y = scratch->taps + width;
+    bvi_mip_taps(previous->width, width, taps_x);
+    bvi_mip_taps(previous->height, height, taps_y);
+    filter_job job = {
+        .source_bytes = i == 1 ? source->pixels : NULL,
+        .source_means = scratch->above,
+        .source_width = previous->width,
+        .channels = source->channels,
+        .srgb = srgb,
+        .taps_x = taps_x,
+        .taps_y = taps_y,
+        .width = width,
+        .means = i + 1 < out->level_count ? scratch->means[i & 1] : NULL,
+        .bytes = bytes,
+    };
+    size_t texels = (size_t)width * (size_t)height;
+    bool box = previous->width == 2 * width && previous->height == 2 * height;
+    bvi_parallel_for((uint32_t)height, texels < PARALLEL_TEXELS ? 1 : 0,
+                     box ? box_rows : filter_rows, &job);
+    out->levels[i] = (bvi_color_level){width, height, bytes};
+    scratch->above = job.means;
+    return BV_SUCCESS;
+}
+
 bv_result bvi_color_chain_build(const bvi_image *source, bool srgb, int first_level,
                                 bvi_color_chain *out)
 {
@@ -212,61 +286,12 @@ bv_result bvi_color_chain_build(const bvi_image *source, bool srgb, int first_le
     out->first_level = first_level < 0 ? 0 : first_level >= levels ? levels - 1 : first_level;
     out->levels[0] = (bvi_color_level){source->width, source->height,
                                        out->first_level == 0 ? source->pixels : NULL};
-    int channels = source->channels;
-    /* Float means of two levels, the one being made and the one above: odd levels in means[1]
-     * (level 1 the largest), even ones in means[0] (level 2 the largest); the last level keeps
-     * none. */
-    int width1 = bvi_mip_next_size(source->width), height1 = bvi_mip_next_size(source->height);
-    size_t level1 = (size_t)width1 * (size_t)height1 * (size_t)channels;
-    size_t level2 = (size_t)bvi_mip_next_size(width1) * (size_t)bvi_mip_next_size(height1) *
-                    (size_t)channels;
-    float *means[2] = {levels > 3 ? bvi_large_alloc(level2 * sizeof(float)) : NULL,
-                       levels > 2 ? bvi_large_alloc(level1 * sizeof(float)) : NULL};
-    bvi_axis_taps *taps = bvi_large_alloc((size_t)(source->width + source->height) * sizeof *taps);
-    bv_result result = BV_SUCCESS;
-    if (!taps || (levels > 3 && !means[0]) || (levels > 2 && !means[1])) {
-        result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "mip chain of a %dx%d texture: out of memory",
-                          source->width, source->height);
-    }
-    const float *above = NULL;
+    chain_scratch scratch;
+    bv_result result = alloc_scratch(source, levels, &scratch);
     for (int i = 1; i < levels && result == BV_SUCCESS; i++) {
-        const bvi_color_level *previous = &out->levels[i - 1];
-        int width = bvi_mip_next_size(previous->width);
-        int height = bvi_mip_next_size(previous->height);
-        uint8_t *bytes = NULL;
-        if (i >= out->first_level) {
-            bytes = bvi_large_alloc((size_t)width * (size_t)height * (size_t)channels);
-            if (!bytes) {
-                result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "mip level %d: out of memory", i);
-                break;
-            }
-            out->owned[i] = bytes;
-        }
-        bvi_axis_taps *taps_x = taps, *taps_y = taps + width;
-        bvi_mip_taps(previous->width, width, taps_x);
-        bvi_mip_taps(previous->height, height, taps_y);
-        filter_job job = {
-            .source_bytes = i == 1 ? source->pixels : NULL,
-            .source_means = above,
-            .source_width = previous->width,
-            .channels = channels,
-            .srgb = srgb,
-            .taps_x = taps_x,
-            .taps_y = taps_y,
-            .width = width,
-            .means = i + 1 < levels ? means[i & 1] : NULL,
-            .bytes = bytes,
-        };
-        size_t texels = (size_t)width * (size_t)height;
-        bool box = previous->width == 2 * width && previous->height == 2 * height;
-        bvi_parallel_for((uint32_t)height, texels < PARALLEL_TEXELS ? 1 : 0,
-                         box ? box_rows : filter_rows, &job);
-        out->levels[i] = (bvi_color_level){width, height, bytes};
-        above = job.means;
+        result = make_level(source, srgb, i, &scratch, out);
     }
-    bvi_large_free(taps);
-    bvi_large_free(means[0]);
-    bvi_large_free(means[1]);
+    free_scratch(&scratch);
     if (result != BV_SUCCESS) {
         bvi_color_chain_free(out);
     }
