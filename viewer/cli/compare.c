@@ -1,12 +1,8 @@
-#include "compare.h"
-
+/* Image comparison for the command line: `bumpview diff A B` and `shot --reference`. */
 #include "cli.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
 static double threshold_of(const bvc_compare_options *options)
 {
@@ -64,58 +60,5 @@ int bvc_compare_with_reference(const bv_image *image, const char *name,
     }
     int code = compare_images(image, name, &reference, options->reference, options);
     bv_image_free(&reference);
-    return code;
-}
-
-static bool parse_threshold(const char *text, double *out)
-{
-    char *end = NULL;
-    errno = 0;
-    double value = strtod(text, &end);
-    if (errno || end == text || *end || !(value > 0.0) || !isfinite(value)) {
-        fprintf(stderr, "bumpview: --threshold: '%s' is not a positive number of decibels\n", text);
-        return false;
-    }
-    *out = value;
-    return true;
-}
-
-int bvc_run_diff(int argc, char **argv)
-{
-    const char *files[2] = {NULL, NULL};
-    int file_count = 0;
-    bvc_compare_options options = {0};
-    for (int i = 0; i < argc; i++) {
-        const char *arg = argv[i];
-        bool has_value = i + 1 < argc;
-        if (strcmp(arg, "--diff") == 0 && has_value) {
-            options.diff_output = argv[++i];
-        } else if (strcmp(arg, "--threshold") == 0 && has_value) {
-            if (!parse_threshold(argv[++i], &options.threshold_db)) {
-                return EXIT_USAGE;
-            }
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            fprintf(stderr, "bumpview: diff: unknown option or missing value: %s\n", arg);
-            return EXIT_USAGE;
-        } else if (file_count < 2) {
-            files[file_count++] = arg;
-        } else {
-            fprintf(stderr, "bumpview: diff takes two images, not more (%s)\n", arg);
-            return EXIT_USAGE;
-        }
-    }
-    if (file_count != 2) {
-        fprintf(stderr, "usage: bumpview diff A.png B.png [--diff OUT.png] [--threshold DB]\n");
-        return EXIT_USAGE;
-    }
-    bv_image a = {0};
-    bv_result result = bv_image_read(files[0], &a);
-    if (result != BV_SUCCESS) {
-        fprintf(stderr, "bumpview: error: %s\n", bv_last_error());
-        return EXIT_BAD_INPUT;
-    }
-    options.reference = files[1];
-    int code = bvc_compare_with_reference(&a, files[0], &options);
-    bv_image_free(&a);
     return code;
 }

@@ -1,5 +1,3 @@
-#include "context_start.h"
-
 #include "cli.h"
 
 #include <stdio.h>

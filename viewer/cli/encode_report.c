@@ -27,7 +27,7 @@ static void print_error(FILE *out, const bv_angle_error *e)
     fprintf(out, " %9.4f %9.4f %9.4f", e->mean_deg, e->p99_deg, e->max_deg);
 }
 
-void print_encode_table(FILE *out, const char *image, const encode_result *result)
+void bvc_print_encode_table(FILE *out, const char *image, const bvc_encode_result *result)
 {
     const bv_normal_map_report *r = &result->report;
     print_header_line(out, image, r);
@@ -67,7 +67,7 @@ void print_encode_table(FILE *out, const char *image, const encode_result *resul
     }
 }
 
-void print_formats_table(FILE *out, const char *image, const encode_result *results, int count)
+void bvc_print_formats_table(FILE *out, const char *image, const bvc_encode_result *results, int count)
 {
     if (count < 1) {
         return;
@@ -114,7 +114,7 @@ static void json_error(FILE *out, const bv_angle_error *e)
             e->p99_deg, e->max_deg);
 }
 
-static void json_format(FILE *out, const encode_result *result)
+static void json_format(FILE *out, const bvc_encode_result *result)
 {
     const bv_normal_map_report *r = &result->report;
     fprintf(out, "    {\"format\": \"%s\", \"output\": ", name_of(r->format));
@@ -146,7 +146,7 @@ static void json_format(FILE *out, const encode_result *result)
     }
 }
 
-void print_encode_json(FILE *out, const char *image, const encode_result *results, int count)
+void bvc_print_encode_json(FILE *out, const char *image, const bvc_encode_result *results, int count)
 {
     if (count < 1) {
         return;

@@ -7,16 +7,16 @@
 #include <stdio.h>
 
 /* One format's result: the figures, and the DDS file written (NULL: none). */
-typedef struct encode_result {
+typedef struct bvc_encode_result {
     bv_normal_map_report report;
     const char *output;
-} encode_result;
+} bvc_encode_result;
 
 /* One format: every level, then the totals and timings. */
-void print_encode_table(FILE *out, const char *image, const encode_result *result);
+void bvc_print_encode_table(FILE *out, const char *image, const bvc_encode_result *result);
 /* Several formats side by side: level 0 and the whole chain, one line each. */
-void print_formats_table(FILE *out, const char *image, const encode_result *results, int count);
+void bvc_print_formats_table(FILE *out, const char *image, const bvc_encode_result *results, int count);
 /* {"image": ..., "width": ..., "source": {...}, "formats": [{...}, ...]} */
-void print_encode_json(FILE *out, const char *image, const encode_result *results, int count);
+void bvc_print_encode_json(FILE *out, const char *image, const bvc_encode_result *results, int count);
 
 #endif

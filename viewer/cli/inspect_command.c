@@ -1,80 +1,50 @@
-#include "inspect_command.h"
-
-#include "arg_parser.h"
-#include "bumpview.h"
-#include "cli.h"
+/* `bumpview inspect FILE`: what is in a glTF file and what is wrong with it (bv_inspect_file). */
+#include "options.h"
 
 #include <stdio.h>
-#include <string.h>
 
 static const char inspect_usage[] =
     "usage: bumpview inspect FILE [--json] [--strict] [--tangent-threshold DEG]\n"
     "                        [--green-confidence C] [--threads N] [loading options]\n";
 
-static const char inspect_help[] =
+static const char inspect_about[] =
     "bumpview inspect: what is in a glTF file and what is wrong with it\n"
     "\n"
     "Counts and sizes (what the drawn scene uses and what it skips), each image's GPU memory in\n"
     "each storage format, each normal-mapped primitive's UV islands, normals and tangents (the\n"
     "supplied ones against MikkTSpace on the same mesh), each normal map's texels, colour tag and\n"
     "green-channel convention (by the curl of its gradient field), and the extensions bumpview\n"
-    "ignores. Findings are warnings (the asset renders wrong, or breaks a rule of glTF) or notes.\n"
-    "\n"
-    "options:\n"
-    "  --json                    one JSON object instead of the text report\n"
-    "  --strict                  exit 1 when there is any warning\n"
-    "  --tangent-threshold DEG   supplied tangents further than this from MikkTSpace's are\n"
-    "                            reported (default 10)\n"
-    "  --green-confidence C      below this confidence (0 to 1) the green convention is\n"
-    "                            undetermined (default 0.25)\n"
-    "  --threads N               CPU threads (default 0: one per core)\n"
-    "  --scene N, --allow-outside-uris, --max-buffer-size MIB, --max-image-size PIXELS\n"
-    "                            loading, as for 'bumpview shot'\n"
-    "\n"
+    "ignores. Findings are warnings (the asset renders wrong, or breaks a rule of glTF) or notes.\n";
+
+static const char inspect_epilog[] =
     "exit codes: 0 inspected (whatever it found), 1 a warning with --strict, 2 usage error,\n"
     "3 the file cannot be read or is not valid glTF, 4 out of memory\n";
 
 typedef struct inspect_options {
     bv_inspect_desc desc;
-    bool json, strict, help;
+    bool json, strict;
 } inspect_options;
 
-static bool parse_one(bvc_parser *p, const char *arg, inspect_options *out)
-{
-    const char *value = NULL;
-    bool ok = true;
-    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-        out->help = true;
-    } else if (strcmp(arg, "--json") == 0) {
-        out->json = true;
-    } else if (strcmp(arg, "--strict") == 0) {
-        out->strict = true;
-    } else if (bvc_is_option(arg, "--tangent-threshold")) {
-        ok = bvc_take_value(p, arg, "--tangent-threshold", &value) &&
-             bvc_parse_float(p, "--tangent-threshold", value, &out->desc.tangent_threshold_deg) &&
-             ((out->desc.tangent_threshold_deg > 0.0f && out->desc.tangent_threshold_deg <= 180.0f) ||
-              bvc_usage_error(p, "--tangent-threshold: must be over 0 and at most 180 degrees"));
-    } else if (bvc_is_option(arg, "--green-confidence")) {
-        float confidence = 0.0f;
-        ok = bvc_take_value(p, arg, "--green-confidence", &value) &&
-             bvc_parse_float(p, "--green-confidence", value, &confidence) &&
-             ((confidence > 0.0f && confidence <= 1.0f) ||
-              bvc_usage_error(p, "--green-confidence: must be over 0 and at most 1"));
-        out->desc.green_min_confidence = confidence;
-    } else if (bvc_is_option(arg, "--threads")) {
-        ok = bvc_take_value(p, arg, "--threads", &value) &&
-             bvc_parse_int(p, "--threads", value, 0, 256, &out->desc.threads);
-    } else if (bvc_parse_loading_option(p, arg, &out->desc.scene, &ok)) {
-        /* parsed */
-    } else if (arg[0] == '-' && arg[1] != '\0') {
-        ok = bvc_usage_error(p, "unknown option '%s'", arg);
-    } else if (out->desc.scene.path) {
-        ok = bvc_usage_error(p, "more than one input file ('%s' and '%s')", out->desc.scene.path, arg);
-    } else {
-        out->desc.scene.path = arg;
-    }
-    return ok;
-}
+#define INSPECT(field) offsetof(inspect_options, field)
+
+static const bvc_option inspect_options_table[] = {
+    {.name = "--json", .offset = INSPECT(json),
+     .help = "one JSON object instead of the text report"},
+    {.name = "--strict", .offset = INSPECT(strict),
+     .help = "exit 1 when there is any warning"},
+    {.name = "--tangent-threshold", .value = "DEG", .parse = bvc_store_float,
+     .offset = INSPECT(desc.tangent_threshold_deg), .max = 180, .max_included = true,
+     .limit = "must be over 0 and at most 180 degrees",
+     .help = "supplied tangents further than this from MikkTSpace's are reported (default 10)"},
+    {.name = "--green-confidence", .value = "C", .parse = bvc_store_float_as_double,
+     .offset = INSPECT(desc.green_min_confidence), .max = 1, .max_included = true,
+     .limit = "must be over 0 and at most 1",
+     .help = "below this confidence (0 to 1) the green convention is undetermined (default "
+             "0.25)"},
+    {.name = "--threads", .value = "N", .parse = bvc_store_int, .offset = INSPECT(desc.threads),
+     .max = 256,
+     .help = "CPU threads (default 0: one per core)"},
+};
 
 static void write_stdout(const char *bytes, size_t length, void *user_data)
 {
@@ -82,24 +52,39 @@ static void write_stdout(const char *bytes, size_t length, void *user_data)
     fwrite(bytes, 1, length, stdout);
 }
 
-int run_inspect(int argc, char **argv)
+static int parse_inspect(int argc, char **argv, inspect_options *out)
 {
-    inspect_options options = {0};
+    const bvc_option_group groups[] = {
+        {.title = "options:", .options = inspect_options_table,
+         .count = BVC_COUNT_OF(inspect_options_table), .target = out},
+        {.title = "loading options (as for 'bumpview shot'):", .options = bvc_loading_options,
+         .count = bvc_loading_option_count, .target = &out->desc.scene, .style = BVC_BRIEF},
+    };
+    const bvc_command_line line = {
+        .usage = inspect_usage, .about = inspect_about, .epilog = inspect_epilog,
+        .groups = groups, .group_count = BVC_COUNT_OF(groups),
+        .positional = bvc_take_input, .positional_target = &out->desc.scene.path};
     char error[512];
-    bvc_parser p = {.argc = argc, .argv = argv, .error = error, .error_size = sizeof error};
-    while (p.next < argc) {
-        if (!parse_one(&p, argv[p.next++], &options)) {
-            fprintf(stderr, "bumpview: %s\n%s", error, inspect_usage);
-            return EXIT_USAGE;
-        }
+    bool help = false;
+    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
+        return bvc_usage_failure(error, inspect_usage);
     }
-    if (options.help) {
-        printf("%s%s", inspect_usage, inspect_help);
+    if (help) {
+        bvc_print_command_help(&line);
         return EXIT_OK;
     }
-    if (!options.desc.scene.path) {
-        fprintf(stderr, "bumpview: inspect needs an input FILE\n%s", inspect_usage);
-        return EXIT_USAGE;
+    if (!out->desc.scene.path) {
+        return bvc_usage_failure("inspect needs an input FILE", inspect_usage);
+    }
+    return BVC_PARSED;
+}
+
+static int run_inspect(int argc, char **argv)
+{
+    inspect_options options = {0};
+    int code = parse_inspect(argc, argv, &options);
+    if (code != BVC_PARSED) {
+        return code;
     }
     bv_inspect_report *report = NULL;
     bv_result result = bv_inspect_file(&options.desc, &report);
@@ -119,3 +104,10 @@ int run_inspect(int argc, char **argv)
     }
     return options.strict && warned ? EXIT_DIFFERENT : EXIT_OK;
 }
+
+const bvc_command bvc_inspect_command = {
+    .name = "inspect",
+    .summary = "what is in a glTF file and what is wrong with it: counts, GPU memory, UVs, "
+               "tangents, maps",
+    .run = run_inspect,
+};

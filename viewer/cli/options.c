@@ -1,27 +1,21 @@
 #include "options.h"
 
-#include "arg_parser.h"
-
-#include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define DEG_TO_RAD 0.017453292519943295
 
+/* ---- the values of the options --------------------------------------------------------------- */
 
-
-
-
-
-static bool parse_size(bvc_parser *p, const char *text, bv_target_desc *target)
+bool bvc_size_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
+    bv_target_desc *target = field;
     int width = 0, height = 0, used = 0;
     if (sscanf(text, "%dx%d%n", &width, &height, &used) != 2 || text[used] != '\0' || width < 1 ||
         height < 1 || width > 16384 || height > 16384) {
-        return bvc_usage_error(p, "--size: '%s' is not WIDTHxHEIGHT with sides from 1 to 16384", text);
+        return bvc_usage_error(p, "%s: '%s' is not WIDTHxHEIGHT with sides from 1 to 16384",
+                               option->name, text);
     }
     target->width = width;
     target->height = height;
@@ -29,14 +23,15 @@ static bool parse_size(bvc_parser *p, const char *text, bv_target_desc *target)
 }
 
 /* --light AZ,EL in degrees: azimuth about +Y from +Z toward +X, elevation above the horizon. */
-static bool parse_light(bvc_parser *p, const char *text, float direction[3])
+static bool light_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
+    float *direction = field;
     double azimuth = 0.0, elevation = 0.0;
     int used = 0;
     if (sscanf(text, "%lf,%lf%n", &azimuth, &elevation, &used) != 2 || text[used] != '\0' ||
         !isfinite(azimuth) || !(elevation >= -90.0 && elevation <= 90.0)) {
-        return bvc_usage_error(p, "--light: '%s' is not AZIMUTH,ELEVATION in degrees "
-                              "(elevation from -90 to 90)", text);
+        return bvc_usage_error(p, "%s: '%s' is not AZIMUTH,ELEVATION in degrees "
+                                  "(elevation from -90 to 90)", option->name, text);
     }
     double az = azimuth * DEG_TO_RAD, el = elevation * DEG_TO_RAD;
     direction[0] = (float)(cos(el) * sin(az));
@@ -45,26 +40,15 @@ static bool parse_light(bvc_parser *p, const char *text, float direction[3])
     return true;
 }
 
-static bool parse_normal_format(bvc_parser *p, const char *text, bv_normal_format *out)
-{
-    for (int f = 0; f < BV_NORMAL_FORMAT_COUNT; f++) {
-        if (strcmp(text, bv_normal_format_name((bv_normal_format)f)) == 0) {
-            *out = (bv_normal_format)f;
-            return true;
-        }
-    }
-    return bvc_usage_error(p, "--normal-format: '%s' is not one of rgb8, rg8, bc5, bc5-driver, oct8, "
-                          "rgb16f, none", text);
-}
-
 /* --background R,G,B: sRGB channels from 0 to 1. */
-static bool parse_background(bvc_parser *p, const char *text, bv_view_desc *view)
+static bool background_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
+    bv_view_desc *view = field;
     double c[3];
     int used = 0;
     if (sscanf(text, "%lf,%lf,%lf%n", &c[0], &c[1], &c[2], &used) != 3 || text[used] != '\0' ||
         !(c[0] >= 0.0 && c[0] <= 1.0 && c[1] >= 0.0 && c[1] <= 1.0 && c[2] >= 0.0 && c[2] <= 1.0)) {
-        return bvc_usage_error(p, "--background: '%s' is not R,G,B with each from 0 to 1", text);
+        return bvc_usage_error(p, "%s: '%s' is not R,G,B with each from 0 to 1", option->name, text);
     }
     view->custom_background = true;
     for (int i = 0; i < 3; i++) {
@@ -73,181 +57,231 @@ static bool parse_background(bvc_parser *p, const char *text, bv_view_desc *view
     return true;
 }
 
-static bool parse_view(bvc_parser *p, const char *text, bv_debug_view *out)
+/* The API's names of its enums (bv_X_name), for bvc_not_one_of. */
+static const char *platform_name(int value) { return bv_platform_name((bv_platform)value); }
+static const char *format_name(int value) { return bv_normal_format_name((bv_normal_format)value); }
+static const char *shading_name(int value) { return bv_shading_name((bv_shading)value); }
+static const char *debug_view_name(int value) { return bv_debug_view_name((bv_debug_view)value); }
+
+bool bvc_platform_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
-    for (int v = 0; v < BV_VIEW_COUNT; v++) {
-        if (strcmp(text, bv_debug_view_name((bv_debug_view)v)) == 0) {
-            *out = (bv_debug_view)v;
-            return true;
-        }
-    }
-    return bvc_usage_error(p, "--view: '%s' is not one of lit, normal, tangent, bitangent, uv0, "
-                          "normal-texel, tangent-normal, error", text);
+    return bv_platform_from_name(text, field) ||
+           bvc_not_one_of(p, option->name, text, platform_name, BV_PLATFORM_COUNT, -1, NULL);
 }
 
-
-
-bool parse_shot_option(bvc_parser *p, const char *arg, shot_options *out)
+/* "none" is normal mapping off, no storage format: named after the formats, as the help does. */
+static bool format_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
-    const char *value = NULL;
-    bv_camera *camera = &out->view.camera;
-    if (strcmp(arg, "--verbose") == 0 || strcmp(arg, "-v") == 0) {
-        out->verbose = true;
-        return true;
+    return bv_normal_format_from_name(text, field) ||
+           bvc_not_one_of(p, option->name, text, format_name, BV_NORMAL_FORMAT_COUNT,
+                          BV_NORMAL_FORMAT_NONE, bv_normal_format_name(BV_NORMAL_FORMAT_NONE));
+}
+
+static bool shading_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    return bv_shading_from_name(text, field) ||
+           bvc_not_one_of(p, option->name, text, shading_name, BV_SHADING_COUNT, -1, NULL);
+}
+
+static bool debug_view_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    return bv_debug_view_from_name(text, field) ||
+           bvc_not_one_of(p, option->name, text, debug_view_name, BV_VIEW_COUNT, -1, NULL);
+}
+
+/* --tangents: not an enum of the API but two of its switches, one in the scene (MikkTSpace
+ * everywhere), one in the view (per-pixel derivatives). */
+enum { TANGENTS_FILE, TANGENTS_GENERATE, TANGENTS_DERIVATIVE, TANGENT_SOURCE_COUNT };
+static const char *const tangent_sources[TANGENT_SOURCE_COUNT] = {"file", "generate", "derivative"};
+
+static const char *tangent_source_name(int value)
+{
+    return value >= 0 && value < TANGENT_SOURCE_COUNT ? tangent_sources[value] : NULL;
+}
+
+static bool tangents_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    bvc_shot_options *out = field;
+    int source = 0;
+    while (source < TANGENT_SOURCE_COUNT && strcmp(text, tangent_sources[source]) != 0) {
+        source++;
     }
-    if (strcmp(arg, "--timings") == 0) {
-        out->timings = true;
-        return true;
+    out->scene.generate_tangents = source == TANGENTS_GENERATE;
+    out->view.derivative_tangents = source == TANGENTS_DERIVATIVE;
+    return source < TANGENT_SOURCE_COUNT ||
+           bvc_not_one_of(p, option->name, text, tangent_source_name, TANGENT_SOURCE_COUNT, -1, NULL);
+}
+
+static bool camera_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    int *file_camera = field;
+    if (!bvc_store_int(p, option, text, file_camera)) {
+        return false;
     }
-    if (bvc_is_option(arg, "--output") || strcmp(arg, "-o") == 0) {
-        return bvc_take_value(p, arg, arg[1] == 'o' ? "-o" : "--output", &out->output);
-    }
-    if (bvc_is_option(arg, "--size")) {
-        return bvc_take_value(p, arg, "--size", &value) && parse_size(p, value, &out->target);
-    }
-    if (bvc_is_option(arg, "--samples")) {
-        return bvc_take_value(p, arg, "--samples", &value) &&
-               bvc_parse_int(p, "--samples", value, 1, 64, &out->target.samples);
-    }
-    if (bvc_is_option(arg, "--light")) {
-        return bvc_take_value(p, arg, "--light", &value) && parse_light(p, value, out->view.light_direction);
-    }
-    if (bvc_is_option(arg, "--yaw")) {
-        return bvc_take_value(p, arg, "--yaw", &value) && bvc_parse_float(p, "--yaw", value, &camera->yaw_deg);
-    }
-    if (bvc_is_option(arg, "--pitch")) {
-        return bvc_take_value(p, arg, "--pitch", &value) &&
-               bvc_parse_float(p, "--pitch", value, &camera->pitch_deg);
-    }
-    if (bvc_is_option(arg, "--distance")) {
-        return bvc_take_value(p, arg, "--distance", &value) &&
-               bvc_parse_float(p, "--distance", value, &camera->distance) &&
-               (camera->distance > 0.0f || bvc_usage_error(p, "--distance: must be positive"));
-    }
-    if (bvc_is_option(arg, "--fov")) {
-        return bvc_take_value(p, arg, "--fov", &value) && bvc_parse_float(p, "--fov", value, &camera->fov_deg) &&
-               ((camera->fov_deg > 0.0f && camera->fov_deg < 180.0f) ||
-                bvc_usage_error(p, "--fov: must be between 0 and 180 degrees"));
-    }
-    if (bvc_is_option(arg, "--shininess")) {
-        return bvc_take_value(p, arg, "--shininess", &value) &&
-               bvc_parse_float(p, "--shininess", value, &out->view.shininess) &&
-               (out->view.shininess > 0.0f || bvc_usage_error(p, "--shininess: must be positive"));
-    }
-    if (bvc_is_option(arg, "--normal-format")) {
-        return bvc_take_value(p, arg, "--normal-format", &value) &&
-               parse_normal_format(p, value, &out->view.normal_format);
-    }
-    if (bvc_is_option(arg, "--tangents")) {
-        if (!bvc_take_value(p, arg, "--tangents", &value)) {
-            return false;
-        }
-        out->scene.generate_tangents = strcmp(value, "generate") == 0;
-        out->view.derivative_tangents = strcmp(value, "derivative") == 0;
-        return strcmp(value, "file") == 0 || out->scene.generate_tangents ||
-               out->view.derivative_tangents ||
-               bvc_usage_error(p, "--tangents: '%s' is not one of file, generate, derivative", value);
-    }
-    if (bvc_is_option(arg, "--shading")) {
-        if (!bvc_take_value(p, arg, "--shading", &value)) {
-            return false;
-        }
-        out->view.shading = strcmp(value, "phong") == 0 ? BV_SHADING_PHONG : BV_SHADING_PBR;
-        return strcmp(value, "pbr") == 0 || strcmp(value, "phong") == 0 ||
-               bvc_usage_error(p, "--shading: '%s' is not one of pbr, phong", value);
-    }
-    if (bvc_is_option(arg, "--view")) {
-        return bvc_take_value(p, arg, "--view", &value) && parse_view(p, value, &out->view.view);
-    }
-    if (bvc_is_option(arg, "--error-scale")) {
-        return bvc_take_value(p, arg, "--error-scale", &value) &&
-               bvc_parse_float(p, "--error-scale", value, &out->view.error_scale_deg) &&
-               (out->view.error_scale_deg > 0.0f || bvc_usage_error(p, "--error-scale: must be positive"));
-    }
-    if (bvc_is_option(arg, "--background")) {
-        return bvc_take_value(p, arg, "--background", &value) && parse_background(p, value, &out->view);
-    }
-    if (bvc_is_option(arg, "--camera")) {
-        if (!bvc_take_value(p, arg, "--camera", &value) ||
-            !bvc_parse_int(p, "--camera", value, 0, 1 << 20, &out->view.camera.file_camera)) {
-            return false;
-        }
-        out->view.camera.file_camera++; /* the API counts from 1; 0 is the orbit */
-        return true;
-    }
-    if (bvc_is_option(arg, "--reference")) {
-        return bvc_take_value(p, arg, "--reference", &out->compare.reference);
-    }
-    if (bvc_is_option(arg, "--diff")) {
-        return bvc_take_value(p, arg, "--diff", &out->compare.diff_output);
-    }
-    if (bvc_is_option(arg, "--threshold")) {
-        float threshold = 0.0f;
-        if (!bvc_take_value(p, arg, "--threshold", &value) ||
-            !bvc_parse_float(p, "--threshold", value, &threshold)) {
-            return false;
-        }
-        out->compare.threshold_db = threshold;
-        return threshold > 0.0f || bvc_usage_error(p, "--threshold: must be positive (decibels)");
-    }
-    if (strcmp(arg, "--flip-green") == 0) {
-        out->view.flip_green = true;
-        return true;
-    }
-    if (strcmp(arg, "--ignore-tangents") == 0) {
-        out->view.ignore_tangents = true;
-        return true;
-    }
-    if (strcmp(arg, "--ortho") == 0) {
-        out->view.camera.orthographic = true;
-        return true;
-    }
-    if (strcmp(arg, "--toksvig") == 0) {
-        out->view.toksvig = true;
-        return true;
-    }
-    if (strcmp(arg, "--full-textures") == 0) {
-        out->full_textures = true;
-        return true;
-    }
-    if (strcmp(arg, "--generate-tangents") == 0) {
-        out->scene.generate_tangents = true;
-        return true;
-    }
-    if (bvc_is_option(arg, "--egl-platform")) {
-        return bvc_take_value(p, arg, "--egl-platform", &value) && bvc_parse_platform(p, value, &out->platform);
-    }
-    bool ok = true;
-    if (bvc_parse_loading_option(p, arg, &out->scene, &ok)) {
-        return ok;
-    }
-    if (arg[0] == '-' && arg[1] != '\0') {
-        return bvc_usage_error(p, "unknown option '%s'", arg);
-    }
-    if (out->input) {
-        return bvc_usage_error(p, "more than one input file ('%s' and '%s')", out->input, arg);
-    }
-    out->input = arg;
+    ++*file_camera; /* the API counts from 1; 0 is the orbit */
     return true;
 }
 
-bool parse_shot_options(int argc, char **argv, shot_options *out, char *error, size_t error_size)
+static bool scene_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
-    bvc_parser p = {.argc = argc, .argv = argv, .error = error, .error_size = error_size};
-    *out = (shot_options){0};
-    while (p.next < argc) {
-        const char *arg = argv[p.next++];
-        if (!parse_shot_option(&p, arg, out)) {
-            return false;
-        }
+    bv_scene_desc *scene = field;
+    scene->override_scene = true;
+    return bvc_store_int(p, option, text, &scene->scene);
+}
+
+static bool buffer_size_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    int mib = 0;
+    bool ok = bvc_store_int(p, option, text, &mib);
+    *(uint64_t *)field = (uint64_t)mib << 20;
+    return ok;
+}
+
+static bool image_size_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    int side = 0;
+    bool ok = bvc_store_int(p, option, text, &side);
+    *(uint32_t *)field = (uint32_t)side;
+    return ok;
+}
+
+bool bvc_take_input(bvc_parser *p, const char *arg, void *target)
+{
+    const char **input = target;
+    if (*input) {
+        return bvc_usage_error(p, "more than one input file ('%s' and '%s')", *input, arg);
     }
-    if (!out->output) {
-        return bvc_usage_error(&p, "--output PATH is required");
-    }
-    /* One view at one size: only the texture levels it can sample are uploaded. */
-    out->view.visible_texture_detail = !out->full_textures;
-    if (!*out->output) {
-        return bvc_usage_error(&p, "--output: the path is empty");
-    }
+    *input = arg;
     return true;
 }
+
+int bvc_parse_output_command(const bvc_command_line *line, int argc, char **argv,
+                             const char *const *output)
+{
+    char error[512];
+    bool help = false;
+    if (!bvc_parse_command_line(line, argc, argv, error, sizeof error, &help)) {
+        return bvc_usage_failure(error, bvc_usage_text);
+    }
+    if (help) {
+        bvc_print_command_help(line);
+        return EXIT_OK;
+    }
+    if (!*output) {
+        return bvc_usage_failure("--output PATH is required", bvc_usage_text);
+    }
+    if (!**output) {
+        return bvc_usage_failure("--output: the path is empty", bvc_usage_text);
+    }
+    return BVC_PARSED;
+}
+
+/* ---- the tables ------------------------------------------------------------------------------ */
+
+#define SHOT(field) offsetof(bvc_shot_options, field)
+
+const bvc_option bvc_shot_option_table[] = {
+    {.name = "--output", .short_name = 'o', .value = "PATH", .parse = bvc_store_string,
+     .offset = SHOT(output),
+     .help = "image to write; the format follows the extension (.png, .jpg, .tif, .exr, ...); "
+             "written whole or not at all"},
+    {.name = "--size", .value = "WxH", .parse = bvc_size_value, .offset = SHOT(target),
+     .help = "image size in pixels (default 640x480)"},
+    {.name = "--samples", .value = "N", .parse = bvc_store_int, .offset = SHOT(target.samples),
+     .min = 1, .max = 64,
+     .help = "MSAA samples (default 4; 1 = off)"},
+    {.name = "--full-textures", .offset = SHOT(full_textures),
+     .help = "upload every mip level (by default only the levels this view at this size can "
+             "sample: the same pixels, less time)"},
+    {.name = "--egl-platform", .value = "P", .parse = bvc_platform_value, .offset = SHOT(platform),
+     .help = "auto (default), device or surfaceless; also BV_EGL_PLATFORM"},
+    {.name = "--timings", .offset = SHOT(timings),
+     .help = "print the time of each phase and the peak memory (stderr)"},
+    {.name = "--verbose", .short_name = 'v', .offset = SHOT(verbose),
+     .help = "print the EGL platform, OpenGL version, renderer, scene"},
+};
+const int bvc_shot_option_count = BVC_COUNT_OF(bvc_shot_option_table);
+
+const bvc_option bvc_drawing_options[] = {
+    {.name = "--yaw", .value = "DEG", .parse = bvc_store_float, .offset = SHOT(view.camera.yaw_deg),
+     .help = "orbit the camera about the scene's vertical axis (default 0: from +Z)"},
+    {.name = "--pitch", .value = "DEG", .parse = bvc_store_float,
+     .offset = SHOT(view.camera.pitch_deg),
+     .help = "orbit the camera up (or down, negative; default 0)"},
+    {.name = "--distance", .value = "D", .parse = bvc_store_float,
+     .offset = SHOT(view.camera.distance), .limit = "must be positive",
+     .help = "camera distance (default: framed on the scene)"},
+    {.name = "--fov", .value = "DEG", .parse = bvc_store_float, .offset = SHOT(view.camera.fov_deg),
+     .max = 180, .limit = "must be between 0 and 180 degrees",
+     .help = "vertical field of view (default 45)"},
+    {.name = "--ortho", .offset = SHOT(view.camera.orthographic),
+     .help = "orthographic orbit camera, framed on the scene"},
+    {.name = "--camera", .value = "N", .parse = camera_value,
+     .offset = SHOT(view.camera.file_camera), .max = 1 << 20,
+     .help = "the file's camera N (as placed in the drawn scene)"},
+    {.name = "--light", .value = "AZ,EL", .parse = light_value,
+     .offset = SHOT(view.light_direction),
+     .help = "key light direction in degrees: azimuth about +Y from +Z toward +X, elevation above "
+             "the horizon (default about -33,34)"},
+    {.name = "--background", .value = "R,G,B", .parse = background_value, .offset = SHOT(view),
+     .help = "clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25)"},
+    {.name = "--normal-format", .value = "F", .parse = format_value,
+     .offset = SHOT(view.normal_format),
+     .help = "how normal maps are stored on the GPU: rgb8 (as stored, default), rg8 (z rebuilt), "
+             "bc5 (our BC5 encoder), bc5-driver (the driver encodes), oct8 (hemi-octahedral), "
+             "rgb16f (float reference) or none (normal mapping off)"},
+    {.name = "--toksvig", .offset = SHOT(view.toksvig),
+     .help = "lower the specular exponent where minified normals spread"},
+    {.name = "--shading", .value = "S", .parse = shading_value, .offset = SHOT(view.shading),
+     .help = "pbr (glTF metallic-roughness, default) or phong (the lecture's Blinn-Phong with the "
+             "key light)"},
+    {.name = "--shininess", .value = "S", .parse = bvc_store_float, .offset = SHOT(view.shininess),
+     .limit = "must be positive",
+     .help = "Blinn-Phong exponent (default 16; phong shading)"},
+    {.name = "--view", .value = "V", .parse = debug_view_value, .offset = SHOT(view.view),
+     .help = "lit (default), normal, tangent, bitangent, uv0, normal-texel, tangent-normal or "
+             "error (angle to the float reference)"},
+    {.name = "--error-scale", .value = "DEG", .parse = bvc_store_float,
+     .offset = SHOT(view.error_scale_deg), .limit = "must be positive",
+     .help = "the error view's white point (default 2 degrees)"},
+    {.name = "--flip-green", .offset = SHOT(view.flip_green),
+     .help = "flip the normal map's green channel (the other convention)"},
+    {.name = "--tangents", .value = "T", .parse = tangents_value,
+     .help = "file: the file's TANGENT where present, else MikkTSpace (default); generate: "
+             "MikkTSpace always; derivative: per pixel from screen-space derivatives (for "
+             "comparison)"},
+    {.name = "--generate-tangents", .offset = SHOT(scene.generate_tangents),
+     .help = "the same as --tangents generate"},
+    {.name = "--ignore-tangents", .offset = SHOT(view.ignore_tangents),
+     .help = "draw with a constant tangent instead of the vertex tangents"},
+};
+const int bvc_drawing_option_count = BVC_COUNT_OF(bvc_drawing_options);
+
+const bvc_option bvc_loading_options[] = {
+    {.name = "--scene", .value = "N", .parse = scene_value, .max = 1 << 30,
+     .help = "draw scene N instead of the file's default scene"},
+    {.name = "--allow-outside-uris", .offset = offsetof(bv_scene_desc, allow_outside_uris),
+     .help = "let URIs reach files outside the asset's folder (refused by default, symbolic links "
+             "included)"},
+    {.name = "--max-buffer-size", .value = "MIB", .parse = buffer_size_value,
+     .offset = offsetof(bv_scene_desc, max_buffer_bytes), .min = 1, .max = 1 << 20,
+     .help = "largest buffer, data: URI or image file read (default 1024)"},
+    {.name = "--max-image-size", .value = "PIXELS", .parse = image_size_value,
+     .offset = offsetof(bv_scene_desc, max_image_side), .min = 1, .max = 1 << 20,
+     .help = "largest image side decoded (default 16384)"},
+};
+const int bvc_loading_option_count = BVC_COUNT_OF(bvc_loading_options);
+
+/* The threshold is read at float precision, as it always was: the same verdicts. */
+const bvc_option bvc_comparison_options[] = {
+    {.name = "--reference", .value = "REF", .parse = bvc_store_string,
+     .offset = offsetof(bvc_compare_options, reference),
+     .help = "compare the render with REF; exit 1 when it differs"},
+    {.name = "--threshold", .value = "DB", .parse = bvc_store_float_as_double,
+     .offset = offsetof(bvc_compare_options, threshold_db), .limit = "must be positive (decibels)",
+     .help = "YIQ PSNR below which images differ (default 40)"},
+    {.name = "--diff", .value = "PATH", .parse = bvc_store_string,
+     .offset = offsetof(bvc_compare_options, diff_output),
+     .help = "write a heat-map diff image"},
+};
+const int bvc_comparison_option_count = BVC_COUNT_OF(bvc_comparison_options);

@@ -1,9 +1,6 @@
-/* The view command: the shot options set the first view, a few more the window; the viewer itself
- * is the C API's (bv_viewer_run). */
-#include "view_command.h"
-
-#include "arg_parser.h"
-#include "cli.h"
+/* `bumpview view [FILE] [options]` (and `bumpview FILE`): the interactive window. Shot's drawing
+ * options set the first view, a few more the window; the viewer itself is the C API's
+ * (bv_viewer_run). */
 #include "options.h"
 
 #include <stdio.h>
@@ -16,20 +13,40 @@ static const char view_usage[] =
     "                     [--screenshot-dir DIR] [--poll-ms N] [--no-vsync] [--timings] [-v]\n"
     "       bumpview FILE [the same options]\n";
 
-static const char view_help[] =
-    "\n"
-    "Opens a window on FILE (without FILE, the built-in sample). The shot options (--normal-format,\n"
-    "--shading, --view, --flip-green, --tangents, --yaw, --light, ...) set the first view; keys and\n"
-    "the mouse change it from there. The scene reloads when its files change on disk.\n"
-    "\n"
-    "  --size WxH            window size (default 960x720)\n"
-    "  --script FILE         run the input steps in FILE, then close (README, \"Viewing\")\n"
-    "  --screenshot-dir DIR  where the s key saves bumpview-NNN.png (default .)\n"
-    "  --poll-ms N           how often the files are checked for changes (default 250)\n"
-    "  --no-vsync            swap without waiting for the display\n"
-    "  --timings             print each frame's render and present times\n"
-    "  -v, --verbose         print what was loaded and the frame count at the end\n"
-    "\n";
+static const char view_about[] =
+    "Opens a window on FILE (without FILE, the built-in sample). The drawing options set the first\n"
+    "view; keys and the mouse change it from there. The scene reloads when its files change on\n"
+    "disk.\n";
+
+typedef struct view_options {
+    bvc_shot_options shot;
+    bv_viewer_desc viewer;
+} view_options;
+
+#define VIEW(field) offsetof(view_options, field)
+
+static const bvc_option view_option_table[] = {
+    {.name = "--size", .value = "WxH", .parse = bvc_size_value, .offset = VIEW(shot.target),
+     .help = "window size (default 960x720)"},
+    {.name = "--samples", .value = "N", .parse = bvc_store_int, .offset = VIEW(shot.target.samples),
+     .min = 1, .max = 64,
+     .help = "MSAA samples of each frame (default 4; 1 = off)"},
+    {.name = "--script", .value = "FILE", .parse = bvc_store_string,
+     .offset = VIEW(viewer.script_path),
+     .help = "run the input steps in FILE, then close (README, \"Viewing\")"},
+    {.name = "--screenshot-dir", .value = "DIR", .parse = bvc_store_string,
+     .offset = VIEW(viewer.screenshot_dir),
+     .help = "where the s key saves bumpview-NNN.png (default .)"},
+    {.name = "--poll-ms", .value = "N", .parse = bvc_store_int, .offset = VIEW(viewer.poll_ms),
+     .min = 1, .max = 60000,
+     .help = "how often the files are checked for changes (default 250)"},
+    {.name = "--no-vsync", .offset = VIEW(viewer.window.no_vsync),
+     .help = "swap without waiting for the display"},
+    {.name = "--timings", .offset = VIEW(viewer.print_frame_times),
+     .help = "print each frame's render and present times"},
+    {.name = "--verbose", .short_name = 'v', .offset = VIEW(shot.verbose),
+     .help = "print what was loaded and the frame count at the end"},
+};
 
 static void print_view_log(bv_log_level level, const char *message, void *user_data)
 {
@@ -42,7 +59,7 @@ static void print_view_log(bv_log_level level, const char *message, void *user_d
     }
 }
 
-bool is_view_shortcut(const char *arg)
+bool bvc_is_view_shortcut(const char *arg)
 {
     if (arg[0] == '-') {
         return false;
@@ -53,70 +70,45 @@ bool is_view_shortcut(const char *arg)
            (length > 4 && strcasecmp(arg + length - 4, ".glb") == 0);
 }
 
-typedef struct view_options {
-    shot_options shot;
-    bv_viewer_desc viewer;
-    bool help;
-} view_options;
-
-static bool parse_view_option(bvc_parser *p, const char *arg, view_options *out)
+/* Shot's options that have no meaning in a window are parsed, to be refused by name. */
+static int parse_view(int argc, char **argv, view_options *out)
 {
-    const char *value = NULL;
-    bv_viewer_desc *viewer = &out->viewer;
-    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-        out->help = true;
-        return true;
-    }
-    if (bvc_is_option(arg, "--script")) {
-        return bvc_take_value(p, arg, "--script", &viewer->script_path);
-    }
-    if (bvc_is_option(arg, "--screenshot-dir")) {
-        return bvc_take_value(p, arg, "--screenshot-dir", &viewer->screenshot_dir);
-    }
-    if (bvc_is_option(arg, "--poll-ms")) {
-        return bvc_take_value(p, arg, "--poll-ms", &value) &&
-               bvc_parse_int(p, "--poll-ms", value, 1, 60000, &viewer->poll_ms);
-    }
-    if (strcmp(arg, "--no-vsync") == 0) {
-        viewer->window.no_vsync = true;
-        return true;
-    }
-    if (strcmp(arg, "--timings") == 0) {
-        viewer->print_frame_times = true;
-        return true;
-    }
-    return parse_shot_option(p, arg, &out->shot);
-}
-
-/* The shot options that have no meaning in a window. */
-static bool refuse_shot_only(bvc_parser *p, const shot_options *shot)
-{
-    const char *option = shot->output                     ? "--output"
-                         : shot->compare.reference        ? "--reference"
-                         : shot->compare.diff_output      ? "--diff"
-                         : shot->compare.threshold_db > 0 ? "--threshold"
-                         : shot->platform != BV_PLATFORM_AUTO ? "--egl-platform"
-                                                          : NULL;
-    return !option || bvc_usage_error(p, "view: %s is for shot (the window saves screenshots with s)", option);
-}
-
-int run_view(int argc, char **argv)
-{
+    static const char refusal[] = "view: %s is for shot (the window saves screenshots with s)";
+    const bvc_option_group groups[] = {
+        {.title = "options:", .options = view_option_table,
+         .count = BVC_COUNT_OF(view_option_table), .target = out},
+        {.title = "drawing options, the first view (see 'bumpview shot --help'):",
+         .options = bvc_drawing_options, .count = bvc_drawing_option_count, .target = &out->shot,
+         .style = BVC_BRIEF},
+        {.title = "loading options (see 'bumpview shot --help'):", .options = bvc_loading_options,
+         .count = bvc_loading_option_count, .target = &out->shot.scene, .style = BVC_BRIEF},
+        {.options = bvc_shot_option_table, .count = bvc_shot_option_count, .style = BVC_REFUSED,
+         .note = refusal},
+        {.options = bvc_comparison_options, .count = bvc_comparison_option_count,
+         .style = BVC_REFUSED, .note = refusal},
+    };
+    const bvc_command_line line = {
+        .usage = view_usage, .about = view_about, .epilog = bv_viewer_help_text(),
+        .groups = groups, .group_count = BVC_COUNT_OF(groups),
+        .positional = bvc_take_input, .positional_target = &out->shot.input};
     char error[512];
-    bvc_parser p = {.argc = argc, .argv = argv, .error = error, .error_size = sizeof error};
-    view_options options = {0};
-    bool ok = true;
-    while (ok && p.next < argc) {
-        ok = parse_view_option(&p, argv[p.next++], &options);
+    bool help = false;
+    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
+        return bvc_usage_failure(error, view_usage);
     }
-    ok = ok && refuse_shot_only(&p, &options.shot);
-    if (!ok) {
-        fprintf(stderr, "bumpview: %s\n%s", error, view_usage);
-        return EXIT_USAGE;
-    }
-    if (options.help) {
-        printf("%s%s%s", view_usage, view_help, bv_viewer_help_text());
+    if (help) {
+        bvc_print_command_help(&line);
         return EXIT_OK;
+    }
+    return BVC_PARSED;
+}
+
+static int run_view(int argc, char **argv)
+{
+    view_options options = {0};
+    int code = parse_view(argc, argv, &options);
+    if (code != BVC_PARSED) {
+        return code;
     }
     bv_viewer_desc desc = options.viewer;
     desc.scene = options.shot.scene;
@@ -129,9 +121,20 @@ int run_view(int argc, char **argv)
     bv_viewer_report report;
     bv_result result = bv_viewer_run(&desc, &report);
     if (options.shot.verbose) {
-        fprintf(stderr, "bumpview: %u frames, %u reloads (%u failed), %u screenshots, last frame %.1f ms\n",
-                report.frames, report.reloads, report.failed_reloads, report.screenshots,
-                report.last_frame_ms);
+        fprintf(stderr, "bumpview: %u frames, %u reloads (%u failed), %u screenshots, last frame "
+                        "%.1f ms\n", report.frames, report.reloads, report.failed_reloads,
+                report.screenshots, report.last_frame_ms);
+    }
+    if (result == BV_ERROR_INVALID_ARGUMENT) {
+        /* The first view asks what the scene lacks (a camera): about the file. */
+        return bvc_fail_about(result, options.shot.input ? options.shot.input : "the built-in sample");
     }
     return result == BV_SUCCESS ? EXIT_OK : bvc_fail(result);
 }
+
+const bvc_command bvc_view_command = {
+    .name = "view",
+    .summary = "open a window on FILE: orbit, zoom, switch formats, shading and debug views with "
+               "keys, reload on save",
+    .run = run_view,
+};

@@ -1,0 +1,102 @@
+/* `bumpview batch JOBS.json`: the jobs of a file rendered in one context (bv_batch_run). */
+#include "arg_parser.h"
+#include "cli.h"
+
+#include <stdio.h>
+
+static const char batch_usage[] =
+    "usage: bumpview batch JOBS.json [--summary SUMMARY.json] [--output-dir DIR] [-v]\n";
+
+static const char batch_about[] =
+    "bumpview batch: every job of JOBS.json rendered in one context, each asset loaded once, each\n"
+    "image compared with its reference where the job names one (README, \"Batch runs\").\n";
+
+static const char batch_epilog[] =
+    "exit codes: 0 every job passed, 1 some differ from their references, 2 usage error,\n"
+    "3 some failed (or the jobs file is bad), 4 no EGL/OpenGL\n";
+
+typedef struct batch_options {
+    const char *jobs, *summary, *output_dir;
+    bool verbose;
+} batch_options;
+
+static const bvc_option batch_options_table[] = {
+    {.name = "--summary", .value = "SUMMARY.json", .parse = bvc_store_string,
+     .offset = offsetof(batch_options, summary),
+     .help = "write each job's status, metric, threshold and times as JSON"},
+    {.name = "--output-dir", .value = "DIR", .parse = bvc_store_string,
+     .offset = offsetof(batch_options, output_dir),
+     .help = "where the images go, instead of the jobs file's output_dir"},
+    {.name = "--verbose", .short_name = 'v', .offset = offsetof(batch_options, verbose),
+     .help = "print what the library reports as the jobs run"},
+};
+
+/* The one jobs file; "-" too is refused, as it always was. */
+static bool take_jobs(bvc_parser *p, const char *arg, void *target)
+{
+    const char **jobs = target;
+    if (*jobs || arg[0] == '-') {
+        return bvc_usage_error(p, "batch: unexpected argument '%s'", arg);
+    }
+    *jobs = arg;
+    return true;
+}
+
+static int parse_batch(int argc, char **argv, batch_options *out)
+{
+    const bvc_option_group groups[] = {
+        {.title = "options:", .options = batch_options_table,
+         .count = BVC_COUNT_OF(batch_options_table), .target = out},
+    };
+    const bvc_command_line line = {
+        .usage = batch_usage, .about = batch_about, .epilog = batch_epilog,
+        .groups = groups, .group_count = BVC_COUNT_OF(groups),
+        .positional = take_jobs, .positional_target = &out->jobs,
+        .unknown_option = "batch: unexpected argument '%s'",
+        .missing_value = "batch: unexpected argument '%s'"};
+    char error[512];
+    bool help = false;
+    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
+        return bvc_usage_failure(error, bvc_usage_text);
+    }
+    if (help) {
+        bvc_print_command_help(&line);
+        return EXIT_OK;
+    }
+    if (!out->jobs) {
+        return bvc_usage_failure("batch needs a jobs file", bvc_usage_text);
+    }
+    return BVC_PARSED;
+}
+
+static int run_batch(int argc, char **argv)
+{
+    batch_options options = {0};
+    int code = parse_batch(argc, argv, &options);
+    if (code != BVC_PARSED) {
+        return code;
+    }
+    bv_context *context = NULL;
+    bv_result result = bv_context_create(
+        &(bv_context_desc){.log = bvc_print_log, .log_user_data = &options.verbose}, &context);
+    bv_batch_report report = {0};
+    if (result == BV_SUCCESS) {
+        bv_batch_desc desc = {.jobs_path = options.jobs, .summary_path = options.summary,
+                              .output_dir = options.output_dir, .context = context,
+                              .log = bvc_print_log, .log_user_data = &options.verbose};
+        result = bv_batch_run(&desc, &report);
+    }
+    bv_context_destroy(context);
+    if (result != BV_SUCCESS) {
+        return bvc_fail(result);
+    }
+    printf("batch %s: %u jobs, %u ok, %u different, %u failed, %.0f ms\n", options.jobs,
+           report.jobs, report.passed, report.different, report.failed, report.total_ms);
+    return report.failed ? EXIT_BAD_INPUT : report.different ? EXIT_DIFFERENT : EXIT_OK;
+}
+
+const bvc_command bvc_batch_command = {
+    .name = "batch",
+    .summary = "render the jobs of a JSON file in one context, each against its reference",
+    .run = run_batch,
+};
