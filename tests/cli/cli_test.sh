@@ -18,6 +18,43 @@ expect_rc() { [ "$rc" -eq "$1" ] || fail "exit code $rc, expected $1; stderr: $(
 expect_err() { grep -q -- "$1" err.txt || fail "stderr lacks '$1': $(cat err.txt)"; }
 expect_out() { grep -q -- "$1" out.txt || fail "stdout lacks '$1': $(cat out.txt)"; }
 
+# The commands that the top-level help lists: the word after two spaces on each line of its
+# "commands:" section.
+listed_commands() {
+    "$bumpview" --help | sed -n '/^commands:/,/^$/p' | sed -n 's/^  \([a-z][a-z]*\) .*/\1/p'
+}
+
+# listed_options HELP: "NAME [VALUE]" for each option a command's help lists, short names too.
+# Options are on the lines that begin with "  -": one with its help after two spaces ("-o,
+# --output PATH  ..."), or several (names only) separated by ", "; a placeholder holds no ", "
+# (AZ,EL).
+listed_options() {
+    grep -E '^  -' "$1" |
+        sed -E 's/^  //; s/  .*//; s/^(-[a-zA-Z]), (--[a-z0-9-]+)( [^ ]+)?$/\1\3, \2\3/; s/,$//; s/, /\n/g'
+}
+
+# A value that the placeholder of a help takes.
+value_for() {
+    case $1 in
+    WxH) echo 16x16 ;; N) echo 1 ;; DEG | DB) echo 30 ;; D | EXP) echo 2 ;; AZ,EL) echo 10,20 ;;
+    R,G,B) echo 0,0,0 ;; F) echo rgb8 ;; S) echo phong ;; V) echo normal ;; T) echo generate ;;
+    P) echo auto ;; MIB) echo 64 ;; PIXELS) echo 1024 ;; C) echo 0.5 ;; *) echo some-file ;;
+    esac
+}
+
+# A triangle, nothing else: a file without cameras.
+write_triangle() {
+    cat > "$1" <<'JSON'
+{"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                "min": [0, 0, 0], "max": [1, 1, 0]}],
+ "bufferViews": [{"buffer": 0, "byteLength": 36}],
+ "buffers": [{"byteLength": 36,
+              "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]}
+JSON
+}
+
 # PNG width and height from the IHDR chunk (bytes 16..23, big-endian).
 png_size() {
     local b
@@ -158,6 +195,74 @@ batch_bad_jobs)
     run batch missing.json; expect_rc 3; expect_err "missing.json: cannot read the jobs file"
     echo '{"jobs": [{"asset": "nonexistent.glb", "size": "32x32"}]}' > noasset.json
     run batch noasset.json; expect_rc 3; expect_err "nonexistent.glb" ;;
+help_names_commands)
+    # One line each, every command that the command takes.
+    run --help; expect_rc 0
+    for command in shot view batch diff export encode inspect; do
+        grep -q "^  $command  " out.txt || fail "the help has no line for $command: $(cat out.txt)"
+    done
+    [ "$(listed_commands | wc -l)" -eq 7 ] || fail "the help lists $(listed_commands | tr '\n' ' ')" ;;
+help_not_refused)
+    # Every command answers -h and --help, alone or after other arguments, on stdout.
+    for command in $(listed_commands) shot view batch diff export encode inspect; do
+        for flag in --help -h; do
+            run "$command" "$flag"; expect_rc 0
+            [ -s out.txt ] || fail "$command $flag printed nothing"
+            [ ! -s err.txt ] || fail "$command $flag wrote to stderr: $(cat err.txt)"
+            grep -q "^usage: bumpview $command" out.txt || fail "$command $flag: no usage: $(head -n 3 out.txt)"
+        done
+        run "$command" some-file "--help"; expect_rc 0
+    done ;;
+command_help)
+    # Every option that a command's help lists is one the command takes (the help with it exits
+    # 0, an unknown one 2), and the known options are all listed.
+    for command in $(listed_commands); do
+        "$bumpview" "$command" --help >"help-$command.txt" 2>&1 || fail "$command --help failed"
+        listed_options "help-$command.txt" >"options-$command.txt"
+        [ -s "options-$command.txt" ] || fail "$command --help lists no options"
+        while read -r name placeholder; do
+            if [ -n "$placeholder" ]; then
+                run "$command" --help "$name" "$(value_for "$placeholder")"
+            else
+                run "$command" --help "$name"
+            fi
+            [ "$rc" -eq 0 ] || fail "$command: '$name${placeholder:+ $placeholder}' is in the help but refused: $(cat err.txt)"
+        done <"options-$command.txt"
+        run "$command" --help --not-an-option; expect_rc 2
+    done
+    expect_listed() { # COMMAND OPTION...
+        local command=$1 option
+        shift
+        for option in "$@"; do
+            cut -d' ' -f1 "options-$command.txt" | grep -qx -- "$option" ||
+                fail "$command --help does not list $option"
+        done
+    }
+    expect_listed shot -o --output --size --samples --yaw --pitch --distance --fov --light \
+        --normal-format --toksvig --full-textures --shading --view --error-scale --flip-green \
+        --ignore-tangents --ortho --camera --background --tangents --generate-tangents --shininess \
+        --scene --allow-outside-uris --max-buffer-size --max-image-size --egl-platform --timings \
+        -v --verbose --reference --threshold --diff -h --help
+    expect_listed view --size --samples --script --screenshot-dir --poll-ms --no-vsync --timings \
+        -v --verbose --yaw --normal-format --shading --view --tangents --scene --max-image-size
+    expect_listed batch --summary --output-dir -v --verbose
+    expect_listed diff --diff --threshold
+    expect_listed export -o --output --generate-tangents --scene --allow-outside-uris \
+        --max-buffer-size --max-image-size -v --verbose --tangents
+    expect_listed encode -f --format -o --output --json --threads --no-gpu --egl-platform
+    expect_listed inspect --json --strict --tangent-threshold --green-confidence --threads --scene \
+        --allow-outside-uris --max-buffer-size --max-image-size
+    # What view refuses is not in its help.
+    ! cut -d' ' -f1 options-view.txt | grep -qx -- "--output\|--reference\|--egl-platform" ||
+        fail "view --help lists an option that view refuses" ;;
+camera_error_names_file)
+    # A camera the file does not have: the message names the file (and the sample, without one).
+    write_triangle triangle.gltf
+    run shot triangle.gltf --camera 99 -o cam.png --size 32x32; expect_rc 2
+    expect_err "triangle.gltf: camera 99: the drawn scene has 0 cameras"
+    [ ! -e cam.png ] || fail "cam.png written"
+    run shot --camera 99 -o cam.png --size 32x32; expect_rc 2
+    expect_err "built-in sample: camera 99" ;;
 *)
     fail "unknown case" ;;
 esac

@@ -235,7 +235,7 @@ const bvc_option bvc_drawing_options[] = {
     {.name = "--shading", .value = "S", .parse = shading_value, .offset = SHOT(view.shading),
      .help = "pbr (glTF metallic-roughness, default) or phong (the lecture's Blinn-Phong with the "
              "key light)"},
-    {.name = "--shininess", .value = "S", .parse = bvc_store_float, .offset = SHOT(view.shininess),
+    {.name = "--shininess", .value = "EXP", .parse = bvc_store_float, .offset = SHOT(view.shininess),
      .limit = "must be positive",
      .help = "Blinn-Phong exponent (default 16; phong shading)"},
     {.name = "--view", .value = "V", .parse = debug_view_value, .offset = SHOT(view.view),
