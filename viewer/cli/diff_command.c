@@ -103,6 +103,6 @@ static int run_diff(int argc, char **argv)
 
 const bvc_command bvc_diff_command = {
     .name = "diff",
-    .summary = "compare two images (YIQ PSNR against a threshold), writing a heat-map diff if asked",
+    .summary = "compare two images (YIQ PSNR against a threshold), with a heat-map diff",
     .run = run_diff,
 };

@@ -35,8 +35,6 @@ typedef struct encode_options {
     bv_platform platform;
 } encode_options;
 
-static const char *format_name(int value) { return bv_normal_format_name((bv_normal_format)value); }
-
 /* The storage formats, and "all": "none" (normal mapping off) is no format to encode in. */
 static bool format_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
@@ -48,7 +46,7 @@ static bool format_value(bvc_parser *p, const bvc_option *option, const char *te
     }
     bv_normal_format format = BV_NORMAL_FORMAT_RGB8;
     if (!bv_normal_format_from_name(text, &format) || format == BV_NORMAL_FORMAT_NONE) {
-        return bvc_not_one_of(p, option->name, text, format_name, BV_NORMAL_FORMAT_COUNT,
+        return bvc_not_one_of(p, option->name, text, bvc_format_name, BV_NORMAL_FORMAT_COUNT,
                               BV_NORMAL_FORMAT_NONE, "all");
     }
     out->format = format;
@@ -95,7 +93,7 @@ static const char *combination_error(const encode_options *o, char *buffer, size
     }
     if (!o->format_given) {
         char names[256];
-        bvc_name_list(names, sizeof names, format_name, BV_NORMAL_FORMAT_COUNT,
+        bvc_name_list(names, sizeof names, bvc_format_name, BV_NORMAL_FORMAT_COUNT,
                       BV_NORMAL_FORMAT_NONE, "all");
         snprintf(buffer, size, "--format F is required (%s)", names);
         return buffer;

@@ -74,7 +74,6 @@ static int run_export(int argc, char **argv)
 
 const bvc_command bvc_export_command = {
     .name = "export",
-    .summary = "write the drawn scene back as binary glTF with tangents (the file's, else "
-               "MikkTSpace's)",
+    .summary = "write the drawn scene back as binary glTF, with tangents",
     .run = run_export,
 };

@@ -107,7 +107,6 @@ static int run_inspect(int argc, char **argv)
 
 const bvc_command bvc_inspect_command = {
     .name = "inspect",
-    .summary = "what is in a glTF file and what is wrong with it: counts, GPU memory, UVs, "
-               "tangents, maps",
+    .summary = "tell what is in a glTF file and what is wrong with it",
     .run = run_inspect,
 };

@@ -57,11 +57,26 @@ static bool background_value(bvc_parser *p, const bvc_option *option, const char
     return true;
 }
 
-/* The API's names of its enums (bv_X_name), for bvc_not_one_of. */
-static const char *platform_name(int value) { return bv_platform_name((bv_platform)value); }
-static const char *format_name(int value) { return bv_normal_format_name((bv_normal_format)value); }
-static const char *shading_name(int value) { return bv_shading_name((bv_shading)value); }
-static const char *debug_view_name(int value) { return bv_debug_view_name((bv_debug_view)value); }
+/* The API's names of its enums (bv_X_name) as bvc_name_fn, for bvc_not_one_of to iterate. */
+static const char *platform_name(int value)
+{
+    return bv_platform_name((bv_platform)value);
+}
+
+const char *bvc_format_name(int value)
+{
+    return bv_normal_format_name((bv_normal_format)value);
+}
+
+static const char *shading_name(int value)
+{
+    return bv_shading_name((bv_shading)value);
+}
+
+static const char *debug_view_name(int value)
+{
+    return bv_debug_view_name((bv_debug_view)value);
+}
 
 bool bvc_platform_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
@@ -73,7 +88,7 @@ bool bvc_platform_value(bvc_parser *p, const bvc_option *option, const char *tex
 static bool format_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
     return bv_normal_format_from_name(text, field) ||
-           bvc_not_one_of(p, option->name, text, format_name, BV_NORMAL_FORMAT_COUNT,
+           bvc_not_one_of(p, option->name, text, bvc_format_name, BV_NORMAL_FORMAT_COUNT,
                           BV_NORMAL_FORMAT_NONE, bv_normal_format_name(BV_NORMAL_FORMAT_NONE));
 }
 

@@ -37,6 +37,8 @@ extern const int bvc_loading_option_count;
 extern const bvc_option bvc_comparison_options[];
 extern const int bvc_comparison_option_count;
 
+/* bv_normal_format_name as a bvc_name_fn. */
+bvc_name_fn bvc_format_name;
 /* --size WxH into a bv_target_desc. */
 bvc_option_fn bvc_size_value;
 /* --egl-platform into a bv_platform. */

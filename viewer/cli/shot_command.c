@@ -225,6 +225,6 @@ static int run_shot(int argc, char **argv)
 
 const bvc_command bvc_shot_command = {
     .name = "shot",
-    .summary = "render headless (EGL) and write an image; without FILE, the built-in sample",
+    .summary = "render a file (or the built-in sample) headless and write an image",
     .run = run_shot,
 };

@@ -134,7 +134,6 @@ static int run_view(int argc, char **argv)
 
 const bvc_command bvc_view_command = {
     .name = "view",
-    .summary = "open a window on FILE: orbit, zoom, switch formats, shading and debug views with "
-               "keys, reload on save",
+    .summary = "open a window on a file: orbit, zoom, switch formats and views with keys",
     .run = run_view,
 };
