@@ -4,7 +4,7 @@
 #include "bumpview.h"
 #include "check.h"
 
-#include "util/angle_stats.h"
+#include "normalmap/angle_stats.h"
 #include "normalmap/dds_write.h"
 
 #include <math.h>

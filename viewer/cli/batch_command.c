@@ -54,14 +54,9 @@ static int parse_batch(int argc, char **argv, batch_options *out)
         .positional = take_jobs, .positional_target = &out->jobs,
         .unknown_option = "batch: unexpected argument '%s'",
         .missing_value = "batch: unexpected argument '%s'"};
-    char error[512];
-    bool help = false;
-    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
-        return bvc_usage_failure(error, bvc_usage_text);
-    }
-    if (help) {
-        bvc_print_command_help(&line);
-        return EXIT_OK;
+    int code = bvc_parse_arguments(&line, argc, argv, bvc_usage_text);
+    if (code != BVC_PARSED) {
+        return code;
     }
     if (!out->jobs) {
         return bvc_usage_failure("batch needs a jobs file", bvc_usage_text);

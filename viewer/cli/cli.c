@@ -1,19 +1,13 @@
-/* What the commands share: exit codes, error messages, the clock, huge pages, and what the
+/* What the commands share: exit codes, error messages, huge pages, and what the
  * commands say on stderr as they go. */
 #include "cli.h"
+
+#include "arg_parser.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
-
-double bvc_now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
-}
 
 int bvc_exit_code_for(bv_result result)
 {
@@ -142,4 +136,18 @@ void bvc_print_scene(const bv_scene *scene, const char *input)
     if (input) {
         print_load(&info.load);
     }
+}
+
+int bvc_parse_arguments(const bvc_command_line *line, int argc, char **argv, const char *usage)
+{
+    char error[512];
+    bool help = false;
+    if (!bvc_parse_command_line(line, argc, argv, error, sizeof error, &help)) {
+        return bvc_usage_failure(error, usage);
+    }
+    if (help) {
+        bvc_print_command_help(line);
+        return EXIT_OK;
+    }
+    return BVC_PARSED;
 }

@@ -48,6 +48,11 @@ extern const char bvc_exit_codes_text[];
 void bvc_print_help(const bvc_command *const *commands, int count);
 /* Prints "bumpview: ERROR" and the usage on stderr; returns EXIT_USAGE. */
 int bvc_usage_failure(const char *error, const char *usage);
+/* A command's arguments parsed by its table (arg_parser.h): BVC_PARSED to go on, EXIT_OK once
+ * --help is printed, or the usage failure, `usage` after the message (NULL: the message alone). */
+struct bvc_command_line;
+int bvc_parse_arguments(const struct bvc_command_line *line, int argc, char **argv,
+                        const char *usage);
 
 /* ---- cli.c ----------------------------------------------------------------------------------- */
 
@@ -59,8 +64,6 @@ int bvc_fail(bv_result result);
  * after the file's name unless it names the file already, as the library's messages about the
  * files it reads do. */
 int bvc_fail_about(bv_result result, const char *file);
-/* A monotonic clock in milliseconds, for --timings. */
-double bvc_now_ms(void);
 /* Restarts the command with glibc's huge-page tunable set, unless it is set already; returns
  * only when no restart happened. */
 void bvc_use_huge_pages(char **argv);

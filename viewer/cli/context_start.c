@@ -4,13 +4,13 @@
 
 static void make_context(bvc_context_start *start)
 {
-    double started = bvc_now_ms();
+    double started = bv_now_ms();
     start->result = bv_context_create(&start->desc, &start->context);
-    double made = bvc_now_ms();
+    double made = bv_now_ms();
     start->ms = made - started;
     if (start->result == BV_SUCCESS) {
         start->result = bv_target_create(start->context, &start->target_desc, &start->target);
-        start->target_ms = bvc_now_ms() - made;
+        start->target_ms = bv_now_ms() - made;
     }
     if (start->result != BV_SUCCESS) {
         snprintf(start->error, sizeof start->error, "%s", bv_last_error());

@@ -66,14 +66,9 @@ static int parse_diff(int argc, char **argv, diff_options *out)
         .positional = take_image, .positional_target = out,
         .unknown_option = "diff: unknown option or missing value: %s",
         .missing_value = "diff: unknown option or missing value: %s"};
-    char error[512];
-    bool help = false;
-    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
-        return bvc_usage_failure(error, NULL);
-    }
-    if (help) {
-        bvc_print_command_help(&line);
-        return EXIT_OK;
+    int code = bvc_parse_arguments(&line, argc, argv, NULL);
+    if (code != BVC_PARSED) {
+        return code;
     }
     if (out->file_count != 2) {
         fprintf(stderr, "%s", diff_usage);

@@ -120,15 +120,11 @@ static int parse_encode(int argc, char **argv, encode_options *out)
         .usage = encode_usage, .about = encode_about, .epilog = encode_epilog,
         .groups = groups, .group_count = BVC_COUNT_OF(groups),
         .positional = take_image, .positional_target = &out->input};
+    int code = bvc_parse_arguments(&line, argc, argv, encode_usage);
+    if (code != BVC_PARSED) {
+        return code;
+    }
     char error[512];
-    bool help = false;
-    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
-        return bvc_usage_failure(error, encode_usage);
-    }
-    if (help) {
-        bvc_print_command_help(&line);
-        return EXIT_OK;
-    }
     const char *problem = combination_error(out, error, sizeof error);
     return problem ? bvc_usage_failure(problem, encode_usage) : BVC_PARSED;
 }
@@ -175,7 +171,10 @@ static int run_formats(const encode_options *options, bv_context *context)
     }
     warn_about_source(options->input, &results[0].report.source);
     if (options->json) {
-        bvc_print_encode_json(stdout, options->input, results, count);
+        bv_result status = bvc_print_encode_json(stdout, options->input, results, count);
+        if (status != BV_SUCCESS) {
+            return bvc_fail(status);
+        }
     } else if (options->all_formats) {
         bvc_print_formats_table(stdout, options->input, results, count);
     } else {

@@ -93,78 +93,21 @@ void bvc_print_formats_table(FILE *out, const char *image, const bvc_encode_resu
     print_source(out, &results[0].report.source);
 }
 
-static void json_string(FILE *out, const char *text)
+static void write_to_file(const char *bytes, size_t length, void *user_data)
 {
-    fputc('"', out);
-    for (const unsigned char *c = (const unsigned char *)text; *c; c++) {
-        if (*c == '"' || *c == '\\') {
-            fprintf(out, "\\%c", *c);
-        } else if (*c < 0x20) {
-            fprintf(out, "\\u%04x", *c);
-        } else {
-            fputc(*c, out);
-        }
-    }
-    fputc('"', out);
+    fwrite(bytes, 1, length, user_data);
 }
 
-static void json_error(FILE *out, const bv_angle_error *e)
+bv_result bvc_print_encode_json(FILE *out, const char *image, const bvc_encode_result *results,
+                                int count)
 {
-    fprintf(out, "\"mean_deg\": %.9g, \"p99_deg\": %.9g, \"max_deg\": %.9g", e->mean_deg,
-            e->p99_deg, e->max_deg);
-}
-
-static void json_format(FILE *out, const bvc_encode_result *result)
-{
-    const bv_normal_map_report *r = &result->report;
-    fprintf(out, "    {\"format\": \"%s\", \"output\": ", name_of(r->format));
-    if (result->output) {
-        json_string(out, result->output);
-    } else {
-        fprintf(out, "null");
+    bv_normal_map_report reports[BV_NORMAL_FORMAT_COUNT];
+    const char *outputs[BV_NORMAL_FORMAT_COUNT];
+    for (int i = 0; i < count && i < BV_NORMAL_FORMAT_COUNT; i++) {
+        reports[i] = results[i].report;
+        outputs[i] = results[i].output;
     }
-    fprintf(out, ", \"dds_bytes\": %llu, \"gpu_bytes\": %llu, \"threads\": %d,\n",
-            (unsigned long long)r->dds_bytes, (unsigned long long)r->gpu_bytes, r->threads);
-    fprintf(out, "     \"levels\": [\n");
-    for (int i = 0; i < r->level_count; i++) {
-        const bv_normal_map_level *level = &r->levels[i];
-        fprintf(out, "       {\"width\": %d, \"height\": %d, ", level->width, level->height);
-        json_error(out, &level->error);
-        fprintf(out, ", \"gpu_bytes\": %llu}%s\n", (unsigned long long)level->gpu_bytes,
-                i + 1 < r->level_count ? "," : "");
-    }
-    fprintf(out, "     ],\n     \"chain\": {");
-    json_error(out, &r->chain_error);
-    fprintf(out, "},\n     \"timings_ms\": {\"decode\": %.3f, \"chain\": %.3f, \"encode\": %.3f, "
-                 "\"measure\": %.3f, \"write\": %.3f",
-            r->decode_ms, r->chain_ms, r->encode_ms, r->measure_ms, r->write_ms);
-    if (r->gpu_measured) {
-        fprintf(out, ", \"upload\": %.3f, \"gpu_check\": %.3f}", r->upload_ms, r->gpu_check_ms);
-        fprintf(out, ",\n     \"gpu_check_max_deg\": %.9g}", r->gpu_check_max_deg);
-    } else {
-        fprintf(out, ", \"upload\": null, \"gpu_check\": null},\n     \"gpu_check_max_deg\": null}");
-    }
-}
-
-void bvc_print_encode_json(FILE *out, const char *image, const bvc_encode_result *results, int count)
-{
-    if (count < 1) {
-        return;
-    }
-    const bv_normal_map_report *first = &results[0].report;
-    const bv_normal_map_source *s = &first->source;
-    fprintf(out, "{\"image\": ");
-    json_string(out, image);
-    fprintf(out, ", \"width\": %d, \"height\": %d, \"channels\": %d,\n", first->width,
-            first->height, first->channels);
-    fprintf(out, " \"source\": {\"texels\": %llu, \"below_horizon\": %llu, \"far_from_unit\": %llu, "
-                 "\"grey\": %s},\n",
-            (unsigned long long)s->texels, (unsigned long long)s->below_horizon,
-            (unsigned long long)s->far_from_unit, s->grey ? "true" : "false");
-    fprintf(out, " \"formats\": [\n");
-    for (int i = 0; i < count; i++) {
-        json_format(out, &results[i]);
-        fprintf(out, "%s\n", i + 1 < count ? "," : "");
-    }
-    fprintf(out, " ]}\n");
+    return bv_normal_map_reports_write_json(image, reports, outputs,
+                                            count < BV_NORMAL_FORMAT_COUNT ? count : BV_NORMAL_FORMAT_COUNT,
+                                            write_to_file, out);
 }

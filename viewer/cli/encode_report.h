@@ -17,6 +17,7 @@ void bvc_print_encode_table(FILE *out, const char *image, const bvc_encode_resul
 /* Several formats side by side: level 0 and the whole chain, one line each. */
 void bvc_print_formats_table(FILE *out, const char *image, const bvc_encode_result *results, int count);
 /* {"image": ..., "width": ..., "source": {...}, "formats": [{...}, ...]} */
-void bvc_print_encode_json(FILE *out, const char *image, const bvc_encode_result *results, int count);
+bv_result bvc_print_encode_json(FILE *out, const char *image, const bvc_encode_result *results,
+                                int count);
 
 #endif

@@ -64,14 +64,9 @@ static int parse_inspect(int argc, char **argv, inspect_options *out)
         .usage = inspect_usage, .about = inspect_about, .epilog = inspect_epilog,
         .groups = groups, .group_count = BVC_COUNT_OF(groups),
         .positional = bvc_take_input, .positional_target = &out->desc.scene.path};
-    char error[512];
-    bool help = false;
-    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
-        return bvc_usage_failure(error, inspect_usage);
-    }
-    if (help) {
-        bvc_print_command_help(&line);
-        return EXIT_OK;
+    int code = bvc_parse_arguments(&line, argc, argv, inspect_usage);
+    if (code != BVC_PARSED) {
+        return code;
     }
     if (!out->desc.scene.path) {
         return bvc_usage_failure("inspect needs an input FILE", inspect_usage);

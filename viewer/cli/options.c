@@ -173,14 +173,9 @@ bool bvc_take_input(bvc_parser *p, const char *arg, void *target)
 int bvc_parse_output_command(const bvc_command_line *line, int argc, char **argv,
                              const char *const *output)
 {
-    char error[512];
-    bool help = false;
-    if (!bvc_parse_command_line(line, argc, argv, error, sizeof error, &help)) {
-        return bvc_usage_failure(error, bvc_usage_text);
-    }
-    if (help) {
-        bvc_print_command_help(line);
-        return EXIT_OK;
+    int code = bvc_parse_arguments(line, argc, argv, bvc_usage_text);
+    if (code != BVC_PARSED) {
+        return code;
     }
     if (!*output) {
         return bvc_usage_failure("--output PATH is required", bvc_usage_text);

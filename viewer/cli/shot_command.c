@@ -70,7 +70,7 @@ static void print_context_start(const phase_clock *clock, const bvc_context_star
 /* Prints the time since the previous phase ended, and the peak memory so far: where it grew. */
 static void phase_done(phase_clock *clock, const char *phase)
 {
-    double now = bvc_now_ms();
+    double now = bv_now_ms();
     if (clock->enabled) {
         struct rusage usage;
         getrusage(RUSAGE_SELF, &usage);
@@ -87,7 +87,7 @@ static void print_total(const phase_clock *clock, double start)
         return;
     }
     getrusage(RUSAGE_SELF, &usage);
-    fprintf(stderr, "timing: %-10s %9.3f ms\n", "total", bvc_now_ms() - start);
+    fprintf(stderr, "timing: %-10s %9.3f ms\n", "total", bv_now_ms() - start);
     fprintf(stderr, "memory: peak %ld KiB\n", usage.ru_maxrss);
 }
 
@@ -214,7 +214,7 @@ static int run_shot(int argc, char **argv)
     if (code != BVC_PARSED) {
         return code;
     }
-    phase_clock clock = {.enabled = options.timings, .started = bvc_now_ms()};
+    phase_clock clock = {.enabled = options.timings, .started = bv_now_ms()};
     double start = clock.started;
     code = load_render_and_write(&options, &clock);
     if (code == EXIT_OK || code == EXIT_DIFFERENT) {

@@ -91,14 +91,9 @@ static int parse_view(int argc, char **argv, view_options *out)
         .usage = view_usage, .about = view_about, .epilog = bv_viewer_help_text(),
         .groups = groups, .group_count = BVC_COUNT_OF(groups),
         .positional = bvc_take_input, .positional_target = &out->shot.input};
-    char error[512];
-    bool help = false;
-    if (!bvc_parse_command_line(&line, argc, argv, error, sizeof error, &help)) {
-        return bvc_usage_failure(error, view_usage);
-    }
-    if (help) {
-        bvc_print_command_help(&line);
-        return EXIT_OK;
+    int code = bvc_parse_arguments(&line, argc, argv, view_usage);
+    if (code != BVC_PARSED) {
+        return code;
     }
     return BVC_PARSED;
 }

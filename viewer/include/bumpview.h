@@ -53,6 +53,10 @@ typedef enum bv_log_level {
     BV_LOG_INFO,
 } bv_log_level;
 
+/* Receives a report's text (bv_inspect_report_write, bv_normal_map_reports_write_json) in pieces,
+ * in order. */
+typedef void (*bv_write_fn)(const char *bytes, size_t length, void *user_data);
+
 /* Warnings go to stderr unless a log callback is given; info messages only to the callback. */
 typedef void (*bv_log_fn)(bv_log_level level, const char *message, void *user_data);
 
@@ -511,6 +515,14 @@ typedef struct bv_normal_map_report {
 /* Encodes and measures `desc->image_path` in `desc->format`; `out` is filled on success. */
 bv_result bv_normal_map_encode(const bv_normal_map_desc *desc, bv_normal_map_report *out);
 
+/* The reports of one image encoded in `count` formats as one JSON object, what
+ * `bumpview encode --json` prints (docs/commands.md, "Encoding normal maps"): the image, its size
+ * and source, then per format its bytes, each level's error, the chain's, and the timings.
+ * `outputs[i]` names the DDS file written for reports[i] (NULL, or `outputs` NULL: none). */
+bv_result bv_normal_map_reports_write_json(const char *image, const bv_normal_map_report *reports,
+                                           const char *const *outputs, int count,
+                                           bv_write_fn write, void *user_data);
+
 
 /* ---- inspection ---------------------------------------------------------------------------------- */
 
@@ -706,9 +718,6 @@ typedef enum bv_inspect_style {
     BV_INSPECT_TEXT = 0, /* for people: what `bumpview inspect` prints */
     BV_INSPECT_JSON,     /* one JSON object (docs/commands.md, "Inspecting an asset") */
 } bv_inspect_style;
-
-/* Receives the text in pieces, in order. */
-typedef void (*bv_write_fn)(const char *bytes, size_t length, void *user_data);
 
 /* Writes the report in `style` through `write`. */
 bv_result bv_inspect_report_write(const bv_inspect_report *report, bv_inspect_style style,

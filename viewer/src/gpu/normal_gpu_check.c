@@ -1,6 +1,6 @@
 #include "normal_gpu_check.h"
 
-#include "util/angle_stats.h"
+#include "normalmap/angle_stats.h"
 #include "context.h"
 #include "util/error.h"
 #include "gl_state.h"

@@ -1,7 +1,7 @@
 /* One primitive's geometry, UVs and tangents, as bv_inspect_file reports them. */
 #include "inspect_mesh.h"
 
-#include "util/angle_stats.h"
+#include "normalmap/angle_stats.h"
 #include "util/error.h"
 #include "tangents/mikk_tangents.h"
 #include "tangents/tangents.h"

@@ -3,8 +3,19 @@
 #include "inspect_write.h"
 
 #include "util/error.h"
+#include "util/report_write.h"
 
-#include <stdlib.h>
+#include <stdio.h>
+
+static void fill_json(FILE *out, const void *report)
+{
+    bvi_inspect_write_json(out, report);
+}
+
+static void fill_text(FILE *out, const void *report)
+{
+    bvi_inspect_write_text(out, report);
+}
 
 bv_result bv_inspect_report_write(const bv_inspect_report *report, bv_inspect_style style,
                                   bv_write_fn write, void *user_data)
@@ -13,24 +24,8 @@ bv_result bv_inspect_report_write(const bv_inspect_report *report, bv_inspect_st
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_inspect_report_write: NULL argument or style %d",
                         (int)style);
     }
-    char *text = NULL;
-    size_t length = 0;
-    FILE *out = open_memstream(&text, &length);
-    if (!out) {
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: writing the report: out of memory", report->path);
-    }
-    if (style == BV_INSPECT_JSON) {
-        bvi_inspect_write_json(out, report);
-    } else {
-        bvi_inspect_write_text(out, report);
-    }
-    bool failed = ferror(out) != 0;
-    failed |= fclose(out) != 0;
-    if (failed) {
-        free(text);
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: writing the report: out of memory", report->path);
-    }
-    write(text, length, user_data);
-    free(text);
-    return BV_SUCCESS;
+    char what[1024];
+    snprintf(what, sizeof what, "%s: writing the report", report->path);
+    return bvi_report_write(what, style == BV_INSPECT_JSON ? fill_json : fill_text, report, write,
+                            user_data);
 }

@@ -1,6 +1,6 @@
 #include "normal_map_measure.h"
 
-#include "util/angle_stats.h"
+#include "angle_stats.h"
 #include "util/error.h"
 #include "util/large_alloc.h"
 

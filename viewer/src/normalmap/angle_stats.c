@@ -1,6 +1,6 @@
 #include "angle_stats.h"
 
-#include "parallel.h"
+#include "util/parallel.h"
 
 #include <math.h>
 
