@@ -74,3 +74,7 @@ set_tests_properties(golden.other_rasterizer PROPERTIES SKIP_RETURN_CODE 77
 # includes only what its README.md allows, none holds more than 20 files, and the drawn graph is
 # current.
 add_test(NAME layout.include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include-graph --check)
+# The same for calls, read from this build's object files with nm: no cycle between folders or
+# between files (the include graph implies it; this checks what was actually linked).
+add_test(NAME layout.call_graph
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include-graph --calls ${CMAKE_BINARY_DIR})

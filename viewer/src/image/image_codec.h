@@ -52,8 +52,6 @@ bv_result bvi_png_decode(const char *name, const uint8_t *bytes, size_t size, ui
                          bool header_only, bvi_image *out);
 bv_result bvi_jpeg_decode(const char *name, const uint8_t *bytes, size_t size, uint32_t max_side,
                           bool header_only, bvi_image *out);
-bv_result bvi_image_check_side(const char *name, uint32_t width, uint32_t height,
-                               uint32_t max_side);
 
 #ifdef __cplusplus
 }

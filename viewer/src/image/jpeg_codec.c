@@ -1,6 +1,7 @@
 /* JPEG through libjpeg-turbo, from memory into 8-bit texels. libjpeg reports errors through
  * error_exit, which must not return: it longjmps back here. */
 #include "image_codec.h"
+#include "image_limits.h"
 
 #include "util/error.h"
 #include "util/large_alloc.h"

@@ -2,6 +2,7 @@
  * data filtered and compressed here, on both cores). libpng reports errors by longjmp; each call
  * keeps its own jmp_buf and nothing it allocated survives one. */
 #include "image_codec.h"
+#include "image_limits.h"
 
 #include "util/error.h"
 #include "util/large_alloc.h"
