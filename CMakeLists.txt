@@ -132,5 +132,8 @@ add_executable(render_to_png samples/render_to_png.c)
 target_compile_options(render_to_png PRIVATE ${BV_WARNINGS})
 target_link_libraries(render_to_png PRIVATE bumpview_core)
 
+# Install rules, the shared library libbumpview, pkg-config and CMake packages, CPack (docs/install.md).
+include(cmake/install.cmake)
+
 enable_testing()
 add_subdirectory(tests)

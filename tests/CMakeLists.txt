@@ -52,6 +52,7 @@ add_subdirectory(inspect)
 add_subdirectory(render)
 add_subdirectory(bench)
 add_subdirectory(window)
+add_subdirectory(install)
 
 # Golden images of the shared assets and the sample, both shading models, several formats: one
 # batch (scripts/update-goldens regenerates them after an intentional change).
