@@ -26,6 +26,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # libjpeg, Draco, GLFW, the C and C++ runtimes), and a shlibs file for libbumpview itself.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+# The SONAME changes with the ABI, so any later package of the same SONAME will do.
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
 # The OpenImageIO module (images that are neither PNG nor JPEG) is embedded and loaded from
 # memory, out of dpkg-shlibdeps' sight: its library's package is found here. Mesa's llvmpipe
 # (libgl1-mesa-dri) renders where there is no GPU.
