@@ -6,6 +6,8 @@
 #                 and the installed command run from another directory
 #   pkg_config    samples/render_to_png.c built with `cc $(pkg-config --cflags --libs bumpview)`
 #   find_package  the same built by a CMake project with find_package(bumpview CONFIG REQUIRED)
+#   deb           `cpack -G DEB` of the build: its control fields and files; unpacked into a
+#                 scratch root, the sample built against it through pkg-config
 # Each program renders DamagedHelmet, which must match the golden within 40 dB.
 set -u
 case_name=$1
@@ -39,17 +41,29 @@ is_png() {
     [ "$(( (b[0] << 24) | (b[1] << 16) | (b[2] << 8) | b[3] ))x$(( (b[4] << 24) | (b[5] << 16) | (b[6] << 8) | b[7] ))" = "$2" ]
 }
 
-# check_render PROGRAM DIR: the program renders the helmet as samples/render_to_png does, and the
-# installed command's diff finds it within 40 dB of the golden.
+# check_render PROGRAM DIR [BUMPVIEW]: the program renders the helmet as samples/render_to_png
+# does, and the installed command's diff finds it within 40 dB of the golden.
 check_render() {
-    local program=$1 dir=$2
+    local program=$1 dir=$2 bumpview=${3:-$prefix/bin/bumpview}
     rm -f "$dir/helmet.png"
     if ! "$program" "$asset" "$dir/helmet.png" 160 120 1 >"$dir/render.txt" 2>&1; then
         fail "$program: exit $?: $(cat "$dir/render.txt")"
     elif ! is_png "$dir/helmet.png" 160x120; then
         fail "$dir/helmet.png is not a 160x120 PNG"
-    elif ! "$prefix/bin/bumpview" diff "$dir/helmet.png" "$golden" --threshold 40 >"$dir/diff.txt" 2>&1; then
+    elif ! "$bumpview" diff "$dir/helmet.png" "$golden" --threshold 40 >"$dir/diff.txt" 2>&1; then
         fail "against $golden: $(cat "$dir/diff.txt")"
+    fi
+}
+
+# build_with_pkg_config PKG_CONFIG_DIR PROGRAM: samples/render_to_png.c built as the README's
+# users would, warnings as errors.
+build_with_pkg_config() {
+    local pc_flags
+    read -r -a pc_flags <<<"$(PKG_CONFIG_PATH=$1 "$BV_PKG_CONFIG" --cflags --libs bumpview)"
+    if ! "$BV_CC" -std=c17 -Wall -Wextra -Wpedantic -Werror "${flags[@]}" "$sample" "${pc_flags[@]}" \
+            -o "$2" >"$2.txt" 2>&1; then
+        fail "$BV_CC ${pc_flags[*]}: $(cat "$2.txt")"
+        return 1
     fi
 }
 
@@ -62,7 +76,7 @@ needs_library() {
 unset DESTDIR
 case $case_name in
 prefix)
-    rm -rf "$work"
+    rm -rf "$prefix" "$work/elsewhere"
     mkdir -p "$work"
     if ! "$BV_CMAKE" --install "$build" --prefix "$prefix" >"$work/install.txt" 2>&1; then
         fail "cmake --install: $(cat "$work/install.txt")"
@@ -104,12 +118,7 @@ pkg_config)
     export PKG_CONFIG_PATH=$libdir/pkgconfig
     version=$("$BV_PKG_CONFIG" --modversion bumpview 2>&1)
     [ "$version" = "$BV_VERSION" ] || fail "pkg-config --modversion: $version"
-    read -r -a pc_flags <<<"$("$BV_PKG_CONFIG" --cflags --libs bumpview)"
-    if ! "$BV_CC" -std=c17 -Wall -Wextra -Wpedantic -Werror "${flags[@]}" "$sample" "${pc_flags[@]}" \
-            -o "$dir/render_to_png" >"$dir/build.txt" 2>&1; then
-        fail "$BV_CC ${pc_flags[*]}: $(cat "$dir/build.txt")"
-        finish
-    fi
+    build_with_pkg_config "$libdir/pkgconfig" "$dir/render_to_png" || finish
     needs_library "$dir/render_to_png"
     LD_LIBRARY_PATH=$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} check_render "$dir/render_to_png" "$dir"
     ;;
@@ -138,6 +147,38 @@ EOF
     needs_library "$dir/build/render_to_png"
     # No LD_LIBRARY_PATH: the imported target's RPATH finds the library.
     check_render "$dir/build/render_to_png" "$dir"
+    ;;
+deb)
+    dir=$work/deb
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    if ! "$BV_CPACK" -G DEB --config "$build/CPackConfig.cmake" -B "$dir/package" >"$dir/cpack.txt" 2>&1; then
+        fail "cpack -G DEB: $(cat "$dir/cpack.txt")"
+        finish
+    fi
+    deb=$(ls "$dir/package/bumpview_${BV_VERSION}_"*.deb 2>/dev/null)
+    if [ ! -f "$deb" ]; then
+        fail "no bumpview_${BV_VERSION}_*.deb: $(ls "$dir/package")"
+        finish
+    fi
+    [ "$(dpkg-deb -f "$deb" Package)" = bumpview ] || fail "Package: $(dpkg-deb -f "$deb" Package)"
+    [ "$(dpkg-deb -f "$deb" Version)" = "$BV_VERSION" ] || fail "Version: $(dpkg-deb -f "$deb" Version)"
+    depends=$(dpkg-deb -f "$deb" Depends)
+    for package in libc6 libegl1 libpng16-16; do
+        [[ $depends == *"$package"* ]] || fail "Depends lacks $package: $depends"
+    done
+    dpkg-deb -c "$deb" | awk '{ print $6 }' >"$dir/contents.txt"
+    for file in ./usr/bin/bumpview ./usr/include/bumpview.h "./usr/$BV_LIBDIR/libbumpview.so" \
+                "./usr/$BV_LIBDIR/libbumpview.so.$BV_SOVERSION" "./usr/$BV_LIBDIR/libbumpview.so.$BV_VERSION" \
+                "./usr/$BV_LIBDIR/pkgconfig/bumpview.pc" "./usr/$BV_LIBDIR/cmake/bumpview/bumpviewConfig.cmake" \
+                "./usr/$BV_LIBDIR/cmake/bumpview/bumpviewTargets.cmake"; do
+        grep -qxF "$file" "$dir/contents.txt" || fail "the package lacks $file"
+    done
+    # Unpacked into a scratch root, where the .pc file finds its prefix from its own place.
+    dpkg-deb -x "$deb" "$dir/root"
+    build_with_pkg_config "$dir/root/usr/$BV_LIBDIR/pkgconfig" "$dir/render_to_png" || finish
+    LD_LIBRARY_PATH=$dir/root/usr/$BV_LIBDIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} \
+        check_render "$dir/render_to_png" "$dir" "$dir/root/usr/bin/bumpview"
     ;;
 *)
     fail "unknown case"
