@@ -1,5 +1,5 @@
 # `cpack -G DEB` in the build directory: one Debian package, bumpview_<version>_<arch>.deb, of
-# the files that `cmake --install` puts under the prefix, installed under /usr.
+# the files that `cmake --install` puts under the prefix, installed under /usr (CPack's DEB default).
 
 set(BV_PACKAGE_MAINTAINER "bumpview maintainers <bumpview@localhost>" CACHE STRING
     "The Maintainer field of the Debian package (cpack -G DEB)")
@@ -14,7 +14,6 @@ normal maps and tangents. This package holds the bumpview command, the C API
 as the shared library libbumpview with its header bumpview.h, a pkg-config
 file and a CMake package (find_package(bumpview) gives bumpview::bumpview).")
 set(CPACK_PACKAGE_CONTACT "${BV_PACKAGE_MAINTAINER}")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_GENERATOR DEB)
 # The build's debugging information stays in the build tree.
 set(CPACK_STRIP_FILES ON)
@@ -46,5 +45,9 @@ if(BV_DPKG_QUERY AND OIIO_LINK_LIBRARIES)
     endforeach()
 endif()
 list(JOIN BV_RECOMMENDS ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)
+
+# `cpack --config CPackSourceConfig.cmake`: the sources alone, without builds or checkouts of tools.
+set(CPACK_SOURCE_GENERATOR TGZ)
+set(CPACK_SOURCE_IGNORE_FILES "/\\.git/" "/\\.git$" "/build/" "/build-[^/]*/" "/node_modules/" "/node_modules$")
 
 include(CPack)
