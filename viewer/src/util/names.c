@@ -79,65 +79,26 @@ static bool value_of(const char *const *names, int count, const char *name, int 
     return false;
 }
 
-const char *bv_platform_name(bv_platform platform)
-{
-    return name_at(platform_names, COUNT_OF(platform_names), (int)platform);
-}
-
-bool bv_platform_from_name(const char *name, bv_platform *out_platform)
-{
-    int value = 0;
-    bool known = value_of(platform_names, COUNT_OF(platform_names), name, &value);
-    if (known) {
-        *out_platform = (bv_platform)value;
+/* The pair of functions of one enum, both read from its table: bv_X_name and bv_X_from_name. */
+#define NAMES_OF(type, prefix, table)                                                              \
+    const char *prefix##_name(type value)                                                          \
+    {                                                                                              \
+        return name_at(table, COUNT_OF(table), (int)value);                                        \
+    }                                                                                              \
+    bool prefix##_from_name(const char *name, type *out_value)                                     \
+    {                                                                                              \
+        int value = 0;                                                                             \
+        bool known = value_of(table, COUNT_OF(table), name, &value);                               \
+        if (known) {                                                                               \
+            *out_value = (type)value;                                                              \
+        }                                                                                          \
+        return known;                                                                              \
     }
-    return known;
-}
 
-const char *bv_normal_format_name(bv_normal_format format)
-{
-    return name_at(normal_format_names, COUNT_OF(normal_format_names), (int)format);
-}
-
-bool bv_normal_format_from_name(const char *name, bv_normal_format *out_format)
-{
-    int value = 0;
-    bool known = value_of(normal_format_names, COUNT_OF(normal_format_names), name, &value);
-    if (known) {
-        *out_format = (bv_normal_format)value;
-    }
-    return known;
-}
-
-const char *bv_shading_name(bv_shading shading)
-{
-    return name_at(shading_names, COUNT_OF(shading_names), (int)shading);
-}
-
-bool bv_shading_from_name(const char *name, bv_shading *out_shading)
-{
-    int value = 0;
-    bool known = value_of(shading_names, COUNT_OF(shading_names), name, &value);
-    if (known) {
-        *out_shading = (bv_shading)value;
-    }
-    return known;
-}
-
-const char *bv_debug_view_name(bv_debug_view view)
-{
-    return name_at(debug_view_names, COUNT_OF(debug_view_names), (int)view);
-}
-
-bool bv_debug_view_from_name(const char *name, bv_debug_view *out_view)
-{
-    int value = 0;
-    bool known = value_of(debug_view_names, COUNT_OF(debug_view_names), name, &value);
-    if (known) {
-        *out_view = (bv_debug_view)value;
-    }
-    return known;
-}
+NAMES_OF(bv_platform, bv_platform, platform_names)
+NAMES_OF(bv_normal_format, bv_normal_format, normal_format_names)
+NAMES_OF(bv_shading, bv_shading, shading_names)
+NAMES_OF(bv_debug_view, bv_debug_view, debug_view_names)
 
 const char *bv_green_convention_name(bv_green_convention green)
 {
