@@ -77,11 +77,6 @@ T named(const json &value, const char *key, const char *(*name_of)(T), int count
     throw bad_job(std::string("\"") + key + "\": " + value.dump() + " is not a known name");
 }
 
-const char *shading_name(bv_shading shading)
-{
-    return shading == BV_SHADING_PBR ? "pbr" : shading == BV_SHADING_PHONG ? "phong" : nullptr;
-}
-
 void parse_size(const json &value, int &width, int &height)
 {
     int used = 0;
@@ -164,7 +159,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
                 for (const json &size : choices(entry, defaults, "size", "640x480")) {
                     bvi_batch_job job = {};
                     job.view = base;
-                    job.view.shading = named<bv_shading>(shading, "shading", shading_name, 2);
+                    job.view.shading = named<bv_shading>(shading, "shading", bv_shading_name, BV_SHADING_COUNT);
                     job.view.normal_format = named<bv_normal_format>(format, "normal_format",
                                                                      bv_normal_format_name, BV_NORMAL_FORMAT_COUNT);
                     job.view.view = named<bv_debug_view>(view, "view", bv_debug_view_name, BV_VIEW_COUNT);

@@ -247,7 +247,7 @@ void bvi_viewer_describe(const bvi_viewer_state *state, char *out, size_t size)
 {
     const bv_view_desc *view = &state->view;
     int n = snprintf(out, size, "%s | %s | %s", bv_normal_format_name(view->normal_format),
-                     view->shading == BV_SHADING_PBR ? "pbr" : "phong", bv_debug_view_name(view->view));
+                     bv_shading_name(view->shading), bv_debug_view_name(view->view));
     if (state->tangents != BVI_TANGENTS_FILE && n >= 0 && (size_t)n < size) {
         n += snprintf(out + n, size - (size_t)n, " | tangents %s", bvi_tangent_source_name(state->tangents));
     }
