@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -111,6 +112,62 @@ std::string text(const json &entry, const json &defaults, const char *key, const
     return value->get<std::string>();
 }
 
+// "key": [a, b, c], from the entry or else the defaults; false when neither has it.
+bool three_numbers(const json &entry, const json &defaults, const char *key, double out[3])
+{
+    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    if (!value) {
+        return false;
+    }
+    if (!value->is_array() || value->size() != 3 || !(*value)[0].is_number() ||
+        !(*value)[1].is_number() || !(*value)[2].is_number()) {
+        throw bad_job(std::string("\"") + key + "\": " + value->dump() + " is not [number, number, number]");
+    }
+    for (int i = 0; i < 3; i++) {
+        out[i] = (*value)[i].get<double>();
+        if (!std::isfinite(out[i])) {
+            throw bad_job(std::string("\"") + key + "\": " + value->dump() + " is not finite");
+        }
+    }
+    return true;
+}
+
+// The orbit camera: "yaw", "pitch" (degrees) and "distance", or model-viewer's "orbit": [theta, phi,
+// radius] (the camera at target + radius * (sin phi sin theta, cos phi, sin phi cos theta)),
+// "target": [x, y, z] and "fov" (vertical, degrees).
+bv_camera parse_camera(const json &entry, const json &defaults)
+{
+    bv_camera camera = {};
+    camera.yaw_deg = float(number(entry, defaults, "yaw", 0.0));
+    camera.pitch_deg = float(number(entry, defaults, "pitch", 0.0));
+    double distance = number(entry, defaults, "distance", 0.0);
+    if (!(distance >= 0.0) || !std::isfinite(distance)) {
+        throw bad_job("\"distance\" must be positive (0: framed on the scene)");
+    }
+    camera.distance = float(distance);
+    double orbit[3], target[3];
+    if (three_numbers(entry, defaults, "orbit", orbit)) {
+        if (!(orbit[1] >= 0.0 && orbit[1] <= 180.0) || !(orbit[2] > 0.0)) {
+            throw bad_job("\"orbit\": phi must be from 0 to 180 degrees and the radius positive");
+        }
+        camera.yaw_deg = float(orbit[0]);
+        camera.pitch_deg = float(90.0 - orbit[1]);
+        camera.distance = float(orbit[2]);
+    }
+    if (three_numbers(entry, defaults, "target", target)) {
+        camera.has_target = true;
+        for (int i = 0; i < 3; i++) {
+            camera.target[i] = float(target[i]);
+        }
+    }
+    double fov = number(entry, defaults, "fov", 0.0);
+    if (!(fov >= 0.0 && fov < 180.0)) {
+        throw bad_job("\"fov\" must be between 0 and 180 degrees (0: the default, 45)");
+    }
+    camera.fov_deg = float(fov);
+    return camera;
+}
+
 // {name}, {shading}, {format}, {view}, {size} in output and reference patterns.
 std::string expand(std::string pattern, const std::vector<std::pair<std::string, std::string>> &fields)
 {
@@ -151,8 +208,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
     }
     bv_view_desc base = {};
     base.visible_texture_detail = true; // each job is one view at one size
-    base.camera.yaw_deg = float(number(entry, defaults, "yaw", 0.0));
-    base.camera.pitch_deg = float(number(entry, defaults, "pitch", 0.0));
+    base.camera = parse_camera(entry, defaults);
     for (const json &shading : choices(entry, defaults, "shading", "pbr")) {
         for (const json &format : choices(entry, defaults, "normal_format", "rgb8")) {
             for (const json &view : choices(entry, defaults, "view", "lit")) {

@@ -38,7 +38,8 @@ value_for() {
     case $1 in
     WxH) echo 16x16 ;; N) echo 1 ;; DEG | DB) echo 30 ;; D | EXP) echo 2 ;; AZ,EL) echo 10,20 ;;
     R,G,B) echo 0,0,0 ;; F) echo rgb8 ;; S) echo phong ;; V) echo normal ;; T) echo generate ;;
-    P) echo auto ;; MIB) echo 64 ;; PIXELS) echo 1024 ;; C) echo 0.5 ;; *) echo some-file ;;
+    P) echo auto ;; MIB) echo 64 ;; PIXELS) echo 1024 ;; C) echo 0.5 ;; THETA,PHI,R) echo 30,60,2 ;;
+    X,Y,Z) echo 0,1,0 ;; *) echo some-file ;;
     esac
 }
 
@@ -195,6 +196,37 @@ batch_bad_jobs)
     run batch missing.json; expect_rc 3; expect_err "missing.json: cannot read the jobs file"
     echo '{"jobs": [{"asset": "nonexistent.glb", "size": "32x32"}]}' > noasset.json
     run batch noasset.json; expect_rc 3; expect_err "nonexistent.glb" ;;
+orbit_target)
+    # --orbit THETA,PHI,R is --yaw THETA --pitch 90-PHI --distance R, in shot and in batch jobs;
+    # --target moves the orbit's centre; malformed values are usage errors (exit 2, 3 in jobs).
+    run shot -o orbit.png --size 64x48 --orbit 30,70,4; expect_rc 0
+    run shot -o yaw.png --size 64x48 --yaw 30 --pitch 20 --distance 4; expect_rc 0
+    cmp -s orbit.png yaw.png || fail "--orbit 30,70,4 differs from --yaw 30 --pitch 20 --distance 4"
+    run shot -o target.png --size 64x48 --orbit 30,70,4 --target 0.5,0,0; expect_rc 0
+    ! cmp -s orbit.png target.png || fail "--target 0.5,0,0 drew the same image as the bounds' centre"
+    run shot -o x.png --orbit 1,2; expect_rc 2; expect_err "THETA,PHI,RADIUS"
+    run shot -o x.png --orbit 0,200,1; expect_rc 2; expect_err "phi from 0 to 180"
+    run shot -o x.png --orbit 0,90,0; expect_rc 2; expect_err "radius positive"
+    run shot -o x.png --target 1,2; expect_rc 2; expect_err "X,Y,Z"
+    run shot -o x.png --target nan,0,0; expect_rc 2; expect_err "X,Y,Z"
+    mkdir -p jobs-out
+    cat > camera.json <<'JSON'
+{"output_dir": "jobs-out", "defaults": {"size": "64x48"},
+ "jobs": [{"name": "orbit", "orbit": [30, 70, 4]},
+          {"name": "yaw", "yaw": 30, "pitch": 20, "distance": 4},
+          {"name": "target", "orbit": [30, 70, 4], "target": [0.5, 0, 0], "fov": 45}]}
+JSON
+    run batch camera.json; expect_rc 0; expect_out "3 jobs, 3 ok"
+    cmp -s jobs-out/orbit-pbr-rgb8-lit-64x48.png jobs-out/yaw-pbr-rgb8-lit-64x48.png ||
+        fail "the job's orbit differs from its yaw, pitch and distance"
+    cmp -s jobs-out/target-pbr-rgb8-lit-64x48.png target.png ||
+        fail "the job's target differs from shot --target"
+    echo '{"jobs": [{"orbit": [1, 2]}]}' > bad-orbit.json
+    run batch bad-orbit.json; expect_rc 3; expect_err '"orbit": \[1,2\] is not \[number, number, number\]'
+    echo '{"jobs": [{"target": "middle"}]}' > bad-target.json
+    run batch bad-target.json; expect_rc 3; expect_err '"target"'
+    echo '{"jobs": [{"orbit": [0, 90, -1]}]}' > bad-radius.json
+    run batch bad-radius.json; expect_rc 3; expect_err "radius positive" ;;
 help_names_commands)
     # One line each, every command that the command takes.
     run --help; expect_rc 0

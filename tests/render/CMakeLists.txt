@@ -52,3 +52,11 @@ target_include_directories(test_readback PRIVATE ${PROJECT_SOURCE_DIR}/viewer/sr
 target_link_libraries(test_readback PRIVATE bv_render_util)
 add_test(NAME render.readback_same_bytes COMMAND test_readback ${BV_ASSETS_DIR} ${BV_RENDER_OUT})
 set_tests_properties(render.readback_same_bytes PROPERTIES SKIP_RETURN_CODE 77)
+
+# The orbit camera's target: at the bounds' centre the default view's bytes; moved, the scene
+# moves across the image as the projection predicts.
+add_executable(test_camera_target test_camera_target.c)
+target_compile_options(test_camera_target PRIVATE ${BV_WARNINGS})
+target_compile_definitions(test_camera_target PRIVATE _DEFAULT_SOURCE)
+target_link_libraries(test_camera_target PRIVATE bv_render_util)
+add_test(NAME render.camera_target COMMAND test_camera_target ${BV_RENDER_OUT})

@@ -40,6 +40,45 @@ static bool light_value(bvc_parser *p, const bvc_option *option, const char *tex
     return true;
 }
 
+/* Three finite numbers separated by commas, the whole text. */
+static bool three_numbers(const char *text, double out[3])
+{
+    int used = 0;
+    return sscanf(text, "%lf,%lf,%lf%n", &out[0], &out[1], &out[2], &used) == 3 &&
+           text[used] == '\0' && isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]);
+}
+
+/* --target X,Y,Z: the orbit's centre in world units. */
+static bool target_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    bv_camera *camera = field;
+    double t[3];
+    if (!three_numbers(text, t)) {
+        return bvc_usage_error(p, "%s: '%s' is not X,Y,Z in world units", option->name, text);
+    }
+    camera->has_target = true;
+    for (int i = 0; i < 3; i++) {
+        camera->target[i] = (float)t[i];
+    }
+    return true;
+}
+
+/* --orbit THETA,PHI,RADIUS: model-viewer's spherical orbit, degrees; phi from +Y (0: from above,
+ * 90: level). */
+static bool orbit_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    bv_camera *camera = field;
+    double o[3];
+    if (!three_numbers(text, o) || !(o[1] >= 0.0 && o[1] <= 180.0) || !(o[2] > 0.0)) {
+        return bvc_usage_error(p, "%s: '%s' is not THETA,PHI,RADIUS (degrees, phi from 0 to 180, "
+                                  "radius positive)", option->name, text);
+    }
+    camera->yaw_deg = (float)o[0];
+    camera->pitch_deg = (float)(90.0 - o[1]);
+    camera->distance = (float)o[2];
+    return true;
+}
+
 /* --background R,G,B: sRGB channels from 0 to 1. */
 static bool background_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
@@ -221,6 +260,12 @@ const bvc_option bvc_drawing_options[] = {
     {.name = "--distance", .value = "D", .parse = bvc_store_float,
      .offset = SHOT(view.camera.distance), .limit = "must be positive",
      .help = "camera distance (default: framed on the scene)"},
+    {.name = "--orbit", .value = "THETA,PHI,R", .parse = orbit_value, .offset = SHOT(view.camera),
+     .help = "model-viewer's orbit in degrees: camera at target + R * (sin phi sin theta, cos phi, "
+             "sin phi cos theta); the same as --yaw THETA --pitch 90-PHI --distance R"},
+    {.name = "--target", .value = "X,Y,Z", .parse = target_value, .offset = SHOT(view.camera),
+     .help = "the point the orbit turns about, in world units (default: the centre of the "
+             "scene's bounds)"},
     {.name = "--fov", .value = "DEG", .parse = bvc_store_float, .offset = SHOT(view.camera.fov_deg),
      .max = 180, .limit = "must be between 0 and 180 degrees",
      .help = "vertical field of view (default 45)"},

@@ -227,9 +227,15 @@ typedef struct bv_camera {
     /* The file's camera number `file_camera - 1` (as placed in the drawn scene) instead of the
      * orbit: 0 orbits. */
     int file_camera;
-    /* Where the orbit's centre is, from the centre of the drawn scene's bounds, in world units
-     * (panning); all zero: the bounds' centre. */
+    /* Where the orbit's centre is, from the centre of the drawn scene's bounds (or from `target`),
+     * in world units (panning); all zero: the bounds' centre. */
     float center_offset[3];
+    /* With has_target, the orbit turns about `target` (world units) instead of the bounds'
+     * centre: model-viewer's and three.js's camera target. Their spherical orbit (theta, phi,
+     * radius), with the camera at target + radius * (sin phi sin theta, cos phi,
+     * sin phi cos theta), is yaw_deg = theta, pitch_deg = 90 - phi, distance = radius. */
+    bool has_target;
+    float target[3];
 } bv_camera;
 
 /* The distance that bv_render uses for this orbit camera when its distance is 0: every corner of

@@ -27,11 +27,21 @@ static orbit_frame orbit_about_bounds(const bv_scene *scene, const bv_camera *ca
         offset_sq += camera->center_offset[axis] * camera->center_offset[axis];
     }
     o.radius = radius_sq > 0.0f ? sqrtf(radius_sq) : 1.0f;
-    /* A panned centre: the bounds still lie within `radius` of the bounds' centre, so within
-     * radius + |offset| of the new one (the clip planes need that). */
-    o.radius += sqrtf(offset_sq);
-    for (int axis = 0; axis < 3; axis++) {
-        o.center[axis] += camera->center_offset[axis];
+    /* A moved centre (a pan, or a target): the bounds still lie within `radius` of the bounds'
+     * centre, so within radius + |shift| of the new one (the clip planes need that). */
+    if (camera->has_target) {
+        float shift_sq = 0.0f;
+        for (int axis = 0; axis < 3; axis++) {
+            float center = camera->target[axis] + camera->center_offset[axis];
+            shift_sq += (center - o.center[axis]) * (center - o.center[axis]);
+            o.center[axis] = center;
+        }
+        o.radius += sqrtf(shift_sq);
+    } else {
+        o.radius += sqrtf(offset_sq);
+        for (int axis = 0; axis < 3; axis++) {
+            o.center[axis] += camera->center_offset[axis];
+        }
     }
     /* Just short of the poles, where "up" would be undefined. */
     float pitch = fmaxf(-89.5f, fminf(89.5f, camera->pitch_deg)) * DEG_TO_RAD;

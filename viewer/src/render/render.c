@@ -48,10 +48,12 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
     if (!isfinite(camera->yaw_deg) || !isfinite(camera->pitch_deg) ||
         !(camera->distance >= 0.0f) || !isfinite(camera->distance) ||
         !isfinite(camera->center_offset[0]) || !isfinite(camera->center_offset[1]) ||
-        !isfinite(camera->center_offset[2])) {
+        !isfinite(camera->center_offset[2]) ||
+        (camera->has_target && (!isfinite(camera->target[0]) || !isfinite(camera->target[1]) ||
+                                !isfinite(camera->target[2])))) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT,
-                        "camera: yaw, pitch and centre offset must be finite and distance finite "
-                        "and >= 0");
+                        "camera: yaw, pitch, centre offset and target must be finite and distance "
+                        "finite and >= 0");
     }
     if (camera->fov_deg != 0.0f && !(camera->fov_deg > 0.0f && camera->fov_deg < 180.0f)) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "camera field of view %g: must be in (0, 180)",
