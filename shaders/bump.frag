@@ -27,6 +27,7 @@ uniform vec3 u_emissive;          // factor times KHR_materials_emissive_strengt
 uniform float u_alpha_cutoff;
 uniform float u_shininess;        // Blinn-Phong exponent
 uniform float u_ambient;
+uniform float u_exposure;          // 2^EV, PBR only
 uniform vec3 u_eye_position;      // world space
 uniform float u_error_scale;      // degrees at the top of the error view's scale
 uniform float u_green_sign;       // -1 flips the map's green channel (the other convention)
@@ -207,7 +208,14 @@ void main()
         color += step(0.0, dot(frame.n, l)) * bv_pbr_light(s, l, radiance);
     }
     color += emissive;
+    color *= u_exposure;
+#if defined(TONE_MAP_ACES)
+    o_color = vec4(bv_tone_map_aces(color), base.a);
+#elif defined(TONE_MAP_NONE)
+    o_color = vec4(clamp(color, 0.0, 1.0), base.a);
+#else
     o_color = vec4(bv_tone_map_neutral(color), base.a);
+#endif
 #else
     // The lecture's Blinn-Phong, with the key light (light 0). step(0, N.L) with the geometric
     // normal kills light from behind the surface, which a perturbed normal alone would let

@@ -62,6 +62,21 @@ vec3 bv_pbr_ambient(bv_pbr_surface s, float level)
     return level * ((1.0 - f) * c_diff + f * (1.0 - 0.7 * s.alpha));
 }
 
+// ACES filmic, Stephen Hill's fit of the RRT and ODT (the Khronos Sample Viewer's TONEMAP_ACES):
+// into ACES's AP1 space with the RRT's saturation, the fitted curve, back to linear sRGB.
+vec3 bv_tone_map_aces(vec3 color)
+{
+    const mat3 to_ap1 = mat3(0.59719, 0.07600, 0.02840,
+                             0.35458, 0.90834, 0.13383,
+                             0.04823, 0.01566, 0.83777);
+    const mat3 from_ap1 = mat3(1.60475, -0.10208, -0.00327,
+                               -0.53108, 1.10813, -0.07276,
+                               -0.07367, -0.00605, 1.07602);
+    vec3 v = to_ap1 * color;
+    v = (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.4329510) + 0.238081);
+    return clamp(from_ap1 * v, 0.0, 1.0);
+}
+
 // Khronos PBR Neutral tone mapping (Khronos 3D Commerce, 2024): colours up to 0.76 pass
 // unchanged, so base colours render as authored; brighter ones roll off toward white.
 vec3 bv_tone_map_neutral(vec3 color)

@@ -209,6 +209,15 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
     bv_view_desc base = {};
     base.visible_texture_detail = true; // each job is one view at one size
     base.camera = parse_camera(entry, defaults);
+    if (const json *tone_map = entry.contains("tonemap") ? &entry["tonemap"]
+                               : defaults.contains("tonemap") ? &defaults["tonemap"] : nullptr) {
+        base.tone_map = named<bv_tone_map>(*tone_map, "tonemap", bv_tone_map_name, BV_TONE_MAP_COUNT);
+    }
+    double exposure = number(entry, defaults, "exposure", 0.0);
+    if (!(std::fabs(exposure) <= 64.0)) {
+        throw bad_job("\"exposure\" must be a number of stops from -64 to 64");
+    }
+    base.exposure_ev = float(exposure);
     for (const json &shading : choices(entry, defaults, "shading", "pbr")) {
         for (const json &format : choices(entry, defaults, "normal_format", "rgb8")) {
             for (const json &view : choices(entry, defaults, "view", "lit")) {

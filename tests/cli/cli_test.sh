@@ -38,7 +38,7 @@ value_for() {
     case $1 in
     WxH) echo 16x16 ;; N) echo 1 ;; DEG | DB) echo 30 ;; D | EXP) echo 2 ;; AZ,EL) echo 10,20 ;;
     R,G,B) echo 0,0,0 ;; F) echo rgb8 ;; S) echo phong ;; V) echo normal ;; T) echo generate ;;
-    P) echo auto ;; MIB) echo 64 ;; PIXELS) echo 1024 ;; C) echo 0.5 ;; THETA,PHI,R) echo 30,60,2 ;;
+    P) echo auto ;; MIB) echo 64 ;; PIXELS) echo 1024 ;; C) echo 0.5 ;; THETA,PHI,R) echo 30,60,2 ;; TM) echo aces ;; EV) echo 1 ;;
     X,Y,Z) echo 0,1,0 ;; *) echo some-file ;;
     esac
 }
@@ -227,6 +227,22 @@ JSON
     run batch bad-target.json; expect_rc 3; expect_err '"target"'
     echo '{"jobs": [{"orbit": [0, 90, -1]}]}' > bad-radius.json
     run batch bad-radius.json; expect_rc 3; expect_err "radius positive" ;;
+tone_map_options)
+    # --tonemap and --exposure in shot and in batch jobs draw the same bytes; bad values are
+    # usage errors (exit 2, 3 in a jobs file) naming what is wrong.
+    run shot -o neutral.png --size 64x48; expect_rc 0
+    run shot -o aces.png --size 64x48 --tonemap aces --exposure 0.5; expect_rc 0
+    ! cmp -s neutral.png aces.png || fail "--tonemap aces --exposure 0.5 drew the default image"
+    run shot -o zero.png --size 64x48 --tonemap pbr-neutral --exposure 0; expect_rc 0
+    cmp -s neutral.png zero.png || fail "--tonemap pbr-neutral --exposure 0 is not the default"
+    run shot -o x.png --tonemap agx; expect_rc 2; expect_err "'agx' is not one of pbr-neutral, aces, none"
+    run shot -o x.png --exposure 100; expect_rc 2; expect_err "stops from -64 to 64"
+    mkdir -p tone-out
+    echo '{"output_dir": "tone-out", "jobs": [{"name": "a", "size": "64x48", "tonemap": "aces", "exposure": 0.5}]}' > tone.json
+    run batch tone.json; expect_rc 0
+    cmp -s tone-out/a-pbr-rgb8-lit-64x48.png aces.png || fail "the job's tonemap and exposure differ from shot's"
+    echo '{"jobs": [{"tonemap": "agx"}]}' > bad-tone.json
+    run batch bad-tone.json; expect_rc 3; expect_err '"tonemap": "agx" is not a known name' ;;
 help_names_commands)
     # One line each, every command that the command takes.
     run --help; expect_rc 0

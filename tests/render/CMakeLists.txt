@@ -60,3 +60,10 @@ target_compile_options(test_camera_target PRIVATE ${BV_WARNINGS})
 target_compile_definitions(test_camera_target PRIVATE _DEFAULT_SOURCE)
 target_link_libraries(test_camera_target PRIVATE bv_render_util)
 add_test(NAME render.camera_target COMMAND test_camera_target ${BV_RENDER_OUT})
+
+# Exposure and the tone maps against their published formulas, applied to the untone-mapped render.
+add_executable(test_tone_map test_tone_map.c)
+target_compile_options(test_tone_map PRIVATE ${BV_WARNINGS})
+target_include_directories(test_tone_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(test_tone_map PRIVATE bumpview_core m)
+add_test(NAME render.tone_map COMMAND test_tone_map)

@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define DEG_TO_RAD 0.017453292519943295
@@ -135,6 +136,31 @@ static bool shading_value(bvc_parser *p, const bvc_option *option, const char *t
 {
     return bv_shading_from_name(text, field) ||
            bvc_not_one_of(p, option->name, text, shading_name, BV_SHADING_COUNT, -1, NULL);
+}
+
+static const char *tone_map_name(int value)
+{
+    return bv_tone_map_name((bv_tone_map)value);
+}
+
+static bool tone_map_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    return bv_tone_map_from_name(text, field) ||
+           bvc_not_one_of(p, option->name, text, tone_map_name, BV_TONE_MAP_COUNT, -1, NULL);
+}
+
+/* --exposure EV: any finite number of stops up to 64 either way. */
+static bool exposure_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    float *exposure = field;
+    char *end = NULL;
+    double value = strtod(text, &end);
+    if (end == text || *end != '\0' || !(fabs(value) <= 64.0)) {
+        return bvc_usage_error(p, "%s: '%s' is not a number of stops from -64 to 64", option->name,
+                               text);
+    }
+    *exposure = (float)value;
+    return true;
 }
 
 static bool debug_view_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
@@ -290,6 +316,11 @@ const bvc_option bvc_drawing_options[] = {
     {.name = "--shading", .value = "S", .parse = shading_value, .offset = SHOT(view.shading),
      .help = "pbr (glTF metallic-roughness, default) or phong (the lecture's Blinn-Phong with the "
              "key light)"},
+    {.name = "--tonemap", .value = "TM", .parse = tone_map_value, .offset = SHOT(view.tone_map),
+     .help = "PBR's tone mapping: pbr-neutral (Khronos PBR Neutral, default), aces (ACES filmic, "
+             "Hill's fit) or none (clamped)"},
+    {.name = "--exposure", .value = "EV", .parse = exposure_value, .offset = SHOT(view.exposure_ev),
+     .help = "scale PBR's colour by 2^EV before tone mapping (default 0)"},
     {.name = "--shininess", .value = "EXP", .parse = bvc_store_float, .offset = SHOT(view.shininess),
      .limit = "must be positive",
      .help = "Blinn-Phong exponent (default 16; phong shading)"},

@@ -253,6 +253,18 @@ typedef enum bv_shading {
 const char *bv_shading_name(bv_shading shading);
 bool bv_shading_from_name(const char *name, bv_shading *out_shading);
 
+/* How PBR shading maps scene-referred colour to the display, after the exposure. */
+typedef enum bv_tone_map {
+    BV_TONE_MAP_PBR_NEUTRAL = 0, /* Khronos PBR Neutral (the default): base colours as authored */
+    BV_TONE_MAP_ACES,            /* ACES filmic, Stephen Hill's fit, as the Sample Viewer has it */
+    BV_TONE_MAP_NONE,            /* clamped at 1 */
+    BV_TONE_MAP_COUNT
+} bv_tone_map;
+
+/* "pbr-neutral", "aces", "none" (see bv_platform_name). */
+const char *bv_tone_map_name(bv_tone_map tone_map);
+bool bv_tone_map_from_name(const char *name, bv_tone_map *out_tone_map);
+
 /* What the pixels show. Views other than lit write their values unencoded: (v + 1) / 2 for
  * unit vectors, the texel as the GPU samples it for normal-texel. */
 typedef enum bv_debug_view {
@@ -279,6 +291,9 @@ typedef struct bv_view_desc {
     bv_normal_format normal_format;
     bv_shading shading;
     bv_debug_view view;
+    /* PBR only: colour is scaled by 2^exposure_ev (0: as lit), then tone mapped. */
+    bv_tone_map tone_map;
+    float exposure_ev;
     float error_scale_deg; /* the error view's scale: black 0, white this many degrees; 0: 2 */
     float shininess; /* Blinn-Phong exponent; 0: 16 (the lecture's) */
     /* Build the tangent frame per pixel from screen-space derivatives of position and UV instead

@@ -29,6 +29,8 @@ static const struct {
     {BVI_FEATURE_UNLIT, "#define UNLIT 1\n"},
     {BVI_FEATURE_DOUBLE_SIDED, "#define DOUBLE_SIDED 1\n"},
     {BVI_FEATURE_SHADING_PBR, "#define SHADING_PBR 1\n"},
+    {BVI_FEATURE_TONE_MAP_ACES, "#define TONE_MAP_ACES 1\n"},
+    {BVI_FEATURE_TONE_MAP_NONE, "#define TONE_MAP_NONE 1\n"},
 };
 
 /* By bv_debug_view; lit needs none. */
@@ -167,6 +169,7 @@ static void find_uniforms(bvi_program *program)
     FIND(u_alpha_cutoff);
     FIND(u_shininess);
     FIND(u_ambient);
+    FIND(u_exposure);
     FIND(u_error_scale);
     FIND(u_green_sign);
     FIND(u_uv_set);

@@ -34,6 +34,9 @@ typedef enum bvi_feature {
 /* The debug view (bv_debug_view) sits in the bits above the features. */
 #define BVI_FEATURE_VIEW_SHIFT 18
 #define BVI_FEATURE_VIEW_MASK (7u << BVI_FEATURE_VIEW_SHIFT)
+/* PBR's tone map other than PBR Neutral, above the view (at most one is set). */
+#define BVI_FEATURE_TONE_MAP_ACES (1u << 21)
+#define BVI_FEATURE_TONE_MAP_NONE (1u << 22)
 
 /* The storage feature bit of a normal format (0 for RGB8). */
 uint32_t bvi_normal_format_feature(bv_normal_format format);
@@ -70,6 +73,7 @@ typedef struct bvi_program {
     GLint u_model, u_normal_matrix, u_view_projection, u_eye_position;
     GLint u_base_color, u_metallic, u_roughness, u_normal_scale, u_occlusion_strength;
     GLint u_emissive, u_alpha_cutoff, u_shininess, u_ambient, u_error_scale, u_green_sign;
+    GLint u_exposure;
     GLint u_uv_set, u_uv_transform;
     GLint u_light_count, u_light_type, u_light_position, u_light_direction, u_light_radiance;
     GLint u_light_range, u_light_cone;

@@ -70,6 +70,11 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
                         "shininess %g, error scale %g: must be finite and >= 0",
                         (double)desc->shininess, (double)desc->error_scale_deg);
     }
+    if (!isfinite(desc->exposure_ev) || !(fabsf(desc->exposure_ev) <= 64.0f) ||
+        (unsigned)desc->tone_map >= BV_TONE_MAP_COUNT) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "exposure %g EV (at most 64 either way) or tone "
+                        "map %d", (double)desc->exposure_ev, (int)desc->tone_map);
+    }
     if ((unsigned)desc->normal_format >= BV_NORMAL_FORMAT_COUNT ||
         (unsigned)desc->view >= BV_VIEW_COUNT ||
         (desc->shading != BV_SHADING_PBR && desc->shading != BV_SHADING_PHONG)) {
@@ -147,6 +152,8 @@ static uint32_t draw_features(const bvi_material *material, const bvi_primitive 
     uint32_t features = (uint32_t)desc->view << BVI_FEATURE_VIEW_SHIFT;
     bool pbr = desc->shading == BV_SHADING_PBR;
     features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
+    features |= pbr && desc->tone_map == BV_TONE_MAP_ACES ? BVI_FEATURE_TONE_MAP_ACES : 0;
+    features |= pbr && desc->tone_map == BV_TONE_MAP_NONE ? BVI_FEATURE_TONE_MAP_NONE : 0;
     bool has_uv[2] = {primitive->uv0 != NULL, primitive->uv1 != NULL};
 #define TEXTURE_USABLE(ref) ((ref).image >= 0 && (ref).texcoord >= 0 && (ref).texcoord <= 1 && has_uv[(ref).texcoord])
     bool frame = desc->derivative_tangents || primitive->tangents;
@@ -334,6 +341,7 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
     glUniform1f(p->u_ambient, pbr ? PBR_AMBIENT : PHONG_AMBIENT);
     glUniform1f(p->u_error_scale, setup->error_scale);
     glUniform1f(p->u_green_sign, setup->desc->flip_green ? -1.0f : 1.0f);
+    glUniform1f(p->u_exposure, exp2f(setup->desc->exposure_ev));
     glUniform1i(p->u_light_count, l->count);
     glUniform1iv(p->u_light_type, l->count, l->type);
     glUniform3fv(p->u_light_position, l->count, &l->position[0][0]);
