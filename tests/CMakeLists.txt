@@ -23,7 +23,7 @@ set(BV_CLI_CASES
     shot_size shot_from_other_directory deterministic_files verbose_info platform_device
     platform_bad_environment unwritable_directory output_is_directory unknown_extension_no_partial
     oiio_only_when_needed no_egl_vendor reference_same reference_different reference_size_mismatch reference_missing
-    diff_command batch_run batch_bad_jobs orbit_target tone_map_options help_names_commands help_not_refused command_help
+    diff_command batch_run batch_bad_jobs orbit_target tone_map_options transparent_background help_names_commands help_not_refused command_help
     camera_error_names_file)
 foreach(case IN LISTS BV_CLI_CASES)
     add_test(NAME cli.${case}

@@ -132,6 +132,25 @@ bool three_numbers(const json &entry, const json &defaults, const char *key, dou
     return true;
 }
 
+// "background": [r, g, b] (sRGB, 0 to 1) or "transparent" (RGBA, alpha the scene's coverage).
+void parse_background(const json &entry, const json &defaults, bv_view_desc &view)
+{
+    const json *value = entry.contains("background") ? &entry["background"]
+                        : defaults.contains("background") ? &defaults["background"] : nullptr;
+    double rgb[3];
+    if (value && value->is_string() && value->get<std::string>() == "transparent") {
+        view.transparent_background = true;
+    } else if (three_numbers(entry, defaults, "background", rgb)) {
+        for (int i = 0; i < 3; i++) {
+            if (!(rgb[i] >= 0.0 && rgb[i] <= 1.0)) {
+                throw bad_job("\"background\": " + value->dump() + " has a channel outside 0 to 1");
+            }
+            view.background[i] = float(rgb[i]);
+        }
+        view.custom_background = true;
+    }
+}
+
 // The orbit camera: "yaw", "pitch" (degrees) and "distance", or model-viewer's "orbit": [theta, phi,
 // radius] (the camera at target + radius * (sin phi sin theta, cos phi, sin phi cos theta)),
 // "target": [x, y, z] and "fov" (vertical, degrees).
@@ -213,6 +232,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
                                : defaults.contains("tonemap") ? &defaults["tonemap"] : nullptr) {
         base.tone_map = named<bv_tone_map>(*tone_map, "tonemap", bv_tone_map_name, BV_TONE_MAP_COUNT);
     }
+    parse_background(entry, defaults, base);
     double exposure = number(entry, defaults, "exposure", 0.0);
     if (!(std::fabs(exposure) <= 64.0)) {
         throw bad_job("\"exposure\" must be a number of stops from -64 to 64");

@@ -243,6 +243,21 @@ tone_map_options)
     cmp -s tone-out/a-pbr-rgb8-lit-64x48.png aces.png || fail "the job's tonemap and exposure differ from shot's"
     echo '{"jobs": [{"tonemap": "agx"}]}' > bad-tone.json
     run batch bad-tone.json; expect_rc 3; expect_err '"tonemap": "agx" is not a known name' ;;
+transparent_background)
+    # --background transparent (and "background": "transparent" in a job) writes RGBA PNGs
+    # (colour type 6 at byte 25), everything else RGB (2); the job's image is shot's.
+    run shot -o clear.png --size 64x48 --background transparent; expect_rc 0
+    [ "$(od -An -tu1 -j25 -N1 clear.png | tr -d ' ')" = 6 ] || fail "--background transparent did not write RGBA"
+    run shot -o grey.png --size 64x48 --background 0.5,0.5,0.5; expect_rc 0
+    [ "$(od -An -tu1 -j25 -N1 grey.png | tr -d ' ')" = 2 ] || fail "an opaque background did not write RGB"
+    run shot -o x.png --background see-through; expect_rc 2; expect_err "or transparent"
+    mkdir -p clear-out
+    echo '{"output_dir": "clear-out", "jobs": [{"name": "c", "size": "64x48", "background": "transparent"}, {"name": "g", "size": "64x48", "background": [0.5, 0.5, 0.5]}]}' > clear.json
+    run batch clear.json; expect_rc 0
+    cmp -s clear-out/c-pbr-rgb8-lit-64x48.png clear.png || fail "the job's transparent image differs from shot's"
+    cmp -s clear-out/g-pbr-rgb8-lit-64x48.png grey.png || fail "the job's background differs from shot's"
+    echo '{"jobs": [{"background": [2, 0, 0]}]}' > bad-bg.json
+    run batch bad-bg.json; expect_rc 3; expect_err "outside 0 to 1" ;;
 help_names_commands)
     # One line each, every command that the command takes.
     run --help; expect_rc 0

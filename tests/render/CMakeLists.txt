@@ -67,3 +67,11 @@ target_compile_options(test_tone_map PRIVATE ${BV_WARNINGS})
 target_include_directories(test_tone_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(test_tone_map PRIVATE bumpview_core m)
 add_test(NAME render.tone_map COMMAND test_tone_map)
+
+# A transparent background: RGBA with the scene's coverage as alpha, straight colour that,
+# composited over the background, gives the opaque render.
+add_executable(test_transparent test_transparent.c)
+target_compile_options(test_transparent PRIVATE ${BV_WARNINGS})
+target_include_directories(test_transparent PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(test_transparent PRIVATE bumpview_core m)
+add_test(NAME render.transparent_background COMMAND test_transparent ${BV_ASSETS_DIR})

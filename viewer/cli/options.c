@@ -84,11 +84,16 @@ static bool orbit_value(bvc_parser *p, const bvc_option *option, const char *tex
 static bool background_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
     bv_view_desc *view = field;
+    if (strcmp(text, "transparent") == 0) {
+        view->transparent_background = true;
+        return true;
+    }
     double c[3];
     int used = 0;
     if (sscanf(text, "%lf,%lf,%lf%n", &c[0], &c[1], &c[2], &used) != 3 || text[used] != '\0' ||
         !(c[0] >= 0.0 && c[0] <= 1.0 && c[1] >= 0.0 && c[1] <= 1.0 && c[2] >= 0.0 && c[2] <= 1.0)) {
-        return bvc_usage_error(p, "%s: '%s' is not R,G,B with each from 0 to 1", option->name, text);
+        return bvc_usage_error(p, "%s: '%s' is not R,G,B with each from 0 to 1, or transparent",
+                               option->name, text);
     }
     view->custom_background = true;
     for (int i = 0; i < 3; i++) {
@@ -305,7 +310,8 @@ const bvc_option bvc_drawing_options[] = {
      .help = "key light direction in degrees: azimuth about +Y from +Z toward +X, elevation above "
              "the horizon (default about -33,34)"},
     {.name = "--background", .value = "R,G,B", .parse = background_value, .offset = SHOT(view),
-     .help = "clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25)"},
+     .help = "clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25), or transparent: an RGBA "
+             "image whose alpha is the scene's coverage"},
     {.name = "--normal-format", .value = "F", .parse = format_value,
      .offset = SHOT(view.normal_format),
      .help = "how normal maps are stored on the GPU: rgb8 (as stored, default), rg8 (z rebuilt), "

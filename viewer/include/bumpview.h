@@ -309,6 +309,11 @@ typedef struct bv_view_desc {
     bool ignore_tangents;
     bool custom_background;
     float background[3]; /* sRGB, 0 to 1, with custom_background; else a dark grey */
+    /* No background: the target is cleared to no coverage, and bv_target_read_image gives RGBA
+     * whose alpha is the scene's coverage and whose colour is straight (the resolved,
+     * premultiplied edges divided by their alpha in linear space), as other renderers' transparent
+     * screenshots are. */
+    bool transparent_background;
     /* Upload only the mip levels of each texture that this view at this target's size can
      * sample (a conservative bound from the projected triangles): the same pixels for far less
      * upload and memory. A later render that needs finer levels uploads them. Off by default,

@@ -495,7 +495,9 @@ static bv_result draw_scene(bv_scene *scene, const view_setup *setup)
     }
     qsort(order, blended_count, sizeof *order, farther_first);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    /* Colour "over" as usual; coverage accumulates as a + (1 - a) * below, so that alpha is the
+     * scene's coverage for a transparent background (colour stays premultiplied by it). */
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     for (uint32_t i = 0; i < blended_count && result == BV_SUCCESS; i++) {
         result = draw_one(scene, &data->draws[order[i].draw], setup);
@@ -563,8 +565,12 @@ static void clear_target(const bv_target *target, const bv_view_desc *desc)
     glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glCullFace(GL_BACK);
-    glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
-                 srgb_to_linear(background[2]), 1.0f);
+    if (desc->transparent_background) {
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    } else {
+        glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
+                     srgb_to_linear(background[2]), 1.0f);
+    }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
@@ -616,6 +622,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     glFinish();
     bvi_large_trim(); /* the uploads are done: the blocks they freed go back */
     record_times(target, &gpu->render_stats, started);
+    target->last_transparent = desc->transparent_background;
     GLenum error = glGetError();
     if (result == BV_SUCCESS && error != GL_NO_ERROR) {
         result = bvi_fail(BV_ERROR_GL, "rendering failed (GL error 0x%x)", error);

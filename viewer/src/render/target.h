@@ -18,6 +18,7 @@ struct bv_target {
     GLuint resolve_color;
     GLuint timer_query;       /* GL_TIME_ELAPSED around each bv_render's draws */
     double last_frame_ms;     /* its result; negative before the first render */
+    bool last_transparent;    /* the last render had no background: read back as RGBA */
     bv_render_stats last_stats;
 };
 

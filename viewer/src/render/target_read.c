@@ -1,4 +1,5 @@
-/* Reading a framebuffer back as top-down RGB. Mesa reads GL_RGB out of an RGBA8 buffer through
+/* Reading a framebuffer back as top-down RGB (or straight RGBA after a render without a
+ * background). Mesa reads GL_RGB out of an RGBA8 buffer through
  * its converting path, GL_RGBA as a copy (0.9 against 0.2 ms at 1280x720 on llvmpipe, into memory
  * already touched). So the rows are read as RGBA, a strip at a time, into a buffer small enough to
  * stay in cache, and each row goes straight to its flipped place in the image with its alpha
@@ -12,6 +13,7 @@
 #include "util/error.h"
 #include "util/large_alloc.h"
 
+#include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,12 +33,52 @@ static void copy_rgba_to_rgb(uint8_t *restrict rgb, const uint8_t *restrict rgba
     }
 }
 
-/* Reads the bound read framebuffer into `pixels` (width * height * 3 bytes, owned by the caller
- * until this succeeds, then by the image). */
-static bv_result read_into(int width, int height, const char *what, uint8_t *pixels,
+static float srgb_to_linear(float c)
+{
+    return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
+}
+
+static uint8_t linear_to_srgb_byte(float c)
+{
+    c = c < 0.0f ? 0.0f : c > 1.0f ? 1.0f : c;
+    float s = c <= 0.0031308f ? 12.92f * c : 1.055f * powf(c, 1.0f / 2.4f) - 0.055f;
+    return (uint8_t)(s * 255.0f + 0.5f);
+}
+
+/* A transparent background's row as straight RGBA: the resolve averaged premultiplied linear
+ * colour (the clear colour has none), so each partly covered pixel's colour is divided by its
+ * coverage in linear space; uncovered pixels are black with alpha 0. */
+static void copy_rgba_straight(uint8_t *restrict out, const uint8_t *restrict rgba, int count,
+                               const float decode[256])
+{
+    for (int i = 0; i < count; i++) {
+        const uint8_t *in = rgba + (size_t)i * 4;
+        uint8_t *px = out + (size_t)i * 4;
+        uint8_t alpha = in[3];
+        if (alpha == 255 || alpha == 0) {
+            for (int c = 0; c < 3; c++) {
+                px[c] = alpha ? in[c] : 0;
+            }
+        } else {
+            float coverage = alpha / 255.0f;
+            for (int c = 0; c < 3; c++) {
+                px[c] = linear_to_srgb_byte(decode[in[c]] / coverage);
+            }
+        }
+        px[3] = alpha;
+    }
+}
+
+/* Reads the bound read framebuffer into `pixels` (width * height * channels bytes, owned by the
+ * caller until this succeeds, then by the image): RGB, or with 4 channels straight RGBA. */
+static bv_result read_into(int width, int height, int channels, const char *what, uint8_t *pixels,
                            bv_image *out_image)
 {
-    size_t row_bytes = (size_t)width * 3, rgba_row_bytes = (size_t)width * 4;
+    float decode[256];
+    for (int v = 0; channels == 4 && v < 256; v++) {
+        decode[v] = srgb_to_linear(v / 255.0f);
+    }
+    size_t row_bytes = (size_t)width * (size_t)channels, rgba_row_bytes = (size_t)width * 4;
     size_t strip_rows = STRIP_BYTES / rgba_row_bytes;
     strip_rows = strip_rows < 1 ? 1 : strip_rows > (size_t)height ? (size_t)height : strip_rows;
     uint8_t *strip = malloc(rgba_row_bytes * strip_rows);
@@ -52,8 +94,12 @@ static bv_result read_into(int width, int height, const char *what, uint8_t *pix
         error = glGetError();
         /* OpenGL's first row is the bottom one; image files start at the top. */
         for (int r = 0; r < rows && error == GL_NO_ERROR; r++) {
-            copy_rgba_to_rgb(pixels + (size_t)(height - 1 - first - r) * row_bytes,
-                             strip + (size_t)r * rgba_row_bytes, width);
+            uint8_t *row = pixels + (size_t)(height - 1 - first - r) * row_bytes;
+            if (channels == 4) {
+                copy_rgba_straight(row, strip + (size_t)r * rgba_row_bytes, width, decode);
+            } else {
+                copy_rgba_to_rgb(row, strip + (size_t)r * rgba_row_bytes, width);
+            }
         }
     }
     free(strip);
@@ -61,7 +107,7 @@ static bv_result read_into(int width, int height, const char *what, uint8_t *pix
         return bvi_fail(BV_ERROR_GL, "%s of %dx%d pixels failed (GL error 0x%x)", what, width,
                         height, error);
     }
-    *out_image = (bv_image){.width = width, .height = height, .channels = 3, .pixels = pixels};
+    *out_image = (bv_image){.width = width, .height = height, .channels = channels, .pixels = pixels};
     return BV_SUCCESS;
 }
 
@@ -72,7 +118,7 @@ bv_result bvi_read_framebuffer(int width, int height, const char *what, bv_image
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s of %dx%d pixels: out of memory", what, width,
                         height);
     }
-    bv_result result = read_into(width, height, what, pixels, out_image);
+    bv_result result = read_into(width, height, 3, what, pixels, out_image);
     if (result != BV_SUCCESS) {
         bvi_large_free(pixels);
     }
@@ -98,7 +144,8 @@ static void *touch_pages(void *user)
 bv_result bvi_target_read(bv_target *target, const char *what, bv_image *out_image)
 {
     int width = target->width, height = target->height;
-    page_toucher toucher = {.size = (size_t)width * 3 * (size_t)height};
+    int channels = target->last_transparent ? 4 : 3;
+    page_toucher toucher = {.size = (size_t)width * (size_t)channels * (size_t)height};
     toucher.block = bvi_large_alloc(toucher.size);
     if (!toucher.block) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s of %dx%d pixels: out of memory", what, width,
@@ -113,7 +160,7 @@ bv_result bvi_target_read(bv_target *target, const char *what, bv_image *out_ima
         glFlush(); /* llvmpipe's threads start on the resolve while this one waits */
         pthread_join(thread, NULL);
     }
-    bv_result result = read_into(width, height, what, toucher.block, out_image);
+    bv_result result = read_into(width, height, channels, what, toucher.block, out_image);
     if (result != BV_SUCCESS) {
         bvi_large_free(toucher.block);
     }
