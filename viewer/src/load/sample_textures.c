@@ -2,6 +2,7 @@
 
 #include "util/error.h"
 #include "util/large_alloc.h"
+#include "util/srgb.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -52,13 +53,6 @@ static float value_noise(float x, float y, int period)
     return top + (bottom - top) * fy;
 }
 
-static uint8_t linear_to_srgb8(float linear)
-{
-    float c = linear <= 0.0031308f ? 12.92f * linear : 1.055f * powf(linear, 1.0f / 2.4f) - 0.055f;
-    c = fminf(fmaxf(c, 0.0f), 1.0f);
-    return (uint8_t)lrintf(c * 255.0f);
-}
-
 static bv_result allocate_image(int width, int height, bvi_image *out)
 {
     *out = (bvi_image){.width = width, .height = height, .channels = 3};
@@ -100,7 +94,7 @@ bv_result bvi_sample_brick_textures(int size, bvi_image *out_normal, bvi_image *
             }
             for (int c = 0; c < 3; c++) {
                 out_albedo->pixels[3 * (y * size + x) + c] =
-                    linear_to_srgb8(linear[c] * (0.85f + 0.3f * grain));
+                    bvi_linear_to_srgb8(linear[c] * (0.85f + 0.3f * grain));
             }
         }
     }

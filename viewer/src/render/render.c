@@ -4,6 +4,7 @@
 #include "util/error.h"
 #include "util/large_alloc.h"
 #include "util/math3d.h"
+#include "util/srgb.h"
 #include "gpu/programs.h"
 #include "camera.h"
 #include "scene_gpu.h"
@@ -508,11 +509,6 @@ static bv_result draw_scene(bv_scene *scene, const view_setup *setup)
     return result;
 }
 
-static float srgb_to_linear(float c)
-{
-    return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
-}
-
 bv_result bv_target_get_frame_time(const bv_target *target, double *out_ms)
 {
     if (!target || !out_ms || target->last_frame_ms < 0.0) {
@@ -568,8 +564,8 @@ static void clear_target(const bv_target *target, const bv_view_desc *desc)
     if (desc->transparent_background) {
         glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     } else {
-        glClearColor(srgb_to_linear(background[0]), srgb_to_linear(background[1]),
-                     srgb_to_linear(background[2]), 1.0f);
+        glClearColor(bvi_srgb_to_linear(background[0]), bvi_srgb_to_linear(background[1]),
+                     bvi_srgb_to_linear(background[2]), 1.0f);
     }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }

@@ -12,8 +12,8 @@
 
 #include "util/error.h"
 #include "util/large_alloc.h"
+#include "util/srgb.h"
 
-#include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,18 +33,6 @@ static void copy_rgba_to_rgb(uint8_t *restrict rgb, const uint8_t *restrict rgba
     }
 }
 
-static float srgb_to_linear(float c)
-{
-    return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
-}
-
-static uint8_t linear_to_srgb_byte(float c)
-{
-    c = c < 0.0f ? 0.0f : c > 1.0f ? 1.0f : c;
-    float s = c <= 0.0031308f ? 12.92f * c : 1.055f * powf(c, 1.0f / 2.4f) - 0.055f;
-    return (uint8_t)(s * 255.0f + 0.5f);
-}
-
 /* A transparent background's row as straight RGBA: the resolve averaged premultiplied linear
  * colour (the clear colour has none), so each partly covered pixel's colour is divided by its
  * coverage in linear space; uncovered pixels are black with alpha 0. */
@@ -62,7 +50,7 @@ static void copy_rgba_straight(uint8_t *restrict out, const uint8_t *restrict rg
         } else {
             float coverage = alpha / 255.0f;
             for (int c = 0; c < 3; c++) {
-                px[c] = linear_to_srgb_byte(decode[in[c]] / coverage);
+                px[c] = bvi_linear_to_srgb8(decode[in[c]] / coverage);
             }
         }
         px[3] = alpha;
@@ -76,7 +64,7 @@ static bv_result read_into(int width, int height, int channels, const char *what
 {
     float decode[256];
     for (int v = 0; channels == 4 && v < 256; v++) {
-        decode[v] = srgb_to_linear(v / 255.0f);
+        decode[v] = bvi_srgb_to_linear(v / 255.0f);
     }
     size_t row_bytes = (size_t)width * (size_t)channels, rgba_row_bytes = (size_t)width * 4;
     size_t strip_rows = STRIP_BYTES / rgba_row_bytes;
