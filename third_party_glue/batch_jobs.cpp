@@ -48,10 +48,16 @@ std::string resolve(const std::string &folder, const std::string &path)
     return (!path.empty() && path[0] == '/') ? path : folder + "/" + path;
 }
 
+// A job's field: the entry's, else the defaults', else none.
+const json *lookup(const json &entry, const json &defaults, const char *key)
+{
+    return entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+}
+
 // A value given as one item or a list of them, from the entry or else the defaults.
 std::vector<json> choices(const json &entry, const json &defaults, const char *key, const json &fallback)
 {
-    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    const json *value = lookup(entry, defaults, key);
     if (!value) {
         return {fallback};
     }
@@ -90,7 +96,7 @@ void parse_size(const json &value, int &width, int &height)
 
 double number(const json &entry, const json &defaults, const char *key, double fallback)
 {
-    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    const json *value = lookup(entry, defaults, key);
     if (!value) {
         return fallback;
     }
@@ -102,7 +108,7 @@ double number(const json &entry, const json &defaults, const char *key, double f
 
 std::string text(const json &entry, const json &defaults, const char *key, const std::string &fallback)
 {
-    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    const json *value = lookup(entry, defaults, key);
     if (!value) {
         return fallback;
     }
@@ -115,7 +121,7 @@ std::string text(const json &entry, const json &defaults, const char *key, const
 // "key": [a, b, c], from the entry or else the defaults; false when neither has it.
 bool three_numbers(const json &entry, const json &defaults, const char *key, double out[3])
 {
-    const json *value = entry.contains(key) ? &entry[key] : defaults.contains(key) ? &defaults[key] : nullptr;
+    const json *value = lookup(entry, defaults, key);
     if (!value) {
         return false;
     }
@@ -135,8 +141,7 @@ bool three_numbers(const json &entry, const json &defaults, const char *key, dou
 // "background": [r, g, b] (sRGB, 0 to 1) or "transparent" (RGBA, alpha the scene's coverage).
 void parse_background(const json &entry, const json &defaults, bv_view_desc &view)
 {
-    const json *value = entry.contains("background") ? &entry["background"]
-                        : defaults.contains("background") ? &defaults["background"] : nullptr;
+    const json *value = lookup(entry, defaults, "background");
     double rgb[3];
     if (value && value->is_string() && value->get<std::string>() == "transparent") {
         view.transparent_background = true;
@@ -228,8 +233,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
     bv_view_desc base = {};
     base.visible_texture_detail = true; // each job is one view at one size
     base.camera = parse_camera(entry, defaults);
-    if (const json *tone_map = entry.contains("tonemap") ? &entry["tonemap"]
-                               : defaults.contains("tonemap") ? &defaults["tonemap"] : nullptr) {
+    if (const json *tone_map = lookup(entry, defaults, "tonemap")) {
         base.tone_map = named<bv_tone_map>(*tone_map, "tonemap", bv_tone_map_name, BV_TONE_MAP_COUNT);
     }
     parse_background(entry, defaults, base);

@@ -64,14 +64,12 @@ add_test(NAME render.camera_target COMMAND test_camera_target ${BV_RENDER_OUT})
 # Exposure and the tone maps against their published formulas, applied to the untone-mapped render.
 add_executable(test_tone_map test_tone_map.c)
 target_compile_options(test_tone_map PRIVATE ${BV_WARNINGS})
-target_include_directories(test_tone_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(test_tone_map PRIVATE bumpview_core m)
+target_link_libraries(test_tone_map PRIVATE bv_render_util)
 add_test(NAME render.tone_map COMMAND test_tone_map)
 
 # A transparent background: RGBA with the scene's coverage as alpha, straight colour that,
 # composited over the background, gives the opaque render.
 add_executable(test_transparent test_transparent.c)
 target_compile_options(test_transparent PRIVATE ${BV_WARNINGS})
-target_include_directories(test_transparent PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(test_transparent PRIVATE bumpview_core m)
+target_link_libraries(test_transparent PRIVATE bv_render_util)
 add_test(NAME render.transparent_background COMMAND test_transparent ${BV_ASSETS_DIR})

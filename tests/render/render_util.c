@@ -122,6 +122,17 @@ double rt_sample(const bv_image *image, double px, double py, int c)
     return top * (1 - ay) + bottom * ay;
 }
 
+double rt_srgb_to_linear(double c)
+{
+    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+double rt_linear_to_srgb(double c)
+{
+    c = c < 0.0 ? 0.0 : c > 1.0 ? 1.0 : c;
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
+}
+
 double rt_luma(const bv_image *image, int x, int y)
 {
     if (image->channels < 3) {

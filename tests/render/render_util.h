@@ -48,6 +48,9 @@ void rt_front_to_pixel(const rt_front_frame *f, double wx, double wy, double *px
 /* Bilinear sample of channel c at continuous pixel coordinates (centres at integer + 0.5),
  * clamped at the edges. */
 double rt_sample(const bv_image *image, double px, double py, int c);
+/* The sRGB transfer function (IEC 61966-2-1), on values from 0 to 1; the encoding clamps. */
+double rt_srgb_to_linear(double c);
+double rt_linear_to_srgb(double c);
 /* Rec. 709 luma of the sRGB-encoded pixel, 0 to 255. */
 double rt_luma(const bv_image *image, int x, int y);
 /* True when the key colour (within tolerance) is at integer pixel x, y. */

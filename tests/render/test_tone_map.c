@@ -7,7 +7,7 @@
  * usage: test_tone_map */
 #include "check.h"
 
-#include "bumpview.h"
+#include "render_util.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,17 +16,6 @@
 
 #define WIDTH 320
 #define HEIGHT 240
-
-static double srgb_to_linear(double c)
-{
-    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
-}
-
-static double linear_to_srgb(double c)
-{
-    c = c < 0.0 ? 0.0 : c > 1.0 ? 1.0 : c;
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-}
 
 static void aces_hill(const double in[3], double out[3])
 {
@@ -91,11 +80,11 @@ static void compare_with_formula(const bv_image *plain, const bv_image *mapped,
         }
         double scene[3], expected[3];
         for (int c = 0; c < 3; c++) {
-            scene[c] = srgb_to_linear(p[c] / 255.0);
+            scene[c] = rt_srgb_to_linear(p[c] / 255.0);
         }
         formula(scene, expected);
         for (int c = 0; c < 3; c++) {
-            double difference = fabs(255.0 * linear_to_srgb(expected[c]) - m[c]);
+            double difference = fabs(255.0 * rt_linear_to_srgb(expected[c]) - m[c]);
             worst = fmax(worst, difference);
             sum += difference;
         }
@@ -116,7 +105,7 @@ static void check_exposure(const bv_image *dim, const bv_image *bright)
         if (is_key(&dim->pixels[i - i % 3]) || bright->pixels[i] >= 250 || dim->pixels[i] < 40) {
             continue;
         }
-        double ratio = srgb_to_linear(bright->pixels[i] / 255.0) / srgb_to_linear(dim->pixels[i] / 255.0);
+        double ratio = rt_srgb_to_linear(bright->pixels[i] / 255.0) / rt_srgb_to_linear(dim->pixels[i] / 255.0);
         worst = fmax(worst, fabs(ratio - 4.0));
         count++;
     }

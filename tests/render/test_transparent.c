@@ -6,7 +6,7 @@
  * usage: test_transparent [ASSETS_DIR] */
 #include "check.h"
 
-#include "bumpview.h"
+#include "render_util.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,17 +16,6 @@
 #define HEIGHT 240
 
 static const float background[3] = {0.21f, 0.22f, 0.25f}; /* the default, given explicitly */
-
-static double srgb_to_linear(double c)
-{
-    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
-}
-
-static double linear_to_srgb(double c)
-{
-    c = c < 0.0 ? 0.0 : c > 1.0 ? 1.0 : c;
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-}
 
 static void check_scene(bv_target *target, const char *path, const char *name)
 {
@@ -53,8 +42,8 @@ static void check_scene(bv_target *target, const char *path, const char *name)
             edges += px[3] > 0 && px[3] < 255;
             inside += px[3] == 255;
             for (int c = 0; c < 3; c++) {
-                double over = srgb_to_linear(px[c] / 255.0) * a + srgb_to_linear(background[c]) * (1.0 - a);
-                worst = fmax(worst, fabs(255.0 * linear_to_srgb(over) - d.pixels[3 * i + c]));
+                double over = rt_srgb_to_linear(px[c] / 255.0) * a + rt_srgb_to_linear(background[c]) * (1.0 - a);
+                worst = fmax(worst, fabs(255.0 * rt_linear_to_srgb(over) - d.pixels[3 * i + c]));
             }
         }
         const uint8_t *corner = &t.pixels[0];

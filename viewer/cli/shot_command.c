@@ -105,8 +105,8 @@ bv_result bvc_load_scene(bvc_shot_options *options, bv_scene **scene)
     return result;
 }
 
-/* A view that cannot be drawn of the scene (a camera it does not have) is an error about the
- * file, which the library's message does not name. */
+/* A render's failure is about the file drawn: its name goes in front where the library's
+ * message lacks it (a GL failure, say). */
 static int render_failure(const bvc_shot_options *options, bv_result result)
 {
     return bvc_fail_about(result, options->input ? options->input : "the built-in sample");

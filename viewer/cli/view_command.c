@@ -120,10 +120,6 @@ static int run_view(int argc, char **argv)
                         "%.1f ms\n", report.frames, report.reloads, report.failed_reloads,
                 report.screenshots, report.last_frame_ms);
     }
-    if (result == BV_ERROR_INVALID_ARGUMENT) {
-        /* The first view asks what the scene lacks (a camera): about the file. */
-        return bvc_fail_about(result, options.shot.input ? options.shot.input : "the built-in sample");
-    }
     return result == BV_SUCCESS ? EXIT_OK : bvc_fail(result);
 }
 

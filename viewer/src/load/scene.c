@@ -14,6 +14,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define DEFAULT_MAX_BUFFER_BYTES (1ull << 30)
 #define DEFAULT_MAX_IMAGE_SIDE 16384u
@@ -120,6 +121,11 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
     if (!scene) {
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
     }
+    scene->name = strdup(desc->path ? desc->path : "the built-in sample");
+    if (!scene->name) {
+        free(scene);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "bv_scene_create: out of memory");
+    }
     scene->drop_decoded_images = desc->drop_decoded_images;
     scene->max_image_side = desc->max_image_side ? desc->max_image_side : DEFAULT_MAX_IMAGE_SIDE;
     bv_result result = bvi_scene_data_load(desc, &scene->data, &scene->load_report, NULL);
@@ -147,6 +153,7 @@ void bv_scene_destroy(bv_scene *scene)
         scene->release_gpu(scene->gpu);
     }
     bvi_scene_data_free(&scene->data);
+    free(scene->name);
     free(scene);
 }
 

@@ -10,6 +10,7 @@
 struct bvi_scene_gpu;
 
 struct bv_scene {
+    char *name; /* for messages: the file's path, or "the built-in sample" */
     bvi_scene_data data;
     bv_load_report load_report;
     bool drop_decoded_images; /* bv_scene_desc's */

@@ -61,8 +61,8 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
                         (double)camera->fov_deg);
     }
     if (camera->file_camera < 0 || (uint32_t)camera->file_camera > scene->data.camera_count) {
-        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "camera %d: the drawn scene has %u camera%s",
-                        camera->file_camera - 1, scene->data.camera_count,
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: camera %d: the drawn scene has %u camera%s",
+                        scene->name, camera->file_camera - 1, scene->data.camera_count,
                         scene->data.camera_count == 1 ? "" : "s");
     }
     if (!(desc->shininess >= 0.0f) || !isfinite(desc->shininess) ||
