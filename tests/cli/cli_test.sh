@@ -235,14 +235,14 @@ tone_map_options)
     ! cmp -s neutral.png aces.png || fail "--tonemap aces --exposure 0.5 drew the default image"
     run shot -o zero.png --size 64x48 --tonemap pbr-neutral --exposure 0; expect_rc 0
     cmp -s neutral.png zero.png || fail "--tonemap pbr-neutral --exposure 0 is not the default"
-    run shot -o x.png --tonemap agx; expect_rc 2; expect_err "'agx' is not one of pbr-neutral, aces, none"
+    run shot -o x.png --tonemap filmic; expect_rc 2; expect_err "'filmic' is not one of pbr-neutral, aces, agx, none"
     run shot -o x.png --exposure 100; expect_rc 2; expect_err "stops from -64 to 64"
     mkdir -p tone-out
     echo '{"output_dir": "tone-out", "jobs": [{"name": "a", "size": "64x48", "tonemap": "aces", "exposure": 0.5}]}' > tone.json
     run batch tone.json; expect_rc 0
     cmp -s tone-out/a-pbr-rgb8-lit-64x48.png aces.png || fail "the job's tonemap and exposure differ from shot's"
-    echo '{"jobs": [{"tonemap": "agx"}]}' > bad-tone.json
-    run batch bad-tone.json; expect_rc 3; expect_err '"tonemap": "agx" is not a known name' ;;
+    echo '{"jobs": [{"tonemap": "filmic"}]}' > bad-tone.json
+    run batch bad-tone.json; expect_rc 3; expect_err '"tonemap": "filmic" is not a known name' ;;
 transparent_background)
     # --background transparent (and "background": "transparent" in a job) writes RGBA PNGs
     # (colour type 6 at byte 25), everything else RGB (2); the job's image is shot's.

@@ -192,6 +192,54 @@ typedef struct bv_target_desc {
 bv_result bv_target_create(bv_context *context, const bv_target_desc *desc, bv_target **out_target);
 void bv_target_destroy(bv_target *target);
 
+/* ---- environments (image-based lighting) ------------------------------------------------------ */
+
+/* An environment map prefiltered for lighting: a GGX-prefiltered cube-map mip chain for specular
+ * (filtered importance sampling), a Charlie-prefiltered one for sheen, and the irradiance as
+ * 9 spherical-harmonic coefficients for diffuse. Made on the CPU, independent of any context:
+ * one environment lights renders in any number of contexts (each uploads it on first use). */
+typedef struct bv_environment bv_environment;
+
+typedef struct bv_environment_desc {
+    /* An equirectangular Radiance .hdr or OpenEXR .exr (read through OpenImageIO), oriented as
+     * the Khronos Sample Viewer orients it; NULL: the built-in neutral studio (prefiltered at
+     * build time and embedded, so it costs no prefilter). */
+    const char *path;
+    /* Where prefiltered environments are kept, keyed by the file's content and the prefilter's
+     * settings, so that later loads of the same file skip the prefilter. NULL: $BUMPVIEW_CACHE,
+     * else $XDG_CACHE_HOME/bumpview (~/.cache/bumpview); "": no cache. */
+    const char *cache_dir;
+    int specular_size; /* edge of the specular cube's finest level; 0: 256 */
+    bv_log_fn log;     /* warnings (a cache that cannot be written); NULL: to stderr */
+    void *log_user_data;
+} bv_environment_desc;
+
+bv_result bv_environment_load(const bv_environment_desc *desc, bv_environment **out_environment);
+void bv_environment_destroy(bv_environment *environment);
+
+/* Where the last bv_environment_load's time went, and whether the cache served it. */
+typedef struct bv_environment_stats {
+    double read_ms;      /* reading and decoding the file */
+    double prefilter_ms; /* specular, sheen and irradiance (0 when served from the cache) */
+    double cache_ms;     /* reading or writing the cache entry */
+    bool from_cache;
+    int source_width, source_height;
+    size_t bytes;        /* the prefiltered data, as uploaded (half floats) */
+} bv_environment_stats;
+bv_result bv_environment_get_stats(const bv_environment *environment, bv_environment_stats *out_stats);
+
+/* What is drawn behind the scene (bv_view_desc.sky). */
+typedef enum bv_sky {
+    BV_SKY_NONE = 0,      /* the background colour (or transparency) */
+    BV_SKY_ENVIRONMENT,   /* the environment itself, sharp */
+    BV_SKY_BLURRED,       /* the environment as its rough specular level shows it */
+    BV_SKY_COUNT
+} bv_sky;
+
+/* "none", "environment", "blurred" (see bv_platform_name). */
+const char *bv_sky_name(bv_sky sky);
+bool bv_sky_from_name(const char *name, bv_sky *out_sky);
+
 /* ---- rendering -------------------------------------------------------------------------------- */
 
 /* How normal maps are stored on the GPU. Every format decodes 2c - 1, applies the glTF scale to
@@ -257,11 +305,12 @@ bool bv_shading_from_name(const char *name, bv_shading *out_shading);
 typedef enum bv_tone_map {
     BV_TONE_MAP_PBR_NEUTRAL = 0, /* Khronos PBR Neutral (the default): base colours as authored */
     BV_TONE_MAP_ACES,            /* ACES filmic, Stephen Hill's fit, as the Sample Viewer has it */
+    BV_TONE_MAP_AGX,             /* AgX (Troy Sobotka's), the Sample Viewer's fit, base look */
     BV_TONE_MAP_NONE,            /* clamped at 1 */
     BV_TONE_MAP_COUNT
 } bv_tone_map;
 
-/* "pbr-neutral", "aces", "none" (see bv_platform_name). */
+/* "pbr-neutral", "aces", "agx", "none" (see bv_platform_name). */
 const char *bv_tone_map_name(bv_tone_map tone_map);
 bool bv_tone_map_from_name(const char *name, bv_tone_map *out_tone_map);
 
@@ -294,6 +343,16 @@ typedef struct bv_view_desc {
     /* PBR only: colour is scaled by 2^exposure_ev (0: as lit), then tone mapped. */
     bv_tone_map tone_map;
     float exposure_ev;
+    /* PBR only: image-based lighting from this environment (NULL: the uniform ambient of 0.25
+     * instead, the lighting before environments), its radiance scaled by environment_intensity
+     * (0: 1) and turned by environment_rotation_deg about +Y (positive: counter-clockwise seen
+     * from above, as the Sample Viewer's rotation). */
+    const bv_environment *environment;
+    float environment_intensity;
+    float environment_rotation_deg;
+    bv_sky sky; /* needs an environment */
+    /* No key light: only the environment (or the ambient) and the scene's own lights. */
+    bool no_key_light;
     float error_scale_deg; /* the error view's scale: black 0, white this many degrees; 0: 2 */
     float shininess; /* Blinn-Phong exponent; 0: 16 (the lecture's) */
     /* Build the tangent frame per pixel from screen-space derivatives of position and UV instead

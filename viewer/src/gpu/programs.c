@@ -8,7 +8,7 @@
 #include <string.h>
 
 static const struct {
-    uint32_t feature;
+    uint64_t feature;
     const char *define;
 } feature_defines[] = {
     {BVI_FEATURE_NORMAL_MAP, "#define HAS_NORMAL_MAP 1\n"},
@@ -46,7 +46,7 @@ static const char *const view_defines[BV_VIEW_COUNT] = {
 
 const char *bvi_normal_format_define(bv_normal_format format)
 {
-    uint32_t feature = bvi_normal_format_feature(format);
+    uint64_t feature = bvi_normal_format_feature(format);
     for (size_t i = 0; feature && i < sizeof feature_defines / sizeof feature_defines[0]; i++) {
         if (feature_defines[i].feature == feature) {
             return feature_defines[i].define;
@@ -69,7 +69,7 @@ uint32_t bvi_normal_format_feature(bv_normal_format format)
 
 /* A stage's source: the #version line, the features' #defines, then `sources` (NULL-terminated).
  * Returns the number of parts. */
-static GLsizei collect_parts(const char *version_line, uint32_t features,
+static GLsizei collect_parts(const char *version_line, uint64_t features,
                              const char *const *sources, const char *parts[32])
 {
     GLsizei count = 0;
@@ -203,7 +203,7 @@ static void find_uniforms(bvi_program *program)
 }
 
 /* --verbose lists each variant with its features by name. */
-static void log_variant(const bvi_log_sink *log, uint32_t features)
+static void log_variant(const bvi_log_sink *log, uint64_t features)
 {
     char names[512] = "";
     size_t used = 0;
@@ -217,11 +217,11 @@ static void log_variant(const bvi_log_sink *log, uint32_t features)
         }
     }
     int view = (int)((features & BVI_FEATURE_VIEW_MASK) >> BVI_FEATURE_VIEW_SHIFT);
-    bvi_log(log, BV_LOG_INFO, "built shader variant 0x%x:%s%s%s", (unsigned)features, names,
+    bvi_log(log, BV_LOG_INFO, "built shader variant 0x%llx:%s%s%s", (unsigned long long)features, names,
             view ? " view " : "", view ? bv_debug_view_name((bv_debug_view)view) : "");
 }
 
-static bv_result build_program(const bvi_program_cache *cache, uint32_t features, bvi_program *out)
+static bv_result build_program(const bvi_program_cache *cache, uint64_t features, bvi_program *out)
 {
     const char *version = cache->glsl_version_line;
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
@@ -231,7 +231,7 @@ static bv_result build_program(const bvi_program_cache *cache, uint32_t features
     GLsizei vertex_count = collect_parts(version, features, vertex_sources, vertex_parts);
     GLsizei fragment_count = collect_parts(version, features, fragment_sources, fragment_parts);
     char name[64];
-    snprintf(name, sizeof name, "bump (features 0x%x)", (unsigned)features);
+    snprintf(name, sizeof name, "bump (features 0x%llx)", (unsigned long long)features);
     GLuint program = 0;
     bv_result result = bvi_program_build(vertex_parts, vertex_count, fragment_parts, fragment_count,
                                          name, &program);
@@ -244,7 +244,7 @@ static bv_result build_program(const bvi_program_cache *cache, uint32_t features
     return BV_SUCCESS;
 }
 
-bv_result bvi_program_get(bvi_program_cache *cache, uint32_t features,
+bv_result bvi_program_get(bvi_program_cache *cache, uint64_t features,
                           const bvi_program **out_program)
 {
     for (int i = 0; i < cache->program_count; i++) {

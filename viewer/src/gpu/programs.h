@@ -68,7 +68,7 @@ enum {
 #define BVI_MAX_LIGHTS 8
 
 typedef struct bvi_program {
-    uint32_t features; /* bvi_feature bits and the view */
+    uint64_t features; /* bvi_feature bits and the view */
     GLuint program;
     GLint u_model, u_normal_matrix, u_view_projection, u_eye_position;
     GLint u_base_color, u_metallic, u_roughness, u_normal_scale, u_occlusion_strength;
@@ -105,7 +105,7 @@ typedef struct bvi_program_cache {
 } bvi_program_cache;
 
 /* The program for `features`, compiled and cached on first use. */
-bv_result bvi_program_get(bvi_program_cache *cache, uint32_t features,
+bv_result bvi_program_get(bvi_program_cache *cache, uint64_t features,
                           const bvi_program **out_program);
 /* Deletes every program of the cache; its context must be current. */
 void bvi_program_cache_release(bvi_program_cache *cache);

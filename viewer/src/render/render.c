@@ -147,10 +147,10 @@ static void material_slots(const bvi_material *m, const bvi_texture_ref *slots[5
     slots[4] = &m->emissive_texture;
 }
 
-static uint32_t draw_features(const bvi_material *material, const bvi_primitive *primitive,
+static uint64_t draw_features(const bvi_material *material, const bvi_primitive *primitive,
                               const bv_view_desc *desc)
 {
-    uint32_t features = (uint32_t)desc->view << BVI_FEATURE_VIEW_SHIFT;
+    uint64_t features = (uint64_t)desc->view << BVI_FEATURE_VIEW_SHIFT;
     bool pbr = desc->shading == BV_SHADING_PBR;
     features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_ACES ? BVI_FEATURE_TONE_MAP_ACES : 0;
@@ -270,7 +270,7 @@ static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_r
 }
 
 static bv_result bind_material_textures(const texture_use *use, const bvi_material *m,
-                                        uint32_t features)
+                                        uint64_t features)
 {
     bv_result result = BV_SUCCESS;
     if (features & BVI_FEATURE_NORMAL_MAP) {
@@ -381,7 +381,7 @@ static bv_result prepare_draw(bv_scene *scene, const bvi_draw *draw, const bvi_m
                               GLuint *vertex_array)
 {
     const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
-    uint32_t features = draw_features(material, primitive, setup->desc);
+    uint64_t features = draw_features(material, primitive, setup->desc);
     bv_render_stats *stats = &scene->gpu->render_stats;
     double started = bvi_now_ms();
     bv_result result = bvi_program_get(bvi_context_programs(scene->gpu->context), features, program);

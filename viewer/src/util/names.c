@@ -28,7 +28,14 @@ static const char *const shading_names[BV_SHADING_COUNT] = {
 static const char *const tone_map_names[BV_TONE_MAP_COUNT] = {
     [BV_TONE_MAP_PBR_NEUTRAL] = "pbr-neutral",
     [BV_TONE_MAP_ACES] = "aces",
+    [BV_TONE_MAP_AGX] = "agx",
     [BV_TONE_MAP_NONE] = "none",
+};
+
+static const char *const sky_names[BV_SKY_COUNT] = {
+    [BV_SKY_NONE] = "none",
+    [BV_SKY_ENVIRONMENT] = "environment",
+    [BV_SKY_BLURRED] = "blurred",
 };
 
 static const char *const debug_view_names[BV_VIEW_COUNT] = {
@@ -106,6 +113,7 @@ NAMES_OF(bv_normal_format, bv_normal_format, normal_format_names)
 NAMES_OF(bv_shading, bv_shading, shading_names)
 NAMES_OF(bv_debug_view, bv_debug_view, debug_view_names)
 NAMES_OF(bv_tone_map, bv_tone_map, tone_map_names)
+NAMES_OF(bv_sky, bv_sky, sky_names)
 
 const char *bv_green_convention_name(bv_green_convention green)
 {
