@@ -31,12 +31,18 @@ typedef enum bvi_feature {
     BVI_FEATURE_SHADING_PBR = 1u << 17,       /* else the lecture's Blinn-Phong */
 } bvi_feature;
 
-/* The debug view (bv_debug_view) sits in the bits above the features. */
-#define BVI_FEATURE_VIEW_SHIFT 18
-#define BVI_FEATURE_VIEW_MASK (7u << BVI_FEATURE_VIEW_SHIFT)
-/* PBR's tone map other than PBR Neutral, above the view (at most one is set). */
-#define BVI_FEATURE_TONE_MAP_ACES (1u << 21)
-#define BVI_FEATURE_TONE_MAP_NONE (1u << 22)
+/* Bits above 31, as 64-bit constants. Blocks: 23-26 lighting (environment, sky, AgX), 27-37 the
+ * coat layers (ior, specular, clearcoat, sheen), 38-47 the light-path layers (transmission,
+ * volume, dispersion, iridescence, anisotropy), 48-51 the debug view. */
+#define BVI_FEATURE_BIT(n) ((uint64_t)1 << (n))
+/* PBR's tone map other than PBR Neutral (at most one is set). */
+#define BVI_FEATURE_TONE_MAP_ACES BVI_FEATURE_BIT(21)
+#define BVI_FEATURE_TONE_MAP_NONE BVI_FEATURE_BIT(22)
+#define BVI_FEATURE_TONE_MAP_AGX BVI_FEATURE_BIT(23)
+#define BVI_FEATURE_ENVIRONMENT BVI_FEATURE_BIT(24) /* image-based lighting */
+/* The debug view (bv_debug_view). */
+#define BVI_FEATURE_VIEW_SHIFT 48
+#define BVI_FEATURE_VIEW_MASK ((uint64_t)15 << BVI_FEATURE_VIEW_SHIFT)
 
 /* The storage feature bit of a normal format (0 for RGB8). */
 uint32_t bvi_normal_format_feature(bv_normal_format format);
