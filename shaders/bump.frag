@@ -11,12 +11,25 @@ in vec2 v_uv0;
 in vec2 v_uv1;
 in vec4 v_color;
 
-// Texture slots, in this order in u_uv_set and u_uv_transform.
+// Texture slots, in this order in u_uv_set and u_uv_transform (render/material_slots.c).
 #define SLOT_BASE 0
 #define SLOT_METALLIC_ROUGHNESS 1
 #define SLOT_NORMAL 2
 #define SLOT_OCCLUSION 3
 #define SLOT_EMISSIVE 4
+#define SLOT_SPECULAR 5
+#define SLOT_SPECULAR_COLOR 6
+#define SLOT_CLEARCOAT 7
+#define SLOT_CLEARCOAT_ROUGHNESS 8
+#define SLOT_CLEARCOAT_NORMAL 9
+#define SLOT_SHEEN_COLOR 10
+#define SLOT_SHEEN_ROUGHNESS 11
+#define SLOT_TRANSMISSION 12
+#define SLOT_THICKNESS 13
+#define SLOT_IRIDESCENCE 14
+#define SLOT_IRIDESCENCE_THICKNESS 15
+#define SLOT_ANISOTROPY 16
+#define SLOT_COUNT 17
 
 uniform vec4 u_base_color;        // linear
 uniform float u_metallic;
@@ -53,10 +66,10 @@ uniform sampler2D u_toksvig_texture;            // |mean of the covered normals|
 uniform sampler2D u_reference_normal_texture;   // rgb16f: the float reference
 #endif
 #ifdef HAS_UV1
-uniform int u_uv_set[5];
+uniform int u_uv_set[SLOT_COUNT];
 #endif
 #ifdef HAS_TEXTURE_TRANSFORM
-uniform mat3 u_uv_transform[5];                 // KHR_texture_transform, identity where absent
+uniform mat3 u_uv_transform[SLOT_COUNT];                 // KHR_texture_transform, identity where absent
 #endif
 
 out vec4 o_color;

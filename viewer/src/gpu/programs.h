@@ -47,7 +47,8 @@ typedef enum bvi_feature {
 /* The storage feature bit of a normal format (0 for RGB8). */
 uint32_t bvi_normal_format_feature(bv_normal_format format);
 
-/* Texture units, fixed so that the renderer and every variant agree. */
+/* Texture units, fixed so that the renderer and every variant agree (OpenGL 4.5 guarantees 16
+ * per stage; llvmpipe and desktop drivers have 32). */
 enum {
     BVI_UNIT_BASE_COLOR = 0,
     BVI_UNIT_NORMAL,
@@ -56,9 +57,28 @@ enum {
     BVI_UNIT_OCCLUSION,
     BVI_UNIT_EMISSIVE,
     BVI_UNIT_REFERENCE_NORMAL, /* the error view's rgb16f reference */
+    /* Image-based lighting. */
+    BVI_UNIT_ENVIRONMENT_SPECULAR = 7, /* GGX-prefiltered cube chain */
+    BVI_UNIT_ENVIRONMENT_SHEEN = 8,    /* Charlie-prefiltered cube chain */
+    BVI_UNIT_BRDF_LUT = 9,
+    /* The coat layers (ior, specular, clearcoat, sheen). */
+    BVI_UNIT_SPECULAR = 10,
+    BVI_UNIT_SPECULAR_COLOR = 11,
+    BVI_UNIT_CLEARCOAT = 12,
+    BVI_UNIT_CLEARCOAT_ROUGHNESS = 13,
+    BVI_UNIT_CLEARCOAT_NORMAL = 14,
+    BVI_UNIT_SHEEN_COLOR = 15,
+    BVI_UNIT_SHEEN_ROUGHNESS = 16,
+    /* The light-path layers (transmission, volume, iridescence, anisotropy). */
+    BVI_UNIT_TRANSMISSION = 17,
+    BVI_UNIT_THICKNESS = 18,
+    BVI_UNIT_IRIDESCENCE = 19,
+    BVI_UNIT_IRIDESCENCE_THICKNESS = 20,
+    BVI_UNIT_ANISOTROPY = 21,
+    BVI_UNIT_TRANSMISSION_FRAMEBUFFER = 22, /* the opaque scene behind, for refraction */
     /* Uploads bind (and unbind) through this unit, which no shader samples, so that making a
      * texture never disturbs the bindings of the draw being set up. */
-    BVI_UNIT_UPLOAD,
+    BVI_UNIT_UPLOAD = 23,
 };
 
 /* Vertex attribute locations, as in shaders/bump.vert. */

@@ -7,6 +7,7 @@
 #include "util/srgb.h"
 #include "gpu/programs.h"
 #include "camera.h"
+#include "material_slots.h"
 #include "scene_gpu.h"
 #include "texture/texture_detail.h"
 #include "target.h"
@@ -132,19 +133,36 @@ static void add_file_lights(const bvi_scene_data *data, light_uniforms *lights)
 
 /* ---- per draw -------------------------------------------------------------------------------- */
 
-static bool uses_uv1(const bvi_texture_ref *ref)
+/* Each slot's feature where its texture can be sampled: an image, a texture coordinate set the
+ * primitive has, and (for the normal map) a tangent frame and a format that maps. */
+static uint64_t texture_features(const bvi_material *material, const bvi_primitive *primitive,
+                                 const bv_view_desc *desc, uint64_t features)
 {
-    return ref->image >= 0 && ref->texcoord == 1;
-}
-
-/* The texture references of a material, in the shader's slot order (SLOT_* in bump.frag). */
-static void material_slots(const bvi_material *m, const bvi_texture_ref *slots[5])
-{
-    slots[0] = &m->base_color_texture;
-    slots[1] = &m->metallic_roughness_texture;
-    slots[2] = &m->normal_texture;
-    slots[3] = &m->occlusion_texture;
-    slots[4] = &m->emissive_texture;
+    bool has_uv[2] = {primitive->uv0 != NULL, primitive->uv1 != NULL};
+    bool frame = (desc->derivative_tangents || primitive->tangents) && primitive->normals;
+    int count = 0;
+    const bvi_material_slot *slots = bvi_material_slots(&count);
+    uint64_t sampled = 0;
+    for (int s = 0; s < count; s++) {
+        const bvi_texture_ref *ref = bvi_material_slot_ref(material, &slots[s]);
+        bool usable = ref->image >= 0 && ref->texcoord >= 0 && ref->texcoord <= 1 &&
+                      has_uv[ref->texcoord] && (features & slots[s].needs) == slots[s].needs;
+        if (slots[s].normal_map) {
+            usable = usable && frame && desc->normal_format != BV_NORMAL_FORMAT_NONE;
+        }
+        if (!usable) {
+            continue;
+        }
+        sampled |= slots[s].feature;
+        features |= ref->texcoord == 1 ? BVI_FEATURE_UV1 : 0;
+        features |= ref->transform.present ? BVI_FEATURE_TEXTURE_TRANSFORM : 0;
+    }
+    if (sampled & BVI_FEATURE_NORMAL_MAP) {
+        sampled |= bvi_normal_format_feature(desc->normal_format);
+        sampled |= desc->derivative_tangents ? BVI_FEATURE_DERIVATIVE_TBN : 0;
+        sampled |= desc->toksvig ? BVI_FEATURE_TOKSVIG : 0;
+    }
+    return features | sampled;
 }
 
 static uint64_t draw_features(const bvi_material *material, const bvi_primitive *primitive,
@@ -155,34 +173,13 @@ static uint64_t draw_features(const bvi_material *material, const bvi_primitive 
     features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_ACES ? BVI_FEATURE_TONE_MAP_ACES : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_NONE ? BVI_FEATURE_TONE_MAP_NONE : 0;
-    bool has_uv[2] = {primitive->uv0 != NULL, primitive->uv1 != NULL};
-#define TEXTURE_USABLE(ref) ((ref).image >= 0 && (ref).texcoord >= 0 && (ref).texcoord <= 1 && has_uv[(ref).texcoord])
-    bool frame = desc->derivative_tangents || primitive->tangents;
-    if (TEXTURE_USABLE(material->normal_texture) && frame && primitive->normals &&
-        desc->normal_format != BV_NORMAL_FORMAT_NONE) {
-        features |= BVI_FEATURE_NORMAL_MAP | bvi_normal_format_feature(desc->normal_format);
-        features |= desc->derivative_tangents ? BVI_FEATURE_DERIVATIVE_TBN : 0;
-        features |= desc->toksvig ? BVI_FEATURE_TOKSVIG : 0;
-    }
-    features |= TEXTURE_USABLE(material->base_color_texture) ? BVI_FEATURE_BASE_COLOR_TEXTURE : 0;
-    if (pbr && TEXTURE_USABLE(material->metallic_roughness_texture)) {
-        features |= BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE;
-    }
-    features |= TEXTURE_USABLE(material->occlusion_texture) ? BVI_FEATURE_OCCLUSION_TEXTURE : 0;
-    features |= TEXTURE_USABLE(material->emissive_texture) ? BVI_FEATURE_EMISSIVE_TEXTURE : 0;
-#undef TEXTURE_USABLE
     features |= primitive->colors ? BVI_FEATURE_VERTEX_COLOR : 0;
-    const bvi_texture_ref *slots[5];
-    material_slots(material, slots);
-    for (int s = 0; s < 5; s++) {
-        features |= (uses_uv1(slots[s]) && primitive->uv1) ? BVI_FEATURE_UV1 : 0;
-        features |= (slots[s]->image >= 0 && slots[s]->transform.present) ? BVI_FEATURE_TEXTURE_TRANSFORM : 0;
-    }
     features |= material->alpha_mode == BVI_ALPHA_MASK ? BVI_FEATURE_ALPHA_MASK : 0;
     features |= material->alpha_mode == BVI_ALPHA_BLEND ? BVI_FEATURE_ALPHA_BLEND : 0;
     features |= material->unlit ? BVI_FEATURE_UNLIT : 0;
     features |= material->double_sided ? BVI_FEATURE_DOUBLE_SIDED : 0;
-    return features;
+    /* The layers' own bits come first: a layer's textures are sampled only where it is drawn. */
+    return texture_features(material, primitive, desc, features);
 }
 
 static GLint gl_wrap(bvi_wrap wrap)
@@ -272,22 +269,16 @@ static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_r
 static bv_result bind_material_textures(const texture_use *use, const bvi_material *m,
                                         uint64_t features)
 {
+    int count = 0;
+    const bvi_material_slot *slots = bvi_material_slots(&count);
     bv_result result = BV_SUCCESS;
-    if (features & BVI_FEATURE_NORMAL_MAP) {
-        result = bind_normal_texture(use, &m->normal_texture);
-    }
-    if (result == BV_SUCCESS && (features & BVI_FEATURE_BASE_COLOR_TEXTURE)) {
-        result = bind_color_texture(use, &m->base_color_texture, BVI_SRGB, BVI_UNIT_BASE_COLOR);
-    }
-    if (result == BV_SUCCESS && (features & BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE)) {
-        result = bind_color_texture(use, &m->metallic_roughness_texture, BVI_LINEAR,
-                                    BVI_UNIT_METALLIC_ROUGHNESS);
-    }
-    if (result == BV_SUCCESS && (features & BVI_FEATURE_OCCLUSION_TEXTURE)) {
-        result = bind_color_texture(use, &m->occlusion_texture, BVI_LINEAR, BVI_UNIT_OCCLUSION);
-    }
-    if (result == BV_SUCCESS && (features & BVI_FEATURE_EMISSIVE_TEXTURE)) {
-        result = bind_color_texture(use, &m->emissive_texture, BVI_SRGB, BVI_UNIT_EMISSIVE);
+    for (int s = 0; s < count && result == BV_SUCCESS; s++) {
+        if (!(features & slots[s].feature)) {
+            continue;
+        }
+        const bvi_texture_ref *ref = bvi_material_slot_ref(m, &slots[s]);
+        result = slots[s].normal_map ? bind_normal_texture(use, ref)
+                                     : bind_color_texture(use, ref, slots[s].space, (GLenum)slots[s].unit);
     }
     return result;
 }
@@ -320,16 +311,17 @@ static void set_material_uniforms(const bvi_program *p, const bvi_material *m)
     }
     glUniform3fv(p->u_emissive, 1, emissive);
     glUniform1f(p->u_alpha_cutoff, m->alpha_cutoff);
-    const bvi_texture_ref *slots[5];
-    material_slots(m, slots);
-    GLint sets[5];
-    float transforms[5][9];
-    for (int s = 0; s < 5; s++) {
-        sets[s] = slots[s]->texcoord == 1 ? 1 : 0;
-        texture_transform_matrix(&slots[s]->transform, transforms[s]);
+    int count = 0;
+    const bvi_material_slot *slots = bvi_material_slots(&count);
+    GLint sets[BVI_MAX_MATERIAL_SLOTS];
+    float transforms[BVI_MAX_MATERIAL_SLOTS][9];
+    for (int s = 0; s < count; s++) {
+        const bvi_texture_ref *ref = bvi_material_slot_ref(m, &slots[s]);
+        sets[s] = ref->texcoord == 1 ? 1 : 0;
+        texture_transform_matrix(&ref->transform, transforms[s]);
     }
-    glUniform1iv(p->u_uv_set, 5, sets);
-    glUniformMatrix3fv(p->u_uv_transform, 5, GL_FALSE, &transforms[0][0]);
+    glUniform1iv(p->u_uv_set, count, sets);
+    glUniformMatrix3fv(p->u_uv_transform, count, GL_FALSE, &transforms[0][0]);
 }
 
 static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
