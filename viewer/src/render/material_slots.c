@@ -1,16 +1,16 @@
 #include "material_slots.h"
 
-/* Slot order is bump.frag's SLOT_* order. The base layer's five come first. */
+/* The base layer's five; each layer adds its own rows. */
 static const bvi_material_slot slots[] = {
-    {offsetof(bvi_material, base_color_texture), BVI_SRGB, BVI_UNIT_BASE_COLOR,
+    {0, offsetof(bvi_material, base_color_texture), BVI_SRGB, BVI_UNIT_BASE_COLOR,
      BVI_FEATURE_BASE_COLOR_TEXTURE, 0, false},
-    {offsetof(bvi_material, metallic_roughness_texture), BVI_LINEAR, BVI_UNIT_METALLIC_ROUGHNESS,
+    {1, offsetof(bvi_material, metallic_roughness_texture), BVI_LINEAR, BVI_UNIT_METALLIC_ROUGHNESS,
      BVI_FEATURE_METALLIC_ROUGHNESS_TEXTURE, BVI_FEATURE_SHADING_PBR, false},
-    {offsetof(bvi_material, normal_texture), BVI_LINEAR, BVI_UNIT_NORMAL, BVI_FEATURE_NORMAL_MAP, 0,
+    {2, offsetof(bvi_material, normal_texture), BVI_LINEAR, BVI_UNIT_NORMAL, BVI_FEATURE_NORMAL_MAP, 0,
      true},
-    {offsetof(bvi_material, occlusion_texture), BVI_LINEAR, BVI_UNIT_OCCLUSION,
+    {3, offsetof(bvi_material, occlusion_texture), BVI_LINEAR, BVI_UNIT_OCCLUSION,
      BVI_FEATURE_OCCLUSION_TEXTURE, 0, false},
-    {offsetof(bvi_material, emissive_texture), BVI_SRGB, BVI_UNIT_EMISSIVE,
+    {4, offsetof(bvi_material, emissive_texture), BVI_SRGB, BVI_UNIT_EMISSIVE,
      BVI_FEATURE_EMISSIVE_TEXTURE, 0, false},
 };
 

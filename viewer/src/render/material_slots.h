@@ -15,6 +15,7 @@
 #define BVI_MAX_MATERIAL_SLOTS 17
 
 typedef struct bvi_material_slot {
+    int slot;                /* SLOT_* in bump.frag: the index into u_uv_set and u_uv_transform */
     size_t offset;           /* offsetof(bvi_material, <the bvi_texture_ref>) */
     bvi_color_space space;
     int unit;                /* BVI_UNIT_* */
@@ -24,7 +25,7 @@ typedef struct bvi_material_slot {
     bool normal_map;         /* bound through the normal-map path (storage formats, Toksvig) */
 } bvi_material_slot;
 
-/* The rows, in slot order. */
+/* The rows, in any order (each names its slot). */
 const bvi_material_slot *bvi_material_slots(int *out_count);
 
 static inline const bvi_texture_ref *bvi_material_slot_ref(const bvi_material *m,

@@ -313,15 +313,18 @@ static void set_material_uniforms(const bvi_program *p, const bvi_material *m)
     glUniform1f(p->u_alpha_cutoff, m->alpha_cutoff);
     int count = 0;
     const bvi_material_slot *slots = bvi_material_slots(&count);
-    GLint sets[BVI_MAX_MATERIAL_SLOTS];
-    float transforms[BVI_MAX_MATERIAL_SLOTS][9];
+    GLint sets[BVI_MAX_MATERIAL_SLOTS] = {0};
+    float transforms[BVI_MAX_MATERIAL_SLOTS][9] = {{0}};
+    int used = 0;
     for (int s = 0; s < count; s++) {
         const bvi_texture_ref *ref = bvi_material_slot_ref(m, &slots[s]);
-        sets[s] = ref->texcoord == 1 ? 1 : 0;
-        texture_transform_matrix(&ref->transform, transforms[s]);
+        int slot = slots[s].slot;
+        sets[slot] = ref->texcoord == 1 ? 1 : 0;
+        texture_transform_matrix(&ref->transform, transforms[slot]);
+        used = slot + 1 > used ? slot + 1 : used;
     }
-    glUniform1iv(p->u_uv_set, count, sets);
-    glUniformMatrix3fv(p->u_uv_transform, count, GL_FALSE, &transforms[0][0]);
+    glUniform1iv(p->u_uv_set, used, sets);
+    glUniformMatrix3fv(p->u_uv_transform, used, GL_FALSE, &transforms[0][0]);
 }
 
 static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
