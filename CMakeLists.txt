@@ -37,11 +37,10 @@ if(BV_SANITIZE)
 endif()
 
 # Shaders are embedded into the binary so that it runs from any directory.
-set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
-               ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl ${CMAKE_SOURCE_DIR}/shaders/pbr.glsl
-               ${CMAKE_SOURCE_DIR}/shaders/surface_frame.glsl
-               ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag
-               ${CMAKE_SOURCE_DIR}/shaders/resolve.frag)
+# Every file in shaders/, each as bvi_shader_<name>_<extension> (gpu/shader_sources.h).
+file(GLOB BV_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
+     ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
+list(SORT BV_SHADERS)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
 string(REPLACE ";" "|" BV_SHADER_ARGUMENT "${BV_SHADERS}")
 add_custom_command(

@@ -1,5 +1,6 @@
 // Fragment stage of both shading models. SHADING_PBR: the glTF metallic-roughness BRDF (pbr.glsl)
-// with punctual lights and tone mapping; otherwise the lecture's surface-space Blinn-Phong. Both
+// with punctual lights, the environment (ibl.glsl) or a uniform ambient, and tone mapping
+// (tone_map.glsl); otherwise the lecture's surface-space Blinn-Phong. Both
 // share one normal-map decode (normal_decode.glsl) and one TBN construction (surface_frame.glsl).
 // Only the features the primitive uses are compiled in (the renderer prepends their #defines);
 // VIEW_* replaces the lit colour by a debug view.
@@ -39,7 +40,6 @@ uniform float u_occlusion_strength;
 uniform vec3 u_emissive;          // factor times KHR_materials_emissive_strength
 uniform float u_alpha_cutoff;
 uniform float u_shininess;        // Blinn-Phong exponent
-uniform float u_ambient;
 uniform float u_exposure;          // 2^EV, PBR only
 uniform vec3 u_eye_position;      // world space
 uniform float u_error_scale;      // degrees at the top of the error view's scale
@@ -212,8 +212,14 @@ void main()
     float alpha_toksvig = sqrt(roughness * roughness * roughness * roughness + (1.0 - na) / na);
     roughness = sqrt(min(alpha_toksvig, 1.0));
 #endif
-    bv_pbr_surface s = bv_pbr_surface(base.rgb, clamp(metallic, 0.0, 1.0), roughness * roughness, n, v);
+    bv_pbr_surface s = bv_pbr_surface_make(base.rgb, clamp(metallic, 0.0, 1.0), roughness, n, v);
+    // Occlusion darkens the light from all around (environment or ambient), not the punctual
+    // lights, as in the Sample Viewer.
+#ifdef ENVIRONMENT
+    vec3 color = bv_pbr_environment(s) * occlusion;
+#else
     vec3 color = bv_pbr_ambient(s, u_ambient) * occlusion;
+#endif
     for (int i = 0; i < u_light_count; i++) {
         vec3 l, radiance;
         light_at(i, v_world_position, l, radiance);
@@ -222,13 +228,7 @@ void main()
     }
     color += emissive;
     color *= u_exposure;
-#if defined(TONE_MAP_ACES)
-    o_color = vec4(bv_tone_map_aces(color), base.a);
-#elif defined(TONE_MAP_NONE)
-    o_color = vec4(clamp(color, 0.0, 1.0), base.a);
-#else
-    o_color = vec4(bv_tone_map_neutral(color), base.a);
-#endif
+    o_color = vec4(bv_tone_map(color), base.a);
 #else
     // The lecture's Blinn-Phong, with the key light (light 0). step(0, N.L) with the geometric
     // normal kills light from behind the surface, which a perturbed normal alone would let

@@ -9,7 +9,18 @@ struct bv_pbr_surface {
     float metallic;
     float alpha;      // roughness squared (the "perceptual" roughness, squared: Appendix B)
     vec3 n, v;        // shading normal and direction toward the eye, unit
+    float perceptual_roughness;
+    // The dielectric's reflectance at normal incidence and its specular weight (the defaults:
+    // 0.04 and 1, i.e. ior 1.5; KHR_materials_ior and _specular change them).
+    vec3 f0_dielectric;
+    float specular_weight;
 };
+
+bv_pbr_surface bv_pbr_surface_make(vec3 base, float metallic, float perceptual_roughness, vec3 n, vec3 v)
+{
+    return bv_pbr_surface(base, metallic, perceptual_roughness * perceptual_roughness, n, v,
+                          perceptual_roughness, vec3(0.04), 1.0);
+}
 
 // Appendix B.3.2: F = F0 + (1 - F0) (1 - |V.H|)^5
 vec3 bv_fresnel(vec3 f0, float v_dot_h)
@@ -43,7 +54,7 @@ vec3 bv_pbr_light(bv_pbr_surface s, vec3 l, vec3 radiance)
     float n_dot_v = clamp(abs(dot(s.n, s.v)), 1e-4, 1.0);
     float n_dot_h = clamp(dot(s.n, h), 0.0, 1.0);
     float v_dot_h = clamp(dot(s.v, h), 0.0, 1.0);
-    vec3 f0 = mix(vec3(0.04), s.base, s.metallic);
+    vec3 f0 = mix(s.f0_dielectric, s.base, s.metallic);
     vec3 f = bv_fresnel(f0, v_dot_h);
     vec3 c_diff = mix(s.base, vec3(0.0), s.metallic);
     vec3 diffuse = (1.0 - f) * c_diff / BV_PI;
@@ -52,7 +63,7 @@ vec3 bv_pbr_light(bv_pbr_surface s, vec3 l, vec3 radiance)
     return (diffuse + specular) * radiance * n_dot_l;
 }
 
-// The ambient term when the scene brings no environment: a uniform sky of `level`, diffuse from
+// The ambient term when the view has no environment: a uniform sky of `level`, diffuse from
 // c_diff and specular from the Fresnel at normal incidence blended toward 1 at grazing angles.
 vec3 bv_pbr_ambient(bv_pbr_surface s, float level)
 {
@@ -62,37 +73,18 @@ vec3 bv_pbr_ambient(bv_pbr_surface s, float level)
     return level * ((1.0 - f) * c_diff + f * (1.0 - 0.7 * s.alpha));
 }
 
-// ACES filmic, Stephen Hill's fit of the RRT and ODT (the Khronos Sample Viewer's TONEMAP_ACES):
-// into ACES's AP1 space with the RRT's saturation, the fitted curve, back to linear sRGB.
-vec3 bv_tone_map_aces(vec3 color)
+// Light from the environment (ibl.glsl) reflected toward the eye, as glTF's Appendix B mixes
+// the lobes: the dielectric's diffuse and specular blended by its Fresnel (the light a lobe does
+// not reflect goes to the other, so energy is conserved), mixed with the metal's by metallic.
+vec3 bv_pbr_environment(bv_pbr_surface s)
 {
-    const mat3 to_ap1 = mat3(0.59719, 0.07600, 0.02840,
-                             0.35458, 0.90834, 0.13383,
-                             0.04823, 0.01566, 0.83777);
-    const mat3 from_ap1 = mat3(1.60475, -0.10208, -0.00327,
-                               -0.53108, 1.10813, -0.07276,
-                               -0.07367, -0.00605, 1.07602);
-    vec3 v = to_ap1 * color;
-    v = (v * (v + 0.0245786) - 0.000090537) / (v * (0.983729 * v + 0.4329510) + 0.238081);
-    return clamp(from_ap1 * v, 0.0, 1.0);
-}
-
-// Khronos PBR Neutral tone mapping (Khronos 3D Commerce, 2024): colours up to 0.76 pass
-// unchanged, so base colours render as authored; brighter ones roll off toward white.
-vec3 bv_tone_map_neutral(vec3 color)
-{
-    const float start = 0.8 - 0.04;
-    const float desaturation = 0.15;
-    float x = min(color.r, min(color.g, color.b));
-    float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
-    color -= offset;
-    float peak = max(color.r, max(color.g, color.b));
-    if (peak < start) {
-        return color;
-    }
-    const float d = 1.0 - start;
-    float new_peak = 1.0 - d * d / (peak + d - start);
-    color *= new_peak / peak;
-    float g = 1.0 - 1.0 / (desaturation * (peak - new_peak) + 1.0);
-    return mix(color, vec3(new_peak), g);
+    float n_dot_v = clamp(abs(dot(s.n, s.v)), 1e-4, 1.0);
+    vec3 r = reflect(-s.v, s.n);
+    vec3 specular = bv_ibl_specular(r, s.perceptual_roughness);
+    vec3 diffuse = bv_ibl_irradiance(s.n) * s.base;
+    vec3 f_dielectric = bv_ibl_ggx_fresnel(n_dot_v, s.perceptual_roughness, s.f0_dielectric,
+                                           s.specular_weight);
+    vec3 f_metal = bv_ibl_ggx_fresnel(n_dot_v, s.perceptual_roughness, s.base, 1.0);
+    vec3 dielectric = mix(diffuse, specular, f_dielectric);
+    return mix(dielectric, specular * f_metal, s.metallic);
 }

@@ -35,6 +35,9 @@ struct bv_environment {
      * Y22 (x^2 - y^2) and the usual constants 0.282095, 0.488603, 1.092548, 0.315392, 0.546274. */
     float sh[9][3];
     char *name; /* the file's path, or "neutral" */
+    /* Unique in the process (never reused, unlike an address): contexts keep what they uploaded
+     * under it. */
+    uint64_t id;
     bv_environment_stats stats;
 };
 

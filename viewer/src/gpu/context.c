@@ -15,6 +15,7 @@ struct bv_context {
     bvi_log_sink log;
     bvi_gl_caps caps;
     bvi_program_cache programs;
+    bvi_lighting_cache lighting;
 };
 
 static void copy_string(char *destination, size_t size, const char *source)
@@ -69,6 +70,7 @@ void bv_context_destroy(bv_context *context)
     }
     if (bvi_context_make_current(context) == BV_SUCCESS) {
         bvi_program_cache_release(&context->programs);
+        bvi_lighting_cache_release(&context->lighting);
     }
     context->backend->destroy(context->state);
     free(context);
@@ -112,4 +114,9 @@ const bvi_log_sink *bvi_context_log(const bv_context *context)
 bvi_program_cache *bvi_context_programs(bv_context *context)
 {
     return &context->programs;
+}
+
+bvi_lighting_cache *bvi_context_lighting(bv_context *context)
+{
+    return &context->lighting;
 }

@@ -9,6 +9,7 @@
 
 #include "bumpview.h"
 #include "gl.h"
+#include "lighting.h"
 #include "programs.h"
 #include "util/log.h"
 
@@ -47,5 +48,7 @@ const bvi_gl_caps *bvi_context_caps(const bv_context *context);
 const bvi_log_sink *bvi_context_log(const bv_context *context);
 /* The shader programs built in this context (programs.h). */
 bvi_program_cache *bvi_context_programs(bv_context *context);
+/* Its image-based lighting textures and sky programs (lighting.h). */
+bvi_lighting_cache *bvi_context_lighting(bv_context *context);
 
 #endif

@@ -31,6 +31,8 @@ static const struct {
     {BVI_FEATURE_SHADING_PBR, "#define SHADING_PBR 1\n"},
     {BVI_FEATURE_TONE_MAP_ACES, "#define TONE_MAP_ACES 1\n"},
     {BVI_FEATURE_TONE_MAP_NONE, "#define TONE_MAP_NONE 1\n"},
+    {BVI_FEATURE_TONE_MAP_AGX, "#define TONE_MAP_AGX 1\n"},
+    {BVI_FEATURE_ENVIRONMENT, "#define ENVIRONMENT 1\n"},
 };
 
 /* By bv_debug_view; lit needs none. */
@@ -181,6 +183,11 @@ static void find_uniforms(bvi_program *program)
     FIND(u_light_radiance);
     FIND(u_light_range);
     FIND(u_light_cone);
+    FIND(u_environment_specular_lod);
+    FIND(u_environment_sheen_lod);
+    FIND(u_environment_sh);
+    FIND(u_environment_intensity);
+    FIND(u_environment_rotation);
 #undef FIND
     /* Samplers never change unit, so they are set once here rather than per draw. */
     static const struct {
@@ -194,6 +201,9 @@ static void find_uniforms(bvi_program *program)
         {"u_occlusion_texture", BVI_UNIT_OCCLUSION},
         {"u_emissive_texture", BVI_UNIT_EMISSIVE},
         {"u_reference_normal_texture", BVI_UNIT_REFERENCE_NORMAL},
+        {"u_brdf_lut", BVI_UNIT_BRDF_LUT},
+        {"u_environment_specular", BVI_UNIT_ENVIRONMENT_SPECULAR},
+        {"u_environment_sheen", BVI_UNIT_ENVIRONMENT_SHEEN},
     };
     glUseProgram(id);
     for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {
@@ -226,7 +236,8 @@ static bv_result build_program(const bvi_program_cache *cache, uint64_t features
     const char *version = cache->glsl_version_line;
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
     const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
-                                            bvi_shader_pbr_glsl, bvi_shader_bump_frag, NULL};
+                                            bvi_shader_ibl_glsl, bvi_shader_pbr_glsl,
+                                            bvi_shader_tone_map_glsl, bvi_shader_bump_frag, NULL};
     const char *vertex_parts[32], *fragment_parts[32];
     GLsizei vertex_count = collect_parts(version, features, vertex_sources, vertex_parts);
     GLsizei fragment_count = collect_parts(version, features, fragment_sources, fragment_parts);

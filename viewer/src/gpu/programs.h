@@ -103,6 +103,8 @@ typedef struct bvi_program {
     GLint u_uv_set, u_uv_transform;
     GLint u_light_count, u_light_type, u_light_position, u_light_direction, u_light_radiance;
     GLint u_light_range, u_light_cone;
+    GLint u_environment_specular_lod, u_environment_sheen_lod, u_environment_sh;
+    GLint u_environment_intensity, u_environment_rotation;
 } bvi_program;
 
 /* One shader stage from its source parts (the #version line first), or 0 with the log in

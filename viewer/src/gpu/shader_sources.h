@@ -16,5 +16,11 @@ extern const char bvi_shader_normal_check_frag[];
 extern const char bvi_shader_resolve_frag[];
 extern const char bvi_shader_pbr_glsl[];
 extern const char bvi_shader_surface_frame_glsl[];
+/* Image-based lighting and the tone maps (bump.frag and the sky). */
+extern const char bvi_shader_ibl_glsl[];
+extern const char bvi_shader_tone_map_glsl[];
+/* The environment drawn behind the scene (render/sky.c). */
+extern const char bvi_shader_sky_vert[];
+extern const char bvi_shader_sky_frag[];
 
 #endif

@@ -8,6 +8,7 @@
 #include "gpu/programs.h"
 #include "camera.h"
 #include "material_slots.h"
+#include "view_lighting.h"
 #include "scene_gpu.h"
 #include "texture/texture_detail.h"
 #include "target.h"
@@ -42,6 +43,7 @@ typedef struct view_setup {
     bvi_view_matrices camera;
     float shininess, error_scale;
     light_uniforms lights; /* the file's (PBR) or the key light */
+    bvi_view_lighting lighting;
 } view_setup;
 
 static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
@@ -76,6 +78,12 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
         (unsigned)desc->tone_map >= BV_TONE_MAP_COUNT) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "exposure %g EV (at most 64 either way) or tone "
                         "map %d", (double)desc->exposure_ev, (int)desc->tone_map);
+    }
+    if (!isfinite(desc->environment_intensity) || desc->environment_intensity < 0.0f ||
+        !isfinite(desc->environment_rotation_deg) || (unsigned)desc->sky >= BV_SKY_COUNT) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "environment intensity %g (finite, >= 0), rotation "
+                        "%g degrees (finite) or sky %d", (double)desc->environment_intensity,
+                        (double)desc->environment_rotation_deg, (int)desc->sky);
     }
     if ((unsigned)desc->normal_format >= BV_NORMAL_FORMAT_COUNT ||
         (unsigned)desc->view >= BV_VIEW_COUNT ||
@@ -173,6 +181,8 @@ static uint64_t draw_features(const bvi_material *material, const bvi_primitive 
     features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_ACES ? BVI_FEATURE_TONE_MAP_ACES : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_NONE ? BVI_FEATURE_TONE_MAP_NONE : 0;
+    features |= pbr && desc->tone_map == BV_TONE_MAP_AGX ? BVI_FEATURE_TONE_MAP_AGX : 0;
+    features |= pbr && desc->environment ? BVI_FEATURE_ENVIRONMENT : 0;
     features |= primitive->colors ? BVI_FEATURE_VERTEX_COLOR : 0;
     features |= material->alpha_mode == BVI_ALPHA_MASK ? BVI_FEATURE_ALPHA_MASK : 0;
     features |= material->alpha_mode == BVI_ALPHA_BLEND ? BVI_FEATURE_ALPHA_BLEND : 0;
@@ -345,6 +355,9 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
     glUniform3fv(p->u_light_radiance, l->count, &l->radiance[0][0]);
     glUniform1fv(p->u_light_range, l->count, l->range);
     glUniform2fv(p->u_light_cone, l->count, &l->cone[0][0]);
+    if (p->features & BVI_FEATURE_ENVIRONMENT) {
+        bvi_view_lighting_set_uniforms(p, &setup->lighting);
+    }
 }
 
 /* Attributes a primitive lacks read these constants (generic attributes are not VAO state). */
@@ -543,7 +556,7 @@ static void setup_view(const bv_target *target, const bv_scene *scene, const bv_
      * lights instead when it has any. */
     if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {
         add_file_lights(&scene->data, &setup->lights);
-    } else {
+    } else if (!desc->no_key_light) {
         add_key_light(desc, &setup->lights);
     }
 }
@@ -555,6 +568,7 @@ static void clear_target(const bv_target *target, const bv_view_desc *desc)
     glViewport(0, 0, target->width, target->height);
     glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); /* the environment's rough levels are a few texels wide */
     glCullFace(GL_BACK);
     if (desc->transparent_background) {
         glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -600,6 +614,15 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     view_setup setup;
     setup_view(target, scene, desc, &setup);
     clear_target(target, desc);
+    result = bvi_view_lighting_begin(target->context, desc, &setup.lighting);
+    if (result == BV_SUCCESS) {
+        result = bvi_view_lighting_draw_sky(target->context, &setup.lighting, desc,
+                                            setup.camera.view_projection);
+    }
+    if (result != BV_SUCCESS) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return result;
+    }
     if (!target->timer_query) {
         glGenQueries(1, &target->timer_query);
     }

@@ -140,3 +140,36 @@ void bvi_mat4_orthographic(float half_width, float half_height, float near_z, fl
     out[14] = (far_z + near_z) / (near_z - far_z);
     out[15] = 1.0f;
 }
+
+/* Cramer's rule by 2x2 sub-determinants (the expansion of the Laplace theorem on row pairs). */
+bool bvi_mat4_inverse(const float m[16], float out[16])
+{
+    float s0 = m[0] * m[5] - m[4] * m[1], s1 = m[0] * m[6] - m[4] * m[2];
+    float s2 = m[0] * m[7] - m[4] * m[3], s3 = m[1] * m[6] - m[5] * m[2];
+    float s4 = m[1] * m[7] - m[5] * m[3], s5 = m[2] * m[7] - m[6] * m[3];
+    float c5 = m[10] * m[15] - m[14] * m[11], c4 = m[9] * m[15] - m[13] * m[11];
+    float c3 = m[9] * m[14] - m[13] * m[10], c2 = m[8] * m[15] - m[12] * m[11];
+    float c1 = m[8] * m[14] - m[12] * m[10], c0 = m[8] * m[13] - m[12] * m[9];
+    float det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+    if (det == 0.0f || !isfinite(det)) {
+        return false;
+    }
+    float k = 1.0f / det;
+    out[0] = (m[5] * c5 - m[6] * c4 + m[7] * c3) * k;
+    out[1] = (-m[1] * c5 + m[2] * c4 - m[3] * c3) * k;
+    out[2] = (m[13] * s5 - m[14] * s4 + m[15] * s3) * k;
+    out[3] = (-m[9] * s5 + m[10] * s4 - m[11] * s3) * k;
+    out[4] = (-m[4] * c5 + m[6] * c2 - m[7] * c1) * k;
+    out[5] = (m[0] * c5 - m[2] * c2 + m[3] * c1) * k;
+    out[6] = (-m[12] * s5 + m[14] * s2 - m[15] * s1) * k;
+    out[7] = (m[8] * s5 - m[10] * s2 + m[11] * s1) * k;
+    out[8] = (m[4] * c4 - m[5] * c2 + m[7] * c0) * k;
+    out[9] = (-m[0] * c4 + m[1] * c2 - m[3] * c0) * k;
+    out[10] = (m[12] * s4 - m[13] * s2 + m[15] * s0) * k;
+    out[11] = (-m[8] * s4 + m[9] * s2 - m[11] * s0) * k;
+    out[12] = (-m[4] * c3 + m[5] * c1 - m[6] * c0) * k;
+    out[13] = (m[0] * c3 - m[1] * c1 + m[2] * c0) * k;
+    out[14] = (-m[12] * s3 + m[13] * s1 - m[14] * s0) * k;
+    out[15] = (m[8] * s3 - m[9] * s1 + m[10] * s0) * k;
+    return true;
+}
