@@ -87,6 +87,34 @@ target_compile_options(bumpview_glue PRIVATE ${BV_WARNINGS})
 set_source_files_properties(third_party_glue/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(bumpview_glue PRIVATE draco::draco nlohmann_json::nlohmann_json)
 
+# The neutral studio's prefiltered environment and the split-sum lookup table are made at build
+# time by a program that links the core's own environment code (viewer/bake/), and compiled into
+# the core as C arrays, so that no run computes them.
+set(BV_BAKE_SOURCES
+    viewer/bake/environment_bake.c
+    viewer/src/environment/brdf_lut.c
+    viewer/src/environment/cube_map.c
+    viewer/src/environment/neutral_studio.c
+    viewer/src/environment/panorama.c
+    viewer/src/environment/prefilter.c
+    viewer/src/environment/spherical_harmonics.c
+    viewer/src/normalmap/half_float.c
+    viewer/src/util/error.c
+    viewer/src/util/large_alloc.c
+    viewer/src/util/parallel.c)
+add_executable(environment_bake ${BV_BAKE_SOURCES})
+target_include_directories(environment_bake PRIVATE viewer/include viewer/src)
+target_compile_definitions(environment_bake PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_options(environment_bake PRIVATE ${BV_WARNINGS})
+target_link_libraries(environment_bake PRIVATE Threads::Threads m)
+set(BV_ENVIRONMENT_C ${CMAKE_BINARY_DIR}/generated/environment_embedded.c)
+add_custom_command(
+    OUTPUT ${BV_ENVIRONMENT_C}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+    COMMAND environment_bake ${BV_ENVIRONMENT_C}
+    DEPENDS environment_bake
+    COMMENT "Prefiltering the neutral environment and the split-sum LUT")
+
 # The static core library: viewer/src + the glue.
 # Every C file under viewer/src: the stage folders (docs/architecture.md).
 file(GLOB_RECURSE BV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/src/*.c)
@@ -94,6 +122,7 @@ add_library(bumpview_core STATIC
     ${BV_CORE_SOURCES}
     ${BV_SHADER_C}
     ${BV_OIIO_BLOB_C}
+    ${BV_ENVIRONMENT_C}
     $<TARGET_OBJECTS:bumpview_glue>)
 target_include_directories(bumpview_core
     PUBLIC viewer/include

@@ -78,6 +78,48 @@ int read_file(const char *path, void *(*alloc)(size_t), int *width, int *height,
     return 0;
 }
 
+// Float RGB for environment maps: the channels read as float in one call, a grey image's one
+// channel then spread over three from the end backwards (in place).
+int read_float_file(const char *path, uint32_t max_side, void *(*alloc)(size_t), int *width,
+                    int *height, float **pixels, char *error, size_t error_size)
+{
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
+    if (!input) {
+        set_error(error, error_size, OIIO::geterror());
+        return -1;
+    }
+    const OIIO::ImageSpec &spec = input->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth != 1) {
+        set_error(error, error_size, "image of " + std::to_string(spec.width) + "x" +
+                                         std::to_string(spec.height) + "x" + std::to_string(spec.depth) +
+                                         " with " + std::to_string(spec.nchannels) + " channels");
+        return -1;
+    }
+    *width = spec.width;
+    *height = spec.height;
+    if (uint32_t(spec.width) > max_side || uint32_t(spec.height) > max_side) {
+        return -2;
+    }
+    int kept = spec.nchannels >= 3 ? 3 : 1;
+    size_t count = size_t(spec.width) * size_t(spec.height);
+    float *out = static_cast<float *>(alloc(count * 3 * sizeof(float)));
+    if (!out) {
+        set_error(error, error_size, "out of memory");
+        return -1;
+    }
+    *pixels = out; // the caller frees it, on failure too
+    if (!input->read_image(0, 0, 0, kept, OIIO::TypeDesc::FLOAT, out)) {
+        set_error(error, error_size, last_error(input->geterror()));
+        return -1;
+    }
+    if (kept == 1) {
+        for (size_t i = count; i-- > 0;) {
+            out[i * 3] = out[i * 3 + 1] = out[i * 3 + 2] = out[i];
+        }
+    }
+    return 0;
+}
+
 int write_file(const char *path, const char *temp_path, int width, int height, int channels,
                const uint8_t *pixels, char *error, size_t error_size)
 {
@@ -119,10 +161,22 @@ int write_guarded(const char *path, const char *temp_path, int width, int height
     }
 }
 
+int read_float_guarded(const char *path, uint32_t max_side, void *(*alloc)(size_t), int *width,
+                       int *height, float **pixels, char *error, size_t error_size)
+{
+    try {
+        return read_float_file(path, max_side, alloc, width, height, pixels, error, error_size);
+    } catch (const std::exception &exception) {
+        set_error(error, error_size, exception.what());
+        return -1;
+    }
+}
+
 } // namespace
 
 extern "C" __attribute__((visibility("default"))) const bvi_oiio_module *bvi_oiio_module_get(void)
 {
-    static const bvi_oiio_module module = {BVI_OIIO_MODULE_VERSION, read_guarded, write_guarded};
+    static const bvi_oiio_module module = {BVI_OIIO_MODULE_VERSION, read_guarded, write_guarded,
+                                             read_float_guarded};
     return &module;
 }

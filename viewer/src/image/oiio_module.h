@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-#define BVI_OIIO_MODULE_VERSION 1
+#define BVI_OIIO_MODULE_VERSION 2
 
 typedef struct bvi_oiio_module {
     int version; /* BVI_OIIO_MODULE_VERSION */
@@ -24,6 +24,12 @@ typedef struct bvi_oiio_module {
     /* Writes an 8-bit image into `temp_path` in the format that `path`'s extension names. */
     int (*write)(const char *path, const char *temp_path, int width, int height, int channels,
                  const uint8_t *pixels, char *error, size_t error_size);
+    /* Reads the first subimage as float RGB (a one- or two-channel image's first channel
+     * repeated, alpha dropped), rows top first, into `alloc(size)`. Returns 0; -1 with `error`
+     * filled; -2 with `width` and `height` filled and nothing read when a side is over
+     * `max_side` (the caller words that error as every image decoder does). */
+    int (*read_float)(const char *path, uint32_t max_side, void *(*alloc)(size_t), int *width,
+                      int *height, float **pixels, char *error, size_t error_size);
 } bvi_oiio_module;
 
 /* The module's one exported symbol. */
