@@ -71,3 +71,9 @@ target_compile_options(texture_prep_bench PRIVATE ${BV_WARNINGS})
 target_compile_definitions(texture_prep_bench PRIVATE _POSIX_C_SOURCE=200809L)
 target_include_directories(texture_prep_bench PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
 target_link_libraries(texture_prep_bench PRIVATE bumpview_core)
+
+# An environment file's first load (read, prefilter, cache write) against a cached one.
+add_executable(environment_bench environment_bench.c)
+target_compile_options(environment_bench PRIVATE ${BV_WARNINGS})
+target_compile_definitions(environment_bench PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(environment_bench PRIVATE bumpview_core)
