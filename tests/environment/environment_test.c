@@ -83,7 +83,7 @@ static void test_furnace(void)
     for (int i = 0; i < 2000; i++) { /* a Fibonacci sphere of normals */
         double z = 1.0 - (2.0 * i + 1.0) / 2000.0, r = sqrt(1.0 - z * z), phi = i * 2.399963229728653;
         float n[3] = {(float)(r * cos(phi)), (float)z, (float)(r * sin(phi))}, out[3];
-        bvi_sh_evaluate(e.sh, n, out);
+        bvi_sh_evaluate(&e.sh[0][0], n, out);
         for (int c = 0; c < 3; c++) {
             sh_worst = fabs(out[c] - 1.0) > sh_worst ? fabs(out[c] - 1.0) : sh_worst;
         }
@@ -163,11 +163,16 @@ static void test_lut(void)
     const uint16_t *smooth = lut->texels + ((size_t)0 * n + (n - 1)) * 3; /* N.V ~ 1, roughness ~ 0 */
     double sum = bvi_half_to_float(smooth[0]) + bvi_half_to_float(smooth[1]);
     CHECK(sum > 0.98 && sum < 1.005, "A + B at roughness 0, N.V 1: %.4f", sum);
+    /* A + B is the GGX lobe's directional albedo, at most 1 (single scattering loses energy).
+     * The sheen with Ashikhmin's visibility is not energy-conserving at grazing views (its
+     * 1 / (4 (N.L + N.V - N.L N.V)) tends to 1 / (4 N.L)): its albedo is held to [0, 1] only
+     * from N.V = 1/4 on, and to [0, 2] below. */
     bool in_range = true;
     for (int k = 0; k < n * n; k++) {
         float r = bvi_half_to_float(lut->texels[k * 3]), g = bvi_half_to_float(lut->texels[k * 3 + 1]);
         float s = bvi_half_to_float(lut->texels[k * 3 + 2]);
-        in_range = in_range && r >= 0.0f && g >= 0.0f && r + g <= 1.01f && s >= 0.0f && s <= 1.0f;
+        float sheen_top = k % n >= n / 4 ? 1.0f : 2.0f;
+        in_range = in_range && r >= 0.0f && g >= 0.0f && r + g <= 1.002f && s >= 0.0f && s <= sheen_top;
     }
     CHECK(in_range, "LUT values out of range (A, B >= 0, A + B <= 1, sheen albedo in [0, 1])");
 }
@@ -187,8 +192,8 @@ static void sample_viewer_world_direction(double s, double t, double r[3])
     r[2] = g[0];
 }
 
-static const float axis_colour[6][3] = {{1, 0, 0}, {0, 1, 1}, {0, 1, 0}, {1, 0, 1}, {0, 0, 1}, {1, 1, 0}};
-static const float axis_direction[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+static float axis_colour[6][3] = {{1, 0, 0}, {0, 1, 1}, {0, 1, 0}, {1, 0, 1}, {0, 0, 1}, {1, 1, 0}};
+static float axis_direction[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 
 static int nearest_axis(const double r[3])
 {
@@ -479,8 +484,8 @@ static void test_neutral(void)
     /* Mean radiance 1: the SH's constant term is the mean irradiance / pi over the sphere. */
     double mean = e->sh[0][0] * 0.282095;
     float up[3] = {0, 1, 0}, down[3] = {0, -1, 0}, top[3], bottom[3];
-    bvi_sh_evaluate(e->sh, up, top);
-    bvi_sh_evaluate(e->sh, down, bottom);
+    bvi_sh_evaluate(&e->sh[0][0], up, top);
+    bvi_sh_evaluate(&e->sh[0][0], down, bottom);
     printf("neutral: %d bytes, mean radiance %.3f, irradiance / pi up %.3f, down %.3f\n", (int)stats.bytes,
            mean, top[0], bottom[0]);
     CHECK(fabs(mean - 1.0) < 0.02, "neutral mean radiance %.3f", mean);

@@ -110,20 +110,22 @@ void bvi_cube_float_box_mips(bvi_cube_float *cube)
     }
 }
 
-static void bilinear(const float *face, int e, float s, float t, float w, float out[3])
+/* Adds w times the bilinear radiance at (s, t) of one face, `e` texels on a side, clamped at
+ * its edges. The prefilter's innermost step: integer texel arithmetic, no division. */
+static inline void bilinear(const float *face, int e, float s, float t, float w, float out[3])
 {
     float x = s * (float)e - 0.5f, y = t * (float)e - 0.5f;
-    x = x < 0.0f ? 0.0f : x > (float)(e - 1) ? (float)(e - 1) : x;
-    y = y < 0.0f ? 0.0f : y > (float)(e - 1) ? (float)(e - 1) : y;
+    float top = (float)(e - 1);
+    x = x < 0.0f ? 0.0f : x > top ? top : x;
+    y = y < 0.0f ? 0.0f : y > top ? top : y;
     int x0 = (int)x, y0 = (int)y;
-    int x1 = x0 + 1 < e ? x0 + 1 : x0, y1 = y0 + 1 < e ? y0 + 1 : y0;
+    int dx = x0 + 1 < e ? 3 : 0, dy = y0 + 1 < e ? e * 3 : 0;
     float ax = x - (float)x0, ay = y - (float)y0;
-    const float *p00 = face + ((size_t)y0 * e + x0) * 3, *p10 = face + ((size_t)y0 * e + x1) * 3;
-    const float *p01 = face + ((size_t)y1 * e + x0) * 3, *p11 = face + ((size_t)y1 * e + x1) * 3;
+    const float *p00 = face + (y0 * e + x0) * 3;
     float w00 = (1.0f - ax) * (1.0f - ay) * w, w10 = ax * (1.0f - ay) * w;
     float w01 = (1.0f - ax) * ay * w, w11 = ax * ay * w;
     for (int k = 0; k < 3; k++) {
-        out[k] += p00[k] * w00 + p10[k] * w10 + p01[k] * w01 + p11[k] * w11;
+        out[k] += p00[k] * w00 + p00[dx + k] * w10 + p00[dy + k] * w01 + p00[dy + dx + k] * w11;
     }
 }
 

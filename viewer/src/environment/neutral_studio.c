@@ -17,7 +17,7 @@ typedef struct soft_light {
 } soft_light;
 
 static const soft_light lights[] = {
-    {{0.0, 1.0, 0.35}, 18.0, 42.0, 5.0},   /* key, overhead */
+    {{0.0, 1.0, 0.35}, 18.0, 45.0, 3.0},   /* key, overhead */
     {{-1.0, 0.35, 0.6}, 10.0, 35.0, 1.6},  /* fill, front left */
     {{0.8, 0.45, -0.9}, 6.0, 22.0, 1.8},   /* rim, behind right */
 };

@@ -29,8 +29,8 @@
 #include <string.h>
 
 #define PI 3.14159265358979323846
-#define GGX_SAMPLES 256
-#define SHEEN_SAMPLES 256
+#define GGX_SAMPLES 128
+#define SHEEN_SAMPLES 128
 #define LOD_BIAS 1.0f
 #define LAST_EDGE 8
 #define CHUNK 256

@@ -53,14 +53,14 @@ void bvi_sh_irradiance(const bvi_cube_float *cube, float sh[9][3])
     }
 }
 
-void bvi_sh_evaluate(const float sh[9][3], const float n[3], float out[3])
+void bvi_sh_evaluate(const float *sh, const float n[3], float out[3])
 {
     double y[9];
     basis(n, y);
     for (int c = 0; c < 3; c++) {
         double v = 0.0;
         for (int k = 0; k < 9; k++) {
-            v += sh[k][c] * y[k];
+            v += sh[k * 3 + c] * y[k];
         }
         out[c] = (float)v;
     }

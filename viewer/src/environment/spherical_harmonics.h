@@ -9,7 +9,8 @@
 /* Projects level 0 of `cube` (each texel weighted by its exact solid angle), convolves with the
  * clamped cosine (A0 = pi, A1 = 2pi/3, A2 = pi/4) and divides by pi. */
 void bvi_sh_irradiance(const bvi_cube_float *cube, float sh[9][3]);
-/* sum_k sh[k] Y_k(n) for unit n: the diffuse light a white Lambertian surface reflects. */
-void bvi_sh_evaluate(const float sh[9][3], const float n[3], float out[3]);
+/* sum_k sh[k] Y_k(n) for unit n: the diffuse light a white Lambertian surface reflects. `sh` is
+ * the 9 x 3 array flat (&environment->sh[0][0]; C17 will not take a float[9][3] as const). */
+void bvi_sh_evaluate(const float *sh, const float n[3], float out[3]);
 
 #endif
