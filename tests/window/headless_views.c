@@ -33,7 +33,11 @@ int main(int argc, char **argv)
     bv_context *context = NULL;
     bv_scene *scenes[2] = {NULL, NULL}; /* the file's tangents, MikkTSpace's */
     bv_target *target = NULL;
-    bv_result result = bv_context_create(&(bv_context_desc){0}, &context);
+    bv_environment *neutral = NULL; /* the viewer's default lighting, as `bumpview view` loads it */
+    bv_result result = bv_environment_load(&(bv_environment_desc){0}, &neutral);
+    if (result == BV_SUCCESS) {
+        result = bv_context_create(&(bv_context_desc){0}, &context);
+    }
     for (int i = 0; i < 2 && result == BV_SUCCESS; i++) {
         result = bv_scene_create(&(bv_scene_desc){.generate_tangents = i == 1}, &scenes[i]);
     }
@@ -44,7 +48,9 @@ int main(int argc, char **argv)
         char path[4096];
         bv_image image = {0};
         snprintf(path, sizeof path, "%s/%s.png", argv[1], views[i].name);
-        result = bv_render(target, scenes[views[i].generate_tangents], &views[i].view);
+        bv_view_desc view = views[i].view;
+        view.environment = neutral;
+        result = bv_render(target, scenes[views[i].generate_tangents], &view);
         if (result == BV_SUCCESS) {
             result = bv_target_read_image(target, &image);
         }
@@ -60,5 +66,6 @@ int main(int argc, char **argv)
     bv_scene_destroy(scenes[0]);
     bv_scene_destroy(scenes[1]);
     bv_context_destroy(context);
+    bv_environment_destroy(neutral);
     return result == BV_SUCCESS ? 0 : 1;
 }

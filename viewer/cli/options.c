@@ -23,16 +23,22 @@ bool bvc_size_value(bvc_parser *p, const bvc_option *option, const char *text, v
     return true;
 }
 
-/* --light AZ,EL in degrees: azimuth about +Y from +Z toward +X, elevation above the horizon. */
+/* --light AZ,EL in degrees: azimuth about +Y from +Z toward +X, elevation above the horizon;
+ * or none. */
 static bool light_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
 {
-    float *direction = field;
+    bv_view_desc *view = field;
+    if (strcmp(text, "none") == 0) {
+        view->no_key_light = true;
+        return true;
+    }
+    float *direction = view->light_direction;
     double azimuth = 0.0, elevation = 0.0;
     int used = 0;
     if (sscanf(text, "%lf,%lf%n", &azimuth, &elevation, &used) != 2 || text[used] != '\0' ||
         !isfinite(azimuth) || !(elevation >= -90.0 && elevation <= 90.0)) {
         return bvc_usage_error(p, "%s: '%s' is not AZIMUTH,ELEVATION in degrees "
-                                  "(elevation from -90 to 90)", option->name, text);
+                                  "(elevation from -90 to 90), or none", option->name, text);
     }
     double az = azimuth * DEG_TO_RAD, el = elevation * DEG_TO_RAD;
     direction[0] = (float)(cos(el) * sin(az));
@@ -88,11 +94,15 @@ static bool background_value(bvc_parser *p, const bvc_option *option, const char
         view->transparent_background = true;
         return true;
     }
+    if (strcmp(text, "environment") == 0 || strcmp(text, "blurred") == 0) {
+        return bv_sky_from_name(text, &view->sky);
+    }
     double c[3];
     int used = 0;
     if (sscanf(text, "%lf,%lf,%lf%n", &c[0], &c[1], &c[2], &used) != 3 || text[used] != '\0' ||
         !(c[0] >= 0.0 && c[0] <= 1.0 && c[1] >= 0.0 && c[1] <= 1.0 && c[2] >= 0.0 && c[2] <= 1.0)) {
-        return bvc_usage_error(p, "%s: '%s' is not R,G,B with each from 0 to 1, or transparent",
+        return bvc_usage_error(p, "%s: '%s' is not R,G,B with each from 0 to 1, transparent, environment "
+                                  "or blurred",
                                option->name, text);
     }
     view->custom_background = true;
@@ -152,6 +162,18 @@ static bool tone_map_value(bvc_parser *p, const bvc_option *option, const char *
 {
     return bv_tone_map_from_name(text, field) ||
            bvc_not_one_of(p, option->name, text, tone_map_name, BV_TONE_MAP_COUNT, -1, NULL);
+}
+
+/* --environment-rotation DEG: any finite angle. */
+static bool rotation_value(bvc_parser *p, const bvc_option *option, const char *text, void *field)
+{
+    char *end = NULL;
+    double value = strtod(text, &end);
+    if (end == text || *end != '\0' || !isfinite(value)) {
+        return bvc_usage_error(p, "%s: '%s' is not an angle in degrees", option->name, text);
+    }
+    *(float *)field = (float)value;
+    return true;
 }
 
 /* --exposure EV: any finite number of stops up to 64 either way. */
@@ -305,13 +327,25 @@ const bvc_option bvc_drawing_options[] = {
     {.name = "--camera", .value = "N", .parse = camera_value,
      .offset = SHOT(view.camera.file_camera), .max = 1 << 20,
      .help = "the file's camera N (as placed in the drawn scene)"},
-    {.name = "--light", .value = "AZ,EL", .parse = light_value,
-     .offset = SHOT(view.light_direction),
+    {.name = "--light", .value = "AZ,EL", .parse = light_value, .offset = SHOT(view),
      .help = "key light direction in degrees: azimuth about +Y from +Z toward +X, elevation above "
-             "the horizon (default about -33,34)"},
+             "the horizon (default about -33,34), or none: no key light"},
     {.name = "--background", .value = "R,G,B", .parse = background_value, .offset = SHOT(view),
-     .help = "clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25), or transparent: an RGBA "
-             "image whose alpha is the scene's coverage"},
+     .help = "clear colour, sRGB from 0 to 1 (default 0.21,0.22,0.25); transparent: an RGBA "
+             "image whose alpha is the scene's coverage; environment or blurred: the environment "
+             "drawn behind the scene, sharp or as a rough reflection shows it"},
+    {.name = "--environment", .value = "ENV", .parse = bvc_store_string,
+     .offset = SHOT(environment),
+     .help = "image-based lighting (PBR): an equirectangular .hdr or .exr file, neutral (a built-in "
+             "soft studio, default) or none (a uniform ambient of 0.25, the lighting before "
+             "environments)"},
+    {.name = "--environment-intensity", .value = "K", .parse = bvc_store_float,
+     .offset = SHOT(view.environment_intensity), .limit = "must be positive",
+     .help = "scale the environment's radiance (default 1)"},
+    {.name = "--environment-rotation", .value = "DEG", .parse = rotation_value,
+     .offset = SHOT(view.environment_rotation_deg),
+     .help = "turn the environment about +Y, as the Sample Viewer's environment rotation "
+             "(default 0)"},
     {.name = "--normal-format", .value = "F", .parse = format_value,
      .offset = SHOT(view.normal_format),
      .help = "how normal maps are stored on the GPU: rgb8 (as stored, default), rg8 (z rebuilt), "
@@ -324,7 +358,7 @@ const bvc_option bvc_drawing_options[] = {
              "key light)"},
     {.name = "--tonemap", .value = "TM", .parse = tone_map_value, .offset = SHOT(view.tone_map),
      .help = "PBR's tone mapping: pbr-neutral (Khronos PBR Neutral, default), aces (ACES filmic, "
-             "Hill's fit) or none (clamped)"},
+             "Hill's fit), agx (AgX, base look) or none (clamped)"},
     {.name = "--exposure", .value = "EV", .parse = exposure_value, .offset = SHOT(view.exposure_ev),
      .help = "scale PBR's colour by 2^EV before tone mapping (default 0)"},
     {.name = "--shininess", .value = "EXP", .parse = bvc_store_float, .offset = SHOT(view.shininess),

@@ -16,6 +16,9 @@ typedef struct bvc_shot_options {
     bv_scene_desc scene; /* path filled from input */
     bv_target_desc target;
     bv_view_desc view;
+    /* --environment: a file, "neutral" or "none"; NULL: "neutral". Loaded into view.environment
+     * by bvc_load_environment. */
+    const char *environment;
     bv_platform platform;
     bvc_compare_options compare;
     bool verbose;
@@ -54,5 +57,8 @@ int bvc_parse_output_command(const bvc_command_line *line, int argc, char **argv
 
 /* Loads the input (or the sample), printing what was loaded with --verbose (shot_command.c). */
 bv_result bvc_load_scene(bvc_shot_options *options, bv_scene **scene);
+/* Loads --environment into options->view.environment (NULL for none; shading other than PBR
+ * needs none, so none is loaded); destroy it after the last render. */
+bv_result bvc_load_environment(bvc_shot_options *options, bv_environment **environment);
 
 #endif

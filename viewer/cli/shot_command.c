@@ -3,6 +3,7 @@
 #include "options.h"
 
 #include <stdio.h>
+#include <string.h>
 #include <sys/resource.h>
 
 static const char shot_usage[] =
@@ -105,6 +106,21 @@ bv_result bvc_load_scene(bvc_shot_options *options, bv_scene **scene)
     return result;
 }
 
+bv_result bvc_load_environment(bvc_shot_options *options, bv_environment **environment)
+{
+    *environment = NULL;
+    const char *name = options->environment ? options->environment : "neutral";
+    if (strcmp(name, "none") == 0 || options->view.shading != BV_SHADING_PBR) {
+        options->view.environment = NULL;
+        return BV_SUCCESS;
+    }
+    bv_environment_desc desc = {.path = strcmp(name, "neutral") == 0 ? NULL : name,
+                                .log = bvc_print_log, .log_user_data = &options->verbose};
+    bv_result result = bv_environment_load(&desc, environment);
+    options->view.environment = *environment;
+    return result;
+}
+
 /* A render's failure is about the file drawn: its name goes in front where the library's
  * message lacks it (a GL failure, say). */
 static int render_failure(const bvc_shot_options *options, bv_result result)
@@ -151,6 +167,10 @@ static int load_render_and_write(bvc_shot_options *options, phase_clock *clock)
     bv_scene *scene = NULL;
     options->scene.drop_decoded_images = true; /* one render: each image is needed once */
     bv_result result = bvc_load_scene(options, &scene);
+    bv_environment *environment = NULL;
+    if (result == BV_SUCCESS) {
+        result = bvc_load_environment(options, &environment);
+    }
     bv_context *context = NULL;
     bv_target *target = NULL;
     bv_result context_result = bvc_context_start_finish(&start, &context, &target);
@@ -177,6 +197,7 @@ static int load_render_and_write(bvc_shot_options *options, phase_clock *clock)
     bv_target_destroy(target);
     bv_scene_destroy(scene);
     bv_context_destroy(context);
+    bv_environment_destroy(environment);
     if (rendered) {
         phase_done(clock, "teardown");
     }

@@ -105,6 +105,11 @@ static int run_view(int argc, char **argv)
     if (code != BVC_PARSED) {
         return code;
     }
+    bv_environment *environment = NULL;
+    bv_result loaded = bvc_load_environment(&options.shot, &environment);
+    if (loaded != BV_SUCCESS) {
+        return bvc_fail(loaded);
+    }
     bv_viewer_desc desc = options.viewer;
     desc.scene = options.shot.scene;
     desc.scene.path = options.shot.input;
@@ -115,6 +120,7 @@ static int run_view(int argc, char **argv)
     desc.log = print_view_log;
     bv_viewer_report report;
     bv_result result = bv_viewer_run(&desc, &report);
+    bv_environment_destroy(environment);
     if (options.shot.verbose) {
         fprintf(stderr, "bumpview: %u frames, %u reloads (%u failed), %u screenshots, last frame "
                         "%.1f ms\n", report.frames, report.reloads, report.failed_reloads,

@@ -171,6 +171,8 @@ bv_result bv_environment_load(const bv_environment_desc *desc, bv_environment **
         bv_environment_destroy(e);
         return result;
     }
+    static _Atomic uint64_t last_id;
+    e->id = ++last_id; /* what contexts keep their uploads under: never 0, never reused */
     e->stats.bytes = bvi_cube_chain_bytes(&e->specular) + bvi_cube_chain_bytes(&e->sheen) + sizeof e->sh;
     *out_environment = e;
     return BV_SUCCESS;
@@ -194,15 +196,4 @@ bv_result bv_environment_get_stats(const bv_environment *environment, bv_environ
     }
     *out_stats = environment->stats;
     return BV_SUCCESS;
-}
-
-#include "environment_data.h"
-
-/* Placeholder: a 1x1 table of (1, 0, 0) until the baked table lands. */
-static const uint16_t placeholder_lut_texels[3] = {0x3c00, 0, 0};
-static const bvi_brdf_lut placeholder_lut = {1, placeholder_lut_texels};
-
-const bvi_brdf_lut *bvi_brdf_lut_get(void)
-{
-    return &placeholder_lut;
 }
