@@ -80,7 +80,8 @@ add_library(bumpview_glue OBJECT
     third_party_glue/gltf_ranges.cpp
     third_party_glue/gltf_rewrite.cpp
     third_party_glue/gltf_write.cpp
-    third_party_glue/image_decode.cpp)
+    third_party_glue/image_decode.cpp
+    third_party_glue/scenario_jobs.cpp)
 target_include_directories(bumpview_glue PRIVATE viewer/include viewer/src third_party_glue)
 # tinygltf's own code is not ours to fix; its warnings would bury ours.
 target_compile_options(bumpview_glue PRIVATE ${BV_WARNINGS})

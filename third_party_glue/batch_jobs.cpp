@@ -1,7 +1,7 @@
 // Reading a batch file (bumpview batch JOBS.json) into plain C jobs. Each entry of "jobs" may
 // give a list for shading, normal_format, view and size; the entry expands into every
 // combination (asset x view x normal format x shading x size), each a job of its own.
-#include "glue.h"
+#include "batch_json.h"
 
 #include "util/error.h"
 
@@ -21,32 +21,10 @@ namespace {
 
 using json = nlohmann::json;
 
-struct bad_job : std::exception {
-    std::string message;
-    explicit bad_job(std::string text) : message(std::move(text)) {}
-    const char *what() const noexcept override { return message.c_str(); }
-};
-
-char *copy_string(const std::string &text)
-{
-    char *out = static_cast<char *>(std::malloc(text.size() + 1));
-    if (!out) {
-        throw std::bad_alloc();
-    }
-    std::memcpy(out, text.c_str(), text.size() + 1);
-    return out;
-}
-
-std::string folder_of(const std::string &path)
-{
-    size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
-
-std::string resolve(const std::string &folder, const std::string &path)
-{
-    return (!path.empty() && path[0] == '/') ? path : folder + "/" + path;
-}
+using bvi_batch::bad_job;
+using bvi_batch::copy_string;
+using bvi_batch::folder_of;
+using bvi_batch::resolve;
 
 // A job's field: the entry's, else the defaults', else none.
 const json *lookup(const json &entry, const json &defaults, const char *key)
@@ -138,13 +116,20 @@ bool three_numbers(const json &entry, const json &defaults, const char *key, dou
     return true;
 }
 
-// "background": [r, g, b] (sRGB, 0 to 1) or "transparent" (RGBA, alpha the scene's coverage).
+// "background": [r, g, b] (sRGB, 0 to 1), "transparent" (RGBA, alpha the scene's coverage), or
+// the environment drawn behind the scene: "environment" (sharp) or "blurred".
 void parse_background(const json &entry, const json &defaults, bv_view_desc &view)
 {
     const json *value = lookup(entry, defaults, "background");
     double rgb[3];
-    if (value && value->is_string() && value->get<std::string>() == "transparent") {
-        view.transparent_background = true;
+    if (value && value->is_string()) {
+        std::string name = value->get<std::string>();
+        if (name == "transparent") {
+            view.transparent_background = true;
+        } else if (!bv_sky_from_name(name.c_str(), &view.sky) || view.sky == BV_SKY_NONE) {
+            throw bad_job("\"background\": " + value->dump() +
+                          " is not [r, g, b], \"transparent\", \"environment\" or \"blurred\"");
+        }
     } else if (three_numbers(entry, defaults, "background", rgb)) {
         for (int i = 0; i < 3; i++) {
             if (!(rgb[i] >= 0.0 && rgb[i] <= 1.0)) {
@@ -190,6 +175,68 @@ bv_camera parse_camera(const json &entry, const json &defaults)
     }
     camera.fov_deg = float(fov);
     return camera;
+}
+
+// "light": "none" (no key light) or [azimuth, elevation] in degrees, as shot's --light AZ,EL:
+// azimuth about +Y from +Z toward +X, elevation above the horizon.
+void parse_light(const json &entry, const json &defaults, bv_view_desc &view)
+{
+    const json *value = lookup(entry, defaults, "light");
+    if (!value) {
+        return;
+    }
+    if (value->is_string() && value->get<std::string>() == "none") {
+        view.no_key_light = true;
+        return;
+    }
+    bool pair = value->is_array() && value->size() == 2 && (*value)[0].is_number() && (*value)[1].is_number();
+    double azimuth = pair ? (*value)[0].get<double>() : 0.0, elevation = pair ? (*value)[1].get<double>() : 0.0;
+    if (!pair || !std::isfinite(azimuth) || !(elevation >= -90.0 && elevation <= 90.0)) {
+        throw bad_job("\"light\": " + value->dump() +
+                      " is not \"none\" or [azimuth, elevation] in degrees (elevation from -90 to 90)");
+    }
+    const double to_radians = 3.14159265358979323846 / 180.0;
+    double az = azimuth * to_radians, el = elevation * to_radians;
+    view.light_direction[0] = float(std::cos(el) * std::sin(az));
+    view.light_direction[1] = float(std::sin(el));
+    view.light_direction[2] = float(std::cos(el) * std::cos(az));
+}
+
+// The job's lighting as it was written: "environment": "neutral" (the default), "none" or a file
+// (relative to the jobs file); the path for a file, else "".
+struct lighting_spec {
+    bvi_job_lighting kind = BVI_LIGHTING_NEUTRAL;
+    std::string path;
+    bool defaulted = true;
+};
+
+lighting_spec parse_lighting(const json &entry, const json &defaults, const std::string &folder, bv_view_desc &view)
+{
+    lighting_spec spec;
+    if (const json *value = lookup(entry, defaults, "environment")) {
+        if (!value->is_string() || value->get<std::string>().empty()) {
+            throw bad_job("\"environment\": " + value->dump() + " is not \"neutral\", \"none\" or a file");
+        }
+        std::string name = value->get<std::string>();
+        spec.defaulted = false;
+        spec.kind = name == "neutral" ? BVI_LIGHTING_NEUTRAL : name == "none" ? BVI_LIGHTING_NONE : BVI_LIGHTING_FILE;
+        spec.path = spec.kind == BVI_LIGHTING_FILE ? resolve(folder, name) : "";
+    }
+    double intensity = number(entry, defaults, "environment_intensity", 1.0);
+    if (!(intensity > 0.0 && intensity <= 1e6)) {
+        throw bad_job("\"environment_intensity\" must be a positive number");
+    }
+    double rotation = number(entry, defaults, "environment_rotation", 0.0);
+    if (!std::isfinite(rotation)) {
+        throw bad_job("\"environment_rotation\" must be a number of degrees");
+    }
+    view.environment_intensity = float(intensity);
+    view.environment_rotation_deg = float(rotation);
+    if (spec.kind == BVI_LIGHTING_NONE && view.sky != BV_SKY_NONE) {
+        throw bad_job(std::string("\"background\": \"") + bv_sky_name(view.sky) +
+                      "\" needs an environment, and \"environment\" is \"none\"");
+    }
+    return spec;
 }
 
 // {name}, {shading}, {format}, {view}, {size} in output and reference patterns.
@@ -242,6 +289,8 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
         throw bad_job("\"exposure\" must be a number of stops from -64 to 64");
     }
     base.exposure_ev = float(exposure);
+    parse_light(entry, defaults, base);
+    lighting_spec lighting = parse_lighting(entry, defaults, folder, base);
     for (const json &shading : choices(entry, defaults, "shading", "pbr")) {
         for (const json &format : choices(entry, defaults, "normal_format", "rgb8")) {
             for (const json &view : choices(entry, defaults, "view", "lit")) {
@@ -264,6 +313,9 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
                     job.reference = reference.empty() ? nullptr : copy_string(resolve(folder, expand(reference, fields)));
                     job.threshold_db = threshold;
                     job.samples = int(samples);
+                    job.lighting = lighting.kind;
+                    job.lighting_defaulted = lighting.defaulted;
+                    job.environment = lighting.path.empty() ? nullptr : copy_string(lighting.path);
                     jobs.push_back(job);
                 }
             }
@@ -271,18 +323,9 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
     }
 }
 
-void free_jobs(std::vector<bvi_batch_job> &jobs)
-{
-    for (bvi_batch_job &job : jobs) {
-        std::free(job.name);
-        std::free(job.asset);
-        std::free(job.output);
-        std::free(job.reference);
-    }
-    jobs.clear();
-}
-
 } // namespace
+
+using bvi_batch::free_jobs;
 
 extern "C" bv_result bvi_glue_read_batch(const char *path, const char *output_dir_override,
                                         bvi_batch_file *out)
@@ -314,14 +357,8 @@ extern "C" bv_result bvi_glue_read_batch(const char *path, const char *output_di
             }
             index++;
         }
-        out->jobs = static_cast<bvi_batch_job *>(std::malloc((jobs.empty() ? 1 : jobs.size()) * sizeof(bvi_batch_job)));
-        if (!out->jobs) {
-            free_jobs(jobs);
-            return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
-        }
-        std::memcpy(out->jobs, jobs.data(), jobs.size() * sizeof(bvi_batch_job));
-        out->job_count = uint32_t(jobs.size());
-        return BV_SUCCESS;
+        std::vector<bvi_skipped_job> none;
+        return bvi_batch::hand_over(jobs, none, path, out);
     } catch (const json::exception &error) {
         free_jobs(jobs);
         return bvi_fail(BV_ERROR_INVALID_FILE, "%s: %s", path, error.what());
@@ -331,14 +368,42 @@ extern "C" bv_result bvi_glue_read_batch(const char *path, const char *output_di
     }
 }
 
+bv_result bvi_batch::hand_over(std::vector<bvi_batch_job> &jobs, std::vector<bvi_skipped_job> &skipped,
+                               const char *path, bvi_batch_file *out)
+{
+    out->jobs = static_cast<bvi_batch_job *>(std::malloc((jobs.empty() ? 1 : jobs.size()) * sizeof(bvi_batch_job)));
+    out->skipped = static_cast<bvi_skipped_job *>(
+        std::malloc((skipped.empty() ? 1 : skipped.size()) * sizeof(bvi_skipped_job)));
+    if (!out->jobs || !out->skipped) {
+        std::free(out->jobs);
+        std::free(out->skipped);
+        *out = bvi_batch_file{};
+        free_jobs(jobs);
+        for (bvi_skipped_job &entry : skipped) {
+            std::free(entry.name);
+            std::free(entry.reason);
+        }
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
+    }
+    std::memcpy(out->jobs, jobs.data(), jobs.size() * sizeof(bvi_batch_job));
+    out->job_count = uint32_t(jobs.size());
+    std::memcpy(out->skipped, skipped.data(), skipped.size() * sizeof(bvi_skipped_job));
+    out->skipped_count = uint32_t(skipped.size());
+    jobs.clear();
+    skipped.clear();
+    return BV_SUCCESS;
+}
+
 extern "C" void bvi_batch_file_free(bvi_batch_file *file)
 {
     for (uint32_t i = 0; i < file->job_count; i++) {
-        std::free(file->jobs[i].name);
-        std::free(file->jobs[i].asset);
-        std::free(file->jobs[i].output);
-        std::free(file->jobs[i].reference);
+        bvi_batch::free_job(file->jobs[i]);
+    }
+    for (uint32_t i = 0; i < file->skipped_count; i++) {
+        std::free(file->skipped[i].name);
+        std::free(file->skipped[i].reason);
     }
     std::free(file->jobs);
+    std::free(file->skipped);
     *file = bvi_batch_file{};
 }

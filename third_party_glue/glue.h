@@ -38,8 +38,16 @@ bv_result bvi_glue_load_gltf(const bvi_load_options *options, bvi_scene_data *ou
  * generated are written only with `generated_tangents`. */
 bv_result bvi_glue_write_glb(const bvi_scene_data *data, bool generated_tangents, const char *path);
 
-/* One job of a batch file, with its lists expanded (batch_jobs.cpp). Paths are resolved against
- * the jobs file's folder; strings are owned by the bvi_batch_file. */
+/* A job's image-based lighting, loaded by the batch once per distinct value and shared. */
+typedef enum bvi_job_lighting {
+    BVI_LIGHTING_NEUTRAL = 0, /* the built-in studio (bv_environment_desc.path NULL) */
+    BVI_LIGHTING_NONE,        /* no environment: the lighting before environments */
+    BVI_LIGHTING_FILE         /* bvi_batch_job.environment */
+} bvi_job_lighting;
+
+/* One job of a batch file, with its lists expanded (batch_jobs.cpp), or one scenario of a Render
+ * Fidelity config (scenario_jobs.cpp). Paths are resolved against the jobs file's folder;
+ * strings are owned by the bvi_batch_file. */
 typedef struct bvi_batch_job {
     char *name;      /* for the summary and the default output name */
     char *asset;     /* NULL: the built-in sample */
@@ -48,17 +56,33 @@ typedef struct bvi_batch_job {
     double threshold_db;
     int width, height;
     int samples; /* MSAA samples; 0: the default (4) */
-    bv_view_desc view;
+    bv_view_desc view; /* view.environment is set by the batch from `lighting` */
+    bvi_job_lighting lighting;
+    char *environment;       /* BVI_LIGHTING_FILE: the file */
+    bool lighting_defaulted; /* the job did not name its lighting (the neutral default) */
+    char *error;             /* not NULL: the job fails with this, unrendered (a missing model) */
 } bvi_batch_job;
+
+/* A scenario that was not turned into a job, and why (a model not at hand). */
+typedef struct bvi_skipped_job {
+    char *name;
+    char *reason;
+} bvi_skipped_job;
 
 typedef struct bvi_batch_file {
     bvi_batch_job *jobs;
     uint32_t job_count;
+    bvi_skipped_job *skipped;
+    uint32_t skipped_count;
 } bvi_batch_file;
 
 /* `output_dir`: NULL for the file's "output_dir" (relative to the file), else this folder. */
 bv_result bvi_glue_read_batch(const char *path, const char *output_dir, bvi_batch_file *out);
 void bvi_batch_file_free(bvi_batch_file *file);
+
+/* A Khronos Render Fidelity config's scenarios as batch jobs (scenario_jobs.cpp); see
+ * bv_batch_desc for the fields. */
+bv_result bvi_glue_read_scenarios(const bv_batch_desc *desc, bvi_batch_file *out);
 
 #ifdef __cplusplus
 }

@@ -526,10 +526,26 @@ typedef struct bv_batch_desc {
     bv_context *context;
     bv_log_fn log;            /* loading warnings and each job that is not ok */
     void *log_user_data;
+    /* Instead of jobs_path: the scenarios of a Khronos Render Fidelity config (the
+     * comparison/results/config.json of glTF-Render-Fidelity-Generator), one job each, its image
+     * output_dir/NAME.png (docs/commands.md, "Render Fidelity scenarios"). Models are found
+     * under models_dir, environment files under environments_dir; a scenario whose model or
+     * environment is not there is skipped (listed in the report and the summary), or with
+     * `strict` fails. */
+    const char *scenarios_path;
+    const char *models_dir;
+    const char *environments_dir;
+    /* Every scenario's lighting instead of its own: "none", "neutral" or a file; NULL: its own. */
+    const char *environment_override;
+    /* A folder of reference images: a scenario's is NAME.png or NAME/gltf-sample-viewer-golden.png
+     * there, compared as a job's reference; NULL: none. */
+    const char *compare_with;
+    bool strict;
 } bv_batch_desc;
 
 typedef struct bv_batch_report {
     uint32_t jobs, passed, different, failed; /* passed: written, and within any reference */
+    uint32_t skipped; /* scenarios not run: their model or environment is not at hand */
     double total_ms;
 } bv_batch_report;
 

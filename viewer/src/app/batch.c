@@ -1,6 +1,7 @@
-/* Many renders in one process: one context, each asset loaded once, one target per size, the
- * shader variants cached by the context; each job's PNG encoding and comparison run on a second
- * thread while the next job renders. */
+/* Many renders in one process: one context, each asset loaded once, each environment loaded once
+ * and shared by its jobs, one target per size, the shader variants cached by the context; each
+ * job's PNG encoding and comparison run on a second thread while the next job renders. The jobs
+ * come from a jobs file or from a Render Fidelity config's scenarios (the glue reads both). */
 #include "bumpview.h"
 
 #include "util/clock.h"
@@ -33,6 +34,15 @@ typedef struct loaded_scene {
     char error[512];
 } loaded_scene;
 
+typedef struct loaded_environment {
+    bvi_job_lighting lighting;
+    const char *path; /* BVI_LIGHTING_FILE */
+    bv_environment *environment;
+    bv_result code;
+    double load_ms;
+    char error[512];
+} loaded_environment;
+
 typedef struct sized_target {
     int width, height, samples;
     bv_target *target;
@@ -46,6 +56,9 @@ typedef struct batch_state {
     uint32_t scene_count;
     sized_target *targets;
     uint32_t target_count;
+    loaded_environment *environments;
+    uint32_t environment_count;
+    bool warned_no_neutral;
 } batch_state;
 
 /* ---- the finishing thread: PNG and comparison ---------------------------------------------------- */
@@ -135,6 +148,64 @@ static loaded_scene *scene_for(batch_state *state, const char *asset, bool *fres
     return loaded;
 }
 
+/* The job's environment (not BVI_LIGHTING_NONE), loaded on first use and shared by every job
+ * that names the same one; *load_ms is the load's time when this call loaded it. */
+static loaded_environment *environment_for(batch_state *state, const bvi_batch_job *job, double *load_ms)
+{
+    *load_ms = 0.0;
+    for (uint32_t i = 0; i < state->environment_count; i++) {
+        loaded_environment *e = &state->environments[i];
+        if (e->lighting == job->lighting &&
+            (job->lighting != BVI_LIGHTING_FILE || strcmp(e->path, job->environment) == 0)) {
+            return e;
+        }
+    }
+    loaded_environment *loaded = &state->environments[state->environment_count++];
+    *loaded = (loaded_environment){.lighting = job->lighting, .path = job->environment};
+    double started = bvi_now_ms();
+    bv_environment_desc desc = {.path = job->lighting == BVI_LIGHTING_FILE ? job->environment : NULL,
+                                .log = state->desc->log, .log_user_data = state->desc->log_user_data};
+    loaded->code = bv_environment_load(&desc, &loaded->environment);
+    if (loaded->code != BV_SUCCESS) {
+        snprintf(loaded->error, sizeof loaded->error, "environment %s: %s", desc.path ? desc.path : "neutral",
+                 bv_last_error());
+        loaded->environment = NULL;
+    }
+    loaded->load_ms = bvi_now_ms() - started;
+    *load_ms = loaded->load_ms;
+    return loaded;
+}
+
+/* The job's view with its environment; false (the result failed) when it cannot be loaded. A job
+ * that did not name its lighting gets the neutral studio; while environments are not built
+ * (BV_ERROR_UNSUPPORTED) it keeps the lighting before them, said once, so that jobs files written
+ * before environments still render. */
+static bool lit_view(batch_state *state, const bvi_batch_job *job, bv_view_desc *view, job_result *result)
+{
+    *view = job->view;
+    if (job->lighting == BVI_LIGHTING_NONE) {
+        return true;
+    }
+    double load_ms;
+    loaded_environment *loaded = environment_for(state, job, &load_ms);
+    result->load_ms += load_ms;
+    view->environment = loaded->environment;
+    if (loaded->environment) {
+        return true;
+    }
+    if (job->lighting_defaulted && loaded->code == BV_ERROR_UNSUPPORTED) {
+        if (!state->warned_no_neutral && state->desc->log) {
+            state->desc->log(BV_LOG_WARNING, "batch: environments are not built yet: jobs without an "
+                             "\"environment\" keep the lighting before them", state->desc->log_user_data);
+        }
+        state->warned_no_neutral = true;
+        return true;
+    }
+    result->status = JOB_FAILED;
+    snprintf(result->error, sizeof result->error, "%s", loaded->error);
+    return false;
+}
+
 static bv_target *target_for(batch_state *state, const bvi_batch_job *job, char *error, size_t size)
 {
     for (uint32_t i = 0; i < state->target_count; i++) {
@@ -182,12 +253,21 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
 {
     const bvi_batch_job *job = &state->file.jobs[index];
     job_result *result = &state->results[index];
+    if (job->error) {
+        result->status = JOB_FAILED;
+        snprintf(result->error, sizeof result->error, "%s", job->error);
+        return false;
+    }
     bool first_load;
     loaded_scene *loaded = scene_for(state, job->asset, &first_load);
     result->load_ms = first_load ? loaded->load_ms : 0.0;
     if (!loaded->scene) {
         result->status = JOB_FAILED;
         snprintf(result->error, sizeof result->error, "%s", loaded->error);
+        return false;
+    }
+    bv_view_desc view;
+    if (!lit_view(state, job, &view, result)) {
         return false;
     }
     bv_target *target = target_for(state, job, result->error, sizeof result->error);
@@ -197,7 +277,7 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
     }
     make_parent_folders(job->output);
     double started = bvi_now_ms();
-    bv_result r = bv_render(target, loaded->scene, &job->view);
+    bv_result r = bv_render(target, loaded->scene, &view);
     result->render_ms = bvi_now_ms() - started;
     if (r == BV_SUCCESS) {
         started = bvi_now_ms();
@@ -236,6 +316,7 @@ static const char *status_name(job_status status)
 
 static bv_result write_summary(const batch_state *state, const char *path, const bv_batch_report *report)
 {
+    make_parent_folders(path);
     FILE *out = fopen(path, "w");
     if (!out) {
         return bvi_fail(BV_ERROR_IO, "%s: cannot write the summary", path);
@@ -250,6 +331,10 @@ static bv_result write_summary(const batch_state *state, const char *path, const
         bvi_json_string(out, job->asset ? job->asset : "(built-in sample)");
         fprintf(out, ", \"output\": ");
         bvi_json_string(out, job->output);
+        fprintf(out, ", \"environment\": ");
+        bvi_json_string(out, job->lighting == BVI_LIGHTING_NONE      ? "none"
+                             : job->lighting == BVI_LIGHTING_NEUTRAL ? "neutral"
+                                                                     : job->environment);
         fprintf(out, ", \"status\": \"%s\"", status_name(r->status));
         if (r->compared) {
             fprintf(out, ", \"reference\": ");
@@ -270,8 +355,18 @@ static bv_result write_summary(const batch_state *state, const char *path, const
                 r->load_ms, r->render_ms, r->read_ms, r->write_ms, r->compare_ms,
                 i + 1 < state->file.job_count ? "," : "");
     }
-    fprintf(out, "  ],\n  \"total\": %u, \"ok\": %u, \"different\": %u, \"failed\": %u, \"ms\": %.3f\n}\n",
-            report->jobs, report->passed, report->different, report->failed, report->total_ms);
+    fprintf(out, "  ],\n  \"skipped\": [");
+    for (uint32_t i = 0; i < state->file.skipped_count; i++) {
+        fprintf(out, "%s\n    {\"name\": ", i ? "," : "");
+        bvi_json_string(out, state->file.skipped[i].name);
+        fprintf(out, ", \"reason\": ");
+        bvi_json_string(out, state->file.skipped[i].reason);
+        fprintf(out, "}");
+    }
+    fprintf(out, "%s],\n  \"total\": %u, \"ok\": %u, \"different\": %u, \"failed\": %u, "
+                 "\"skipped_count\": %u, \"ms\": %.3f\n}\n",
+            state->file.skipped_count ? "\n  " : "", report->jobs, report->passed, report->different,
+            report->failed, report->skipped, report->total_ms);
     bool ok = fclose(out) == 0;
     return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_IO, "%s: cannot write the summary", path);
 }
@@ -284,6 +379,10 @@ static void free_state(batch_state *state)
     for (uint32_t i = 0; i < state->target_count; i++) {
         bv_target_destroy(state->targets[i].target);
     }
+    for (uint32_t i = 0; i < state->environment_count; i++) {
+        bv_environment_destroy(state->environments[i].environment);
+    }
+    free(state->environments);
     free(state->scenes);
     free(state->targets);
     free(state->results);
@@ -292,12 +391,15 @@ static void free_state(batch_state *state)
 
 bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report)
 {
-    if (!desc || !desc->jobs_path || !desc->context || !out_report) {
-        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_batch_run: needs a jobs file and a context");
+    if (!desc || (!desc->jobs_path == !desc->scenarios_path) || !desc->context || !out_report) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_batch_run: needs a jobs file or a scenarios file, "
+                                                   "and a context");
     }
     double started = bvi_now_ms();
     batch_state state = {.desc = desc};
-    bv_result result = bvi_glue_read_batch(desc->jobs_path, desc->output_dir, &state.file);
+    const char *path = desc->jobs_path ? desc->jobs_path : desc->scenarios_path;
+    bv_result result = desc->jobs_path ? bvi_glue_read_batch(desc->jobs_path, desc->output_dir, &state.file)
+                                       : bvi_glue_read_scenarios(desc, &state.file);
     if (result != BV_SUCCESS) {
         return result;
     }
@@ -305,12 +407,13 @@ bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report)
     state.results = calloc(n, sizeof *state.results);
     state.scenes = calloc(n, sizeof *state.scenes);
     state.targets = calloc(n, sizeof *state.targets);
-    if (!state.results || !state.scenes || !state.targets) {
+    state.environments = calloc(n, sizeof *state.environments);
+    if (!state.results || !state.scenes || !state.targets || !state.environments) {
         free_state(&state);
-        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", desc->jobs_path);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
     }
     run_jobs(&state);
-    bv_batch_report report = {.jobs = state.file.job_count};
+    bv_batch_report report = {.jobs = state.file.job_count, .skipped = state.file.skipped_count};
     for (uint32_t i = 0; i < state.file.job_count; i++) {
         job_result *r = &state.results[i];
         report.passed += r->status == JOB_SAME;
@@ -323,6 +426,12 @@ bv_result bv_batch_run(const bv_batch_desc *desc, bv_batch_report *out_report)
                      r->status == JOB_FAILED ? r->error : "");
             desc->log(BV_LOG_WARNING, line, desc->log_user_data);
         }
+    }
+    for (uint32_t i = 0; desc->log && i < state.file.skipped_count; i++) {
+        char line[768];
+        snprintf(line, sizeof line, "batch scenario %s: skipped: %s", state.file.skipped[i].name,
+                 state.file.skipped[i].reason);
+        desc->log(BV_LOG_WARNING, line, desc->log_user_data);
     }
     report.total_ms = bvi_now_ms() - started;
     if (desc->summary_path) {
