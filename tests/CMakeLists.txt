@@ -24,7 +24,7 @@ set(BV_CLI_CASES
     platform_bad_environment unwritable_directory output_is_directory unknown_extension_no_partial
     oiio_only_when_needed no_egl_vendor reference_same reference_different reference_size_mismatch reference_missing
     diff_command batch_run batch_bad_jobs orbit_target tone_map_options transparent_background help_names_commands help_not_refused command_help
-    camera_error_names_file)
+    camera_error_names_file batch_lighting batch_scenarios_usage)
 foreach(case IN LISTS BV_CLI_CASES)
     add_test(NAME cli.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${case}
@@ -51,6 +51,7 @@ add_subdirectory(normals)
 add_subdirectory(encode)
 add_subdirectory(inspect)
 add_subdirectory(render)
+add_subdirectory(scenarios)
 add_subdirectory(bench)
 add_subdirectory(window)
 add_subdirectory(docs)

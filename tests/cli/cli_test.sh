@@ -258,6 +258,54 @@ transparent_background)
     cmp -s clear-out/g-pbr-rgb8-lit-64x48.png grey.png || fail "the job's background differs from shot's"
     echo '{"jobs": [{"background": [2, 0, 0]}]}' > bad-bg.json
     run batch bad-bg.json; expect_rc 3; expect_err "outside 0 to 1" ;;
+batch_lighting)
+    # The lighting fields of a job: unknown values are errors naming the job and the field (exit
+    # 3); an environment file is resolved against the jobs file's folder and its load failure is
+    # the job's error; a job with "environment": "none" is the shot with the same options.
+    bad_job() { echo "{\"jobs\": [{\"size\": \"32x32\", $1}]}" > bad.json; run batch bad.json; expect_rc 3; expect_err "bad.json: jobs\[0\]: $2"; }
+    bad_job '"environment": 5' '"environment": 5 is not "neutral", "none" or a file'
+    bad_job '"environment": ""' '"environment"'
+    bad_job '"environment_intensity": -1' '"environment_intensity" must be a positive number'
+    bad_job '"environment_rotation": "left"' '"environment_rotation": "left" is not a number'
+    bad_job '"background": "cloudy"' '"background": "cloudy" is not \[r, g, b\], "transparent", "environment" or "blurred"'
+    bad_job '"background": "blurred", "environment": "none"' '"background": "blurred" needs an environment'
+    bad_job '"light": "sideways"' '"light": "sideways" is not "none" or \[azimuth, elevation\]'
+    bad_job '"light": [0, 100]' '"light": \[0,100\] is not "none"'
+    mkdir -p sub
+    echo '{"jobs": [{"name": "e", "size": "32x32", "environment": "maps/nowhere.hdr"}]}' > sub/env.json
+    run batch sub/env.json; expect_rc 3; expect_err "e-pbr-rgb8-lit-32x32: error: environment sub/maps/nowhere.hdr"
+    environment_none=""
+    if "$bumpview" shot --help | grep -q -- '--environment'; then environment_none="--environment none"; fi
+    run shot -o lit.png --size 64x48 --light 30,40 --tonemap aces --exposure 1 --background transparent $environment_none
+    expect_rc 0
+    mkdir -p lit-out
+    cat > lit.json <<'JSON'
+{"output_dir": "lit-out", "jobs": [{"name": "n", "size": "64x48", "environment": "none", "light": [30, 40],
+  "tonemap": "aces", "exposure": 1, "background": "transparent", "environment_intensity": 2,
+  "environment_rotation": 90}]}
+JSON
+    run batch lit.json --summary lit-summary.json; expect_rc 0; expect_out "1 jobs, 1 ok"
+    cmp -s lit-out/n-pbr-rgb8-lit-64x48.png lit.png || fail "the job with environment none differs from shot's"
+    grep -q '"environment": "none"' lit-summary.json || fail "the summary does not name the job's environment"
+    if "$bumpview" shot --help | grep -q -- '--light AZ,EL' && "$bumpview" shot -o nolight.png --size 64x48 --light none $environment_none 2>/dev/null; then
+        echo '{"output_dir": "lit-out", "jobs": [{"name": "d", "size": "64x48", "environment": "none", "light": "none"}]}' > dark.json
+        run batch dark.json; expect_rc 0
+        cmp -s lit-out/d-pbr-rgb8-lit-64x48.png nolight.png || fail "the job with light none differs from shot --light none"
+    fi ;;
+batch_scenarios_usage)
+    # --scenarios needs its folders, and its options go with it only.
+    echo '{"scenarios": []}' > empty.json
+    run batch --scenarios empty.json; expect_rc 2; expect_err "needs --models DIR and --environments DIR"
+    run batch jobs.json --models .; expect_rc 2; expect_err "go with --scenarios"
+    run batch jobs.json --scenarios empty.json --models .; expect_rc 2; expect_err "not both"
+    run batch --scenarios empty.json --models . --environment none -o out; expect_rc 0
+    expect_out "0 jobs, 0 ok, 0 different, 0 failed, 0 skipped"
+    [ -f out/summary.json ] || fail "no out/summary.json"
+    echo '{"scenarios": [{"name": "../up", "model": "m.glb"}]}' > badname.json
+    run batch --scenarios badname.json --models . --environment none; expect_rc 3
+    expect_err 'scenarios\[0\] (../up): "name": "../up" is not a name for a file'
+    run batch --scenarios missing.json --models . --environment none; expect_rc 3
+    expect_err "missing.json: cannot read the scenarios file" ;;
 help_names_commands)
     # One line each, every command that the command takes.
     run --help; expect_rc 0
