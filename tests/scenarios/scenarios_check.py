@@ -22,7 +22,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-bumpview, assets, environments, work = sys.argv[1:5]
+bumpview, assets, environments, work = (os.path.abspath(p) for p in sys.argv[1:5])
 config_path = os.path.join(HERE, "config.json")
 if not os.path.isfile(os.path.join(assets, "Box/glTF-Binary/Box.glb")):
     print("skipped: the shared assets are not at %s" % assets)
