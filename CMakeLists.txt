@@ -40,6 +40,7 @@ endif()
 set(BV_SHADERS ${CMAKE_SOURCE_DIR}/shaders/bump.vert ${CMAKE_SOURCE_DIR}/shaders/bump.frag
                ${CMAKE_SOURCE_DIR}/shaders/normal_decode.glsl ${CMAKE_SOURCE_DIR}/shaders/pbr.glsl
                ${CMAKE_SOURCE_DIR}/shaders/surface_frame.glsl
+               ${CMAKE_SOURCE_DIR}/shaders/layers_lightpath.glsl
                ${CMAKE_SOURCE_DIR}/shaders/normal_check.vert ${CMAKE_SOURCE_DIR}/shaders/normal_check.frag
                ${CMAKE_SOURCE_DIR}/shaders/resolve.frag)
 set(BV_SHADER_C ${CMAKE_BINARY_DIR}/generated/shader_sources.c)
@@ -75,6 +76,7 @@ add_library(bumpview_glue OBJECT
     third_party_glue/gltf_draco.cpp
     third_party_glue/gltf_facts.cpp
     third_party_glue/gltf_fs.cpp
+    third_party_glue/gltf_layers_lightpath.cpp
     third_party_glue/gltf_load.cpp
     third_party_glue/gltf_precheck.cpp
     third_party_glue/gltf_ranges.cpp

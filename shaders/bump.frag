@@ -135,6 +135,34 @@ void light_at(int i, vec3 p, out vec3 l, out vec3 radiance)
     radiance *= attenuation;
 }
 
+#ifdef BV_LIGHTPATH
+// The light-path layers at this fragment (layers_lightpath.glsl), gathered once for all lights.
+bv_lightpath bv_lightpath_at(bv_pbr_surface s, bv_frame frame, float perceptual_roughness)
+{
+    bv_lightpath lp;
+    lp.ior = 1.5; // KHR_materials_ior's value once that layer is drawn
+    lp.transmission = 0.0;
+    lp.transmitted = vec3(0.0);
+    lp.iridescence = 0.0;
+    lp.iridescence_fresnel = vec3(0.0);
+#ifdef TRANSMISSION
+    lp.transmission = bv_transmission_at(slot_uv(SLOT_TRANSMISSION));
+    float thickness = bv_volume_thickness_at(slot_uv(SLOT_THICKNESS));
+    lp.transmitted = bv_refracted_light(v_world_position, s.n, s.v, perceptual_roughness, lp.ior, thickness);
+#endif
+#ifdef IRIDESCENCE
+    lp.iridescence = bv_iridescence_factor_at(slot_uv(SLOT_IRIDESCENCE));
+    float film = bv_iridescence_thickness_at(slot_uv(SLOT_IRIDESCENCE_THICKNESS));
+    vec3 f0 = mix(vec3(0.04), s.base, s.metallic);
+    lp.iridescence_fresnel = bv_thin_film_fresnel(u_iridescence_ior, film, clamp(dot(s.n, s.v), 0.0, 1.0), f0);
+#endif
+#ifdef ANISOTROPY
+    lp.anisotropy = bv_anisotropy_at(frame, slot_uv(SLOT_ANISOTROPY));
+#endif
+    return lp;
+}
+#endif
+
 void main()
 {
     vec4 base = u_base_color;
@@ -185,6 +213,13 @@ void main()
 #else
     o_color = vec4(0.0, 0.0, 0.0, 1.0);
 #endif
+#elif defined(VIEW_ANISOTROPY)
+    // KHR_materials_anisotropy's direction in world space; grey where the material has none.
+#ifdef ANISOTROPY
+    o_color = vec4(srgb_to_linear(bv_anisotropy_at(frame, slot_uv(SLOT_ANISOTROPY)).t * 0.5 + 0.5), 1.0);
+#else
+    o_color = vec4(srgb_to_linear(vec3(0.5)), 1.0);
+#endif
 #elif defined(UNLIT)
     // KHR_materials_unlit: the base colour is the output.
     o_color = base;
@@ -213,14 +248,28 @@ void main()
     roughness = sqrt(min(alpha_toksvig, 1.0));
 #endif
     bv_pbr_surface s = bv_pbr_surface(base.rgb, clamp(metallic, 0.0, 1.0), roughness * roughness, n, v);
+#ifdef BV_LIGHTPATH
+    bv_lightpath lp = bv_lightpath_at(s, frame, roughness);
+    vec3 color = bv_lightpath_ambient(s, lp, u_ambient, occlusion);
+#else
     vec3 color = bv_pbr_ambient(s, u_ambient) * occlusion;
+#endif
     for (int i = 0; i < u_light_count; i++) {
         vec3 l, radiance;
         light_at(i, v_world_position, l, radiance);
+#ifdef BV_LIGHTPATH
+        color += bv_lightpath_light(s, lp, frame.n, l, radiance);
+#else
         // Light from behind the geometric surface is stopped even where the map tilts toward it.
         color += step(0.0, dot(frame.n, l)) * bv_pbr_light(s, l, radiance);
+#endif
     }
     color += emissive;
+#ifdef LINEAR_OUTPUT
+    // The opaque scene behind transmissive surfaces: radiance, exposed and tone mapped with them.
+    o_color = vec4(color, 1.0);
+    return;
+#endif
     color *= u_exposure;
 #if defined(TONE_MAP_ACES)
     o_color = vec4(bv_tone_map_aces(color), base.a);

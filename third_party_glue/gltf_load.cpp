@@ -6,6 +6,7 @@
 #include "gltf_draco.h"
 #include "gltf_facts_collect.h"
 #include "gltf_fs.h"
+#include "gltf_layers_lightpath.h"
 #include "gltf_precheck.h"
 #include "gltf_ranges.h"
 #include "gltf_rewrite.h"
@@ -41,6 +42,9 @@ using json = nlohmann::json;
 const char *const supported_extensions[] = {
     "KHR_draco_mesh_compression", "KHR_mesh_quantization", "KHR_texture_transform",
     "KHR_materials_unlit", "KHR_materials_emissive_strength", "KHR_lights_punctual",
+    // The light-path layers (gltf_layers_lightpath.cpp).
+    "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_dispersion",
+    "KHR_materials_iridescence", "KHR_materials_anisotropy",
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since)
@@ -926,6 +930,10 @@ private:
             out.emissive_strength = float(number(strength->second, "emissiveStrength", 1.0));
         }
         out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
+        bv_result layers = bvi_read_lightpath_layers(m, where, layer_reader(), out);
+        if (layers != BV_SUCCESS) {
+            return layers;
+        }
 
         struct reference {
             const char *name;
@@ -957,6 +965,35 @@ private:
             }
         }
         return BV_SUCCESS;
+    }
+
+    // The material layers' textureInfo objects are JSON values (tinygltf parses only the core
+    // ones): read here by the same reader as the core's.
+    bvi_layer_reader layer_reader()
+    {
+        bvi_layer_reader reader;
+        reader.texture = [this](const std::string &where, const tinygltf::Value &info, uint32_t use,
+                                bvi_texture_ref &out) { return convert_texture_value(where, info, use, out); };
+        reader.invalid = [this](const std::string &where, const std::string &what) { return invalid(where, what); };
+        return reader;
+    }
+
+    bv_result convert_texture_value(const std::string &where, const tinygltf::Value &info, uint32_t use,
+                                    bvi_texture_ref &out)
+    {
+        if (!info.IsObject() || !info.Has("index") || !info.Get("index").IsInt()) {
+            return invalid(where, "a textureInfo must be an object with an integer index");
+        }
+        tinygltf::ExtensionMap extensions;
+        const tinygltf::Value &inner = info.Get("extensions");
+        for (const std::string &key : inner.IsObject() ? inner.Keys() : std::vector<std::string>{}) {
+            extensions[key] = inner.Get(key);
+        }
+        int index = info.Get("index").Get<int>();
+        if (index < 0) {
+            return invalid(where + ".index", "texture " + std::to_string(index) + " does not exist");
+        }
+        return convert_texture_ref(where, index, int(number(info, "texCoord", 0)), extensions, use, out);
     }
 
     static bvi_wrap wrap_mode(int gl)

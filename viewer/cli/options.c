@@ -331,8 +331,8 @@ const bvc_option bvc_drawing_options[] = {
      .limit = "must be positive",
      .help = "Blinn-Phong exponent (default 16; phong shading)"},
     {.name = "--view", .value = "V", .parse = debug_view_value, .offset = SHOT(view.view),
-     .help = "lit (default), normal, tangent, bitangent, uv0, normal-texel, tangent-normal or "
-             "error (angle to the float reference)"},
+     .help = "lit (default), normal, tangent, bitangent, uv0, normal-texel, tangent-normal, "
+             "error (angle to the float reference) or anisotropy (the anisotropy direction)"},
     {.name = "--error-scale", .value = "DEG", .parse = bvc_store_float,
      .offset = SHOT(view.error_scale_deg), .limit = "must be positive",
      .help = "the error view's white point (default 2 degrees)"},

@@ -325,6 +325,7 @@ typedef enum bv_debug_view {
     BV_VIEW_NORMAL_TEXEL,   /* the normal map's texel, as stored in the format in use */
     BV_VIEW_TANGENT_NORMAL, /* the map's decoded surface-space normal */
     BV_VIEW_ERROR,          /* angle between the format's normal and the float reference, heat map */
+    BV_VIEW_ANISOTROPY,     /* world-space KHR_materials_anisotropy direction, (d + 1) / 2 */
     BV_VIEW_COUNT
 } bv_debug_view;
 

@@ -45,6 +45,9 @@ static bvi_color_layout linear_layout(const bvi_image *image)
         layout.swizzle[3] = GL_ONE;
         return layout;
     }
+    if (image->uses & BVI_USE_RGB) {
+        return as_stored(channels, linear_formats[channels - 1]);
+    }
     if (occlusion && !metallic_roughness) {
         bvi_color_layout layout = as_stored(1, GL_R8);
         layout.copy = true;

@@ -31,6 +31,18 @@ static const struct {
     {BVI_FEATURE_SHADING_PBR, "#define SHADING_PBR 1\n"},
     {BVI_FEATURE_TONE_MAP_ACES, "#define TONE_MAP_ACES 1\n"},
     {BVI_FEATURE_TONE_MAP_NONE, "#define TONE_MAP_NONE 1\n"},
+    /* The light-path layers. */
+    {BVI_FEATURE_TRANSMISSION, "#define TRANSMISSION 1\n"},
+    {BVI_FEATURE_VOLUME, "#define VOLUME 1\n"},
+    {BVI_FEATURE_DISPERSION, "#define DISPERSION 1\n"},
+    {BVI_FEATURE_IRIDESCENCE, "#define IRIDESCENCE 1\n"},
+    {BVI_FEATURE_ANISOTROPY, "#define ANISOTROPY 1\n"},
+    {BVI_FEATURE_TRANSMISSION_TEXTURE, "#define HAS_TRANSMISSION_TEXTURE 1\n"},
+    {BVI_FEATURE_THICKNESS_TEXTURE, "#define HAS_THICKNESS_TEXTURE 1\n"},
+    {BVI_FEATURE_IRIDESCENCE_TEXTURE, "#define HAS_IRIDESCENCE_TEXTURE 1\n"},
+    {BVI_FEATURE_IRIDESCENCE_THICKNESS_TEXTURE, "#define HAS_IRIDESCENCE_THICKNESS_TEXTURE 1\n"},
+    {BVI_FEATURE_ANISOTROPY_TEXTURE, "#define HAS_ANISOTROPY_TEXTURE 1\n"},
+    {BVI_FEATURE_LINEAR_OUTPUT, "#define LINEAR_OUTPUT 1\n"},
 };
 
 /* By bv_debug_view; lit needs none. */
@@ -42,6 +54,7 @@ static const char *const view_defines[BV_VIEW_COUNT] = {
     [BV_VIEW_NORMAL_TEXEL] = "#define VIEW_NORMAL_TEXEL 1\n",
     [BV_VIEW_TANGENT_NORMAL] = "#define VIEW_TANGENT_NORMAL 1\n",
     [BV_VIEW_ERROR] = "#define VIEW_ERROR 1\n",
+    [BV_VIEW_ANISOTROPY] = "#define VIEW_ANISOTROPY 1\n",
 };
 
 const char *bvi_normal_format_define(bv_normal_format format)
@@ -70,7 +83,7 @@ uint32_t bvi_normal_format_feature(bv_normal_format format)
 /* A stage's source: the #version line, the features' #defines, then `sources` (NULL-terminated).
  * Returns the number of parts. */
 static GLsizei collect_parts(const char *version_line, uint64_t features,
-                             const char *const *sources, const char *parts[32])
+                             const char *const *sources, const char *parts[48])
 {
     GLsizei count = 0;
     parts[count++] = version_line;
@@ -181,6 +194,17 @@ static void find_uniforms(bvi_program *program)
     FIND(u_light_radiance);
     FIND(u_light_range);
     FIND(u_light_cone);
+    FIND(u_transmission_factor);
+    FIND(u_transmission_levels);
+    FIND(u_thickness_factor);
+    FIND(u_attenuation_color);
+    FIND(u_attenuation_distance);
+    FIND(u_dispersion);
+    FIND(u_iridescence_factor);
+    FIND(u_iridescence_ior);
+    FIND(u_iridescence_thickness);
+    FIND(u_anisotropy_strength);
+    FIND(u_anisotropy_rotation);
 #undef FIND
     /* Samplers never change unit, so they are set once here rather than per draw. */
     static const struct {
@@ -194,6 +218,12 @@ static void find_uniforms(bvi_program *program)
         {"u_occlusion_texture", BVI_UNIT_OCCLUSION},
         {"u_emissive_texture", BVI_UNIT_EMISSIVE},
         {"u_reference_normal_texture", BVI_UNIT_REFERENCE_NORMAL},
+        {"u_transmission_texture", BVI_UNIT_TRANSMISSION},
+        {"u_thickness_texture", BVI_UNIT_THICKNESS},
+        {"u_iridescence_texture", BVI_UNIT_IRIDESCENCE},
+        {"u_iridescence_thickness_texture", BVI_UNIT_IRIDESCENCE_THICKNESS},
+        {"u_anisotropy_texture", BVI_UNIT_ANISOTROPY},
+        {"u_transmission_framebuffer", BVI_UNIT_TRANSMISSION_FRAMEBUFFER},
     };
     glUseProgram(id);
     for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {
@@ -226,8 +256,9 @@ static bv_result build_program(const bvi_program_cache *cache, uint64_t features
     const char *version = cache->glsl_version_line;
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
     const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
-                                            bvi_shader_pbr_glsl, bvi_shader_bump_frag, NULL};
-    const char *vertex_parts[32], *fragment_parts[32];
+                                            bvi_shader_pbr_glsl, bvi_shader_layers_lightpath_glsl,
+                                            bvi_shader_bump_frag, NULL};
+    const char *vertex_parts[48], *fragment_parts[48];
     GLsizei vertex_count = collect_parts(version, features, vertex_sources, vertex_parts);
     GLsizei fragment_count = collect_parts(version, features, fragment_sources, fragment_parts);
     char name[64];

@@ -40,6 +40,20 @@ typedef enum bvi_feature {
 #define BVI_FEATURE_TONE_MAP_NONE BVI_FEATURE_BIT(22)
 #define BVI_FEATURE_TONE_MAP_AGX BVI_FEATURE_BIT(23)
 #define BVI_FEATURE_ENVIRONMENT BVI_FEATURE_BIT(24) /* image-based lighting */
+/* The light-path layers (render/layer_uniforms_lightpath.c): each layer's bit, then its textures'. */
+#define BVI_FEATURE_TRANSMISSION BVI_FEATURE_BIT(38)
+#define BVI_FEATURE_VOLUME BVI_FEATURE_BIT(39)
+#define BVI_FEATURE_DISPERSION BVI_FEATURE_BIT(40)
+#define BVI_FEATURE_IRIDESCENCE BVI_FEATURE_BIT(41)
+#define BVI_FEATURE_ANISOTROPY BVI_FEATURE_BIT(42)
+#define BVI_FEATURE_TRANSMISSION_TEXTURE BVI_FEATURE_BIT(43)
+#define BVI_FEATURE_THICKNESS_TEXTURE BVI_FEATURE_BIT(44)
+#define BVI_FEATURE_IRIDESCENCE_TEXTURE BVI_FEATURE_BIT(45)
+#define BVI_FEATURE_IRIDESCENCE_THICKNESS_TEXTURE BVI_FEATURE_BIT(46)
+#define BVI_FEATURE_ANISOTROPY_TEXTURE BVI_FEATURE_BIT(47)
+/* The opaque scene drawn for transmissive surfaces to refract (render/transmission_pass.c):
+ * linear radiance, neither exposed nor tone mapped. Above the view's bits: 38-47 are full. */
+#define BVI_FEATURE_LINEAR_OUTPUT BVI_FEATURE_BIT(52)
 /* The debug view (bv_debug_view). */
 #define BVI_FEATURE_VIEW_SHIFT 48
 #define BVI_FEATURE_VIEW_MASK ((uint64_t)15 << BVI_FEATURE_VIEW_SHIFT)
@@ -103,6 +117,10 @@ typedef struct bvi_program {
     GLint u_uv_set, u_uv_transform;
     GLint u_light_count, u_light_type, u_light_position, u_light_direction, u_light_radiance;
     GLint u_light_range, u_light_cone;
+    /* The light-path layers (render/layer_uniforms_lightpath.c). */
+    GLint u_transmission_factor, u_transmission_levels, u_thickness_factor, u_attenuation_color;
+    GLint u_attenuation_distance, u_dispersion, u_iridescence_factor, u_iridescence_ior;
+    GLint u_iridescence_thickness, u_anisotropy_strength, u_anisotropy_rotation;
 } bvi_program;
 
 /* One shader stage from its source parts (the #version line first), or 0 with the log in

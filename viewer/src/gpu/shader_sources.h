@@ -16,5 +16,7 @@ extern const char bvi_shader_normal_check_frag[];
 extern const char bvi_shader_resolve_frag[];
 extern const char bvi_shader_pbr_glsl[];
 extern const char bvi_shader_surface_frame_glsl[];
+/* The light-path layers, each under its feature's #define. */
+extern const char bvi_shader_layers_lightpath_glsl[];
 
 #endif

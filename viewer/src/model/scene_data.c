@@ -4,6 +4,7 @@
 #include "util/large_alloc.h"
 
 #include <float.h>
+#include <math.h>
 #include <stdlib.h>
 
 void bvi_primitive_free(bvi_primitive *primitive)
@@ -77,5 +78,16 @@ bvi_material bvi_material_default(void)
         .emissive_texture = {.image = -1},
         .emissive_strength = 1.0f,
         .alpha_cutoff = 0.5f,
+        /* The light-path layers' defaults (their extensions' READMEs). */
+        .transmission_texture = {.image = -1},
+        .thickness_texture = {.image = -1},
+        .attenuation_distance = INFINITY,
+        .attenuation_color = {1.0f, 1.0f, 1.0f},
+        .iridescence_texture = {.image = -1},
+        .iridescence_ior = 1.3f,
+        .iridescence_thickness_min = 100.0f,
+        .iridescence_thickness_max = 400.0f,
+        .iridescence_thickness_texture = {.image = -1},
+        .anisotropy_texture = {.image = -1},
     };
 }

@@ -61,6 +61,30 @@ typedef struct bvi_material {
     float alpha_cutoff;
     bool double_sided;
     bool unlit;                         /* KHR_materials_unlit */
+
+    /* The light-path layers (third_party_glue/gltf_layers_lightpath.cpp), each at its
+     * extension's defaults unless the file gives it. */
+    /* KHR_materials_transmission: the share of light that passes through the surface. */
+    float transmission_factor;               /* 0 */
+    bvi_texture_ref transmission_texture;    /* linear, R */
+    /* KHR_materials_volume: thickness 0 is thin-walled; attenuation_distance INFINITY: none. */
+    float thickness_factor;                  /* 0, in the mesh's own units */
+    bvi_texture_ref thickness_texture;       /* linear, G */
+    float attenuation_distance;              /* INFINITY */
+    float attenuation_color[3];              /* linear, 1 */
+    /* KHR_materials_dispersion: 20 / Abbe number; 0 is none. */
+    float dispersion;
+    /* KHR_materials_iridescence: a thin film of thickness mix(min, max, texture G) in nm. */
+    float iridescence_factor;                /* 0 */
+    bvi_texture_ref iridescence_texture;     /* linear, R */
+    float iridescence_ior;                   /* 1.3 */
+    float iridescence_thickness_min;         /* 100 */
+    float iridescence_thickness_max;         /* 400 */
+    bvi_texture_ref iridescence_thickness_texture; /* linear, G */
+    /* KHR_materials_anisotropy: rotation in radians, counter-clockwise from the tangent. */
+    float anisotropy_strength;               /* 0 */
+    float anisotropy_rotation;               /* 0 */
+    bvi_texture_ref anisotropy_texture;      /* linear: RG direction in [-1, 1], B strength */
 } bvi_material;
 
 /* One triangle list. Attribute arrays hold vertex_count entries; tangents may be NULL. */

@@ -12,6 +12,17 @@ static const bvi_material_slot slots[] = {
      BVI_FEATURE_OCCLUSION_TEXTURE, 0, false},
     {4, offsetof(bvi_material, emissive_texture), BVI_SRGB, BVI_UNIT_EMISSIVE,
      BVI_FEATURE_EMISSIVE_TEXTURE, 0, false},
+    /* The light-path layers. */
+    {12, offsetof(bvi_material, transmission_texture), BVI_LINEAR, BVI_UNIT_TRANSMISSION,
+     BVI_FEATURE_TRANSMISSION_TEXTURE, BVI_FEATURE_TRANSMISSION, false},
+    {13, offsetof(bvi_material, thickness_texture), BVI_LINEAR, BVI_UNIT_THICKNESS,
+     BVI_FEATURE_THICKNESS_TEXTURE, BVI_FEATURE_VOLUME, false},
+    {14, offsetof(bvi_material, iridescence_texture), BVI_LINEAR, BVI_UNIT_IRIDESCENCE,
+     BVI_FEATURE_IRIDESCENCE_TEXTURE, BVI_FEATURE_IRIDESCENCE, false},
+    {15, offsetof(bvi_material, iridescence_thickness_texture), BVI_LINEAR, BVI_UNIT_IRIDESCENCE_THICKNESS,
+     BVI_FEATURE_IRIDESCENCE_THICKNESS_TEXTURE, BVI_FEATURE_IRIDESCENCE, false},
+    {16, offsetof(bvi_material, anisotropy_texture), BVI_LINEAR, BVI_UNIT_ANISOTROPY,
+     BVI_FEATURE_ANISOTROPY_TEXTURE, BVI_FEATURE_ANISOTROPY, false},
 };
 
 _Static_assert(sizeof slots / sizeof slots[0] <= BVI_MAX_MATERIAL_SLOTS, "bump.frag's slot arrays");

@@ -7,6 +7,7 @@
 #include "util/srgb.h"
 #include "gpu/programs.h"
 #include "camera.h"
+#include "layer_uniforms_lightpath.h"
 #include "material_slots.h"
 #include "scene_gpu.h"
 #include "texture/texture_detail.h"
@@ -42,6 +43,10 @@ typedef struct view_setup {
     bvi_view_matrices camera;
     float shininess, error_scale;
     light_uniforms lights; /* the file's (PBR) or the key light */
+    /* Drawing the opaque scene behind transmissive surfaces (transmission_pass.c), and the
+     * levels of the texture it made for the draws after it. */
+    bool transmission_source;
+    float transmission_levels;
 } view_setup;
 
 static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
@@ -166,8 +171,9 @@ static uint64_t texture_features(const bvi_material *material, const bvi_primiti
 }
 
 static uint64_t draw_features(const bvi_material *material, const bvi_primitive *primitive,
-                              const bv_view_desc *desc)
+                              const view_setup *setup)
 {
+    const bv_view_desc *desc = setup->desc;
     uint64_t features = (uint64_t)desc->view << BVI_FEATURE_VIEW_SHIFT;
     bool pbr = desc->shading == BV_SHADING_PBR;
     features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
@@ -179,6 +185,7 @@ static uint64_t draw_features(const bvi_material *material, const bvi_primitive 
     features |= material->unlit ? BVI_FEATURE_UNLIT : 0;
     features |= material->double_sided ? BVI_FEATURE_DOUBLE_SIDED : 0;
     /* The layers' own bits come first: a layer's textures are sampled only where it is drawn. */
+    features |= bvi_lightpath_features(material, pbr, setup->transmission_source);
     return texture_features(material, primitive, desc, features);
 }
 
@@ -325,6 +332,7 @@ static void set_material_uniforms(const bvi_program *p, const bvi_material *m)
     }
     glUniform1iv(p->u_uv_set, used, sets);
     glUniformMatrix3fv(p->u_uv_transform, used, GL_FALSE, &transforms[0][0]);
+    bvi_lightpath_set_uniforms(p, m);
 }
 
 static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
@@ -345,6 +353,7 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
     glUniform3fv(p->u_light_radiance, l->count, &l->radiance[0][0]);
     glUniform1fv(p->u_light_range, l->count, l->range);
     glUniform2fv(p->u_light_cone, l->count, &l->cone[0][0]);
+    glUniform1f(p->u_transmission_levels, setup->transmission_levels);
 }
 
 /* Attributes a primitive lacks read these constants (generic attributes are not VAO state). */
@@ -376,7 +385,7 @@ static bv_result prepare_draw(bv_scene *scene, const bvi_draw *draw, const bvi_m
                               GLuint *vertex_array)
 {
     const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
-    uint64_t features = draw_features(material, primitive, setup->desc);
+    uint64_t features = draw_features(material, primitive, setup);
     bv_render_stats *stats = &scene->gpu->render_stats;
     double started = bvi_now_ms();
     bv_result result = bvi_program_get(bvi_context_programs(scene->gpu->context), features, program);
@@ -454,6 +463,12 @@ static bool is_blended(const bv_scene *scene, const bvi_draw *draw)
     return material >= 0 && scene->data.materials[material].alpha_mode == BVI_ALPHA_BLEND;
 }
 
+static bool is_transmissive(const bv_scene *scene, const bvi_draw *draw)
+{
+    int material = scene->data.primitives[draw->primitive].material;
+    return material >= 0 && bvi_lightpath_transmissive(&scene->data.materials[material]);
+}
+
 /* Opaque and masked draws first, in file order; then the blended ones, back to front (glTF
  * 3.9.4 leaves the order to the viewer; this is the usual approximation). */
 static bv_result draw_scene(bv_scene *scene, const view_setup *setup)
@@ -464,11 +479,12 @@ static bv_result draw_scene(bv_scene *scene, const view_setup *setup)
     for (uint32_t i = 0; i < data->draw_count && result == BV_SUCCESS; i++) {
         if (is_blended(scene, &data->draws[i])) {
             blended_count++;
-        } else {
+        } else if (!setup->transmission_source || !is_transmissive(scene, &data->draws[i])) {
             result = draw_one(scene, &data->draws[i], setup);
         }
     }
-    if (result != BV_SUCCESS || blended_count == 0) {
+    /* The scene behind transmissive surfaces is its opaque part (the Sample Viewer's). */
+    if (result != BV_SUCCESS || blended_count == 0 || setup->transmission_source) {
         return result;
     }
     blended_draw *order = malloc(blended_count * sizeof *order);
@@ -548,21 +564,53 @@ static void setup_view(const bv_target *target, const bv_scene *scene, const bv_
     }
 }
 
-static void clear_target(const bv_target *target, const bv_view_desc *desc)
+/* The background as linear RGBA (no coverage for a transparent one). */
+static void clear_color(const bv_view_desc *desc, float out[4])
 {
     const float *background = desc->custom_background ? desc->background : default_background;
+    for (int c = 0; c < 3; c++) {
+        out[c] = desc->transparent_background ? 0.0f : bvi_srgb_to_linear(background[c]);
+    }
+    out[3] = desc->transparent_background ? 0.0f : 1.0f;
+}
+
+static void clear_target(const bv_target *target, const bv_view_desc *desc)
+{
+    float clear[4];
+    clear_color(desc, clear);
     glBindFramebuffer(GL_FRAMEBUFFER, target->draw_framebuffer);
     glViewport(0, 0, target->width, target->height);
     glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glCullFace(GL_BACK);
-    if (desc->transparent_background) {
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    } else {
-        glClearColor(bvi_srgb_to_linear(background[0]), bvi_srgb_to_linear(background[1]),
-                     bvi_srgb_to_linear(background[2]), 1.0f);
-    }
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+/* KHR_materials_transmission: when some drawn PBR material lets light through, the opaque scene
+ * is drawn first into the transmission pass's texture for those surfaces to refract; other
+ * scenes pay nothing. */
+static bv_result draw_transmission_source(bv_target *target, bv_scene *scene, view_setup *setup)
+{
+    bool needed = false;
+    for (uint32_t i = 0; i < scene->data.draw_count && !needed; i++) {
+        needed = is_transmissive(scene, &scene->data.draws[i]);
+    }
+    if (!needed || setup->desc->shading != BV_SHADING_PBR || setup->desc->view != BV_VIEW_LIT) {
+        return BV_SUCCESS;
+    }
+    float clear[4];
+    clear_color(setup->desc, clear);
+    bv_result result = bvi_transmission_pass_begin(&target->transmission, target->width, target->height, clear);
+    if (result == BV_SUCCESS) {
+        setup->transmission_source = true;
+        result = draw_scene(scene, setup);
+        setup->transmission_source = false;
+        bvi_transmission_pass_end(&target->transmission);
+        setup->transmission_levels = bvi_transmission_pass_levels(&target->transmission);
+    }
+    clear_target(target, setup->desc);
+    return result;
 }
 
 /* The GPU's time of the draws, and the render's phases (the texture time less its CPU part is
@@ -604,7 +652,10 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
         glGenQueries(1, &target->timer_query);
     }
     glBeginQuery(GL_TIME_ELAPSED, target->timer_query);
-    result = draw_scene(scene, &setup);
+    result = draw_transmission_source(target, scene, &setup);
+    if (result == BV_SUCCESS) {
+        result = draw_scene(scene, &setup);
+    }
     glEndQuery(GL_TIME_ELAPSED);
     glUseProgram(0);
     glFrontFace(GL_CCW);

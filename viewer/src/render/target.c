@@ -157,6 +157,7 @@ void bv_target_destroy(bv_target *target)
     if (bvi_context_make_current(target->context) == BV_SUCCESS) {
         delete_framebuffers(target);
         glDeleteQueries(1, &target->timer_query);
+        bvi_transmission_pass_release(&target->transmission);
     }
     free(target);
 }

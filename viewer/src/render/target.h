@@ -3,6 +3,7 @@
 #define BV_TARGET_H
 
 #include "gpu/context.h"
+#include "transmission_pass.h"
 
 #include <stdbool.h>
 
@@ -20,6 +21,7 @@ struct bv_target {
     double last_frame_ms;     /* its result; negative before the first render */
     bool last_transparent;    /* the last render had no background: read back as RGBA */
     bv_render_stats last_stats;
+    bvi_transmission_pass transmission; /* made by the first render with a transmissive draw */
 };
 
 /* Whether the context's resolve blit is slow enough to resolve in a shader instead: llvmpipe's

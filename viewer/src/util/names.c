@@ -47,6 +47,7 @@ static const char *const debug_view_names[BV_VIEW_COUNT] = {
     [BV_VIEW_NORMAL_TEXEL] = "normal-texel",
     [BV_VIEW_TANGENT_NORMAL] = "tangent-normal",
     [BV_VIEW_ERROR] = "error",
+    [BV_VIEW_ANISOTROPY] = "anisotropy",
 };
 
 static const char *const green_convention_names[] = {
