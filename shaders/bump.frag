@@ -1,5 +1,6 @@
 // Fragment stage of both shading models. SHADING_PBR: the glTF metallic-roughness BRDF (pbr.glsl)
-// with punctual lights and tone mapping; otherwise the lecture's surface-space Blinn-Phong. Both
+// with punctual lights, the environment (ibl.glsl) or a uniform ambient, and tone mapping
+// (tone_map.glsl); otherwise the lecture's surface-space Blinn-Phong. Both
 // share one normal-map decode (normal_decode.glsl) and one TBN construction (surface_frame.glsl).
 // Only the features the primitive uses are compiled in (the renderer prepends their #defines);
 // VIEW_* replaces the lit colour by a debug view.
@@ -39,7 +40,6 @@ uniform float u_occlusion_strength;
 uniform vec3 u_emissive;          // factor times KHR_materials_emissive_strength
 uniform float u_alpha_cutoff;
 uniform float u_shininess;        // Blinn-Phong exponent
-uniform float u_ambient;
 uniform float u_exposure;          // 2^EV, PBR only
 uniform vec3 u_eye_position;      // world space
 uniform float u_error_scale;      // degrees at the top of the error view's scale
@@ -137,24 +137,25 @@ void light_at(int i, vec3 p, out vec3 l, out vec3 radiance)
 
 #ifdef BV_LIGHTPATH
 // The light-path layers at this fragment (layers_lightpath.glsl), gathered once for all lights.
-bv_lightpath bv_lightpath_at(bv_pbr_surface s, bv_frame frame, float perceptual_roughness)
+bv_lightpath bv_lightpath_at(bv_pbr_surface s, bv_frame frame)
 {
     bv_lightpath lp;
     lp.ior = 1.5; // KHR_materials_ior's value once that layer is drawn
     lp.transmission = 0.0;
     lp.transmitted = vec3(0.0);
     lp.iridescence = 0.0;
-    lp.iridescence_fresnel = vec3(0.0);
+    lp.iridescence_dielectric = lp.iridescence_metal = vec3(0.0);
 #ifdef TRANSMISSION
     lp.transmission = bv_transmission_at(slot_uv(SLOT_TRANSMISSION));
     float thickness = bv_volume_thickness_at(slot_uv(SLOT_THICKNESS));
-    lp.transmitted = bv_refracted_light(v_world_position, s.n, s.v, perceptual_roughness, lp.ior, thickness);
+    lp.transmitted = bv_refracted_light(v_world_position, s.n, s.v, s.perceptual_roughness, lp.ior, thickness);
 #endif
 #ifdef IRIDESCENCE
     lp.iridescence = bv_iridescence_factor_at(slot_uv(SLOT_IRIDESCENCE));
     float film = bv_iridescence_thickness_at(slot_uv(SLOT_IRIDESCENCE_THICKNESS));
-    vec3 f0 = mix(vec3(0.04), s.base, s.metallic);
-    lp.iridescence_fresnel = bv_thin_film_fresnel(u_iridescence_ior, film, clamp(dot(s.n, s.v), 0.0, 1.0), f0);
+    float n_dot_v = clamp(dot(s.n, s.v), 0.0, 1.0);
+    lp.iridescence_dielectric = bv_thin_film_fresnel(u_iridescence_ior, film, n_dot_v, s.f0_dielectric);
+    lp.iridescence_metal = bv_thin_film_fresnel(u_iridescence_ior, film, n_dot_v, s.base);
 #endif
 #ifdef ANISOTROPY
     lp.anisotropy = bv_anisotropy_at(frame, slot_uv(SLOT_ANISOTROPY));
@@ -247,10 +248,14 @@ void main()
     float alpha_toksvig = sqrt(roughness * roughness * roughness * roughness + (1.0 - na) / na);
     roughness = sqrt(min(alpha_toksvig, 1.0));
 #endif
-    bv_pbr_surface s = bv_pbr_surface(base.rgb, clamp(metallic, 0.0, 1.0), roughness * roughness, n, v);
-#ifdef BV_LIGHTPATH
-    bv_lightpath lp = bv_lightpath_at(s, frame, roughness);
-    vec3 color = bv_lightpath_ambient(s, lp, u_ambient, occlusion);
+    bv_pbr_surface s = bv_pbr_surface_make(base.rgb, clamp(metallic, 0.0, 1.0), roughness, n, v);
+    // Occlusion darkens the light from all around (environment or ambient), not the punctual
+    // lights, as in the Sample Viewer.
+#if defined(BV_LIGHTPATH)
+    bv_lightpath lp = bv_lightpath_at(s, frame);
+    vec3 color = bv_lightpath_surround(s, lp) * occlusion;
+#elif defined(ENVIRONMENT)
+    vec3 color = bv_pbr_environment(s) * occlusion;
 #else
     vec3 color = bv_pbr_ambient(s, u_ambient) * occlusion;
 #endif
@@ -271,13 +276,7 @@ void main()
     return;
 #endif
     color *= u_exposure;
-#if defined(TONE_MAP_ACES)
-    o_color = vec4(bv_tone_map_aces(color), base.a);
-#elif defined(TONE_MAP_NONE)
-    o_color = vec4(clamp(color, 0.0, 1.0), base.a);
-#else
-    o_color = vec4(bv_tone_map_neutral(color), base.a);
-#endif
+    o_color = vec4(bv_tone_map(color), base.a);
 #else
     // The lecture's Blinn-Phong, with the key light (light 0). step(0, N.L) with the geometric
     // normal kills light from behind the surface, which a perturbed normal alone would let

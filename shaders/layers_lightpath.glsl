@@ -290,38 +290,32 @@ vec3 bv_punctual_transmission(vec3 n, vec3 v, vec3 l, float alpha, float ior, ve
 #if defined(TRANSMISSION) || defined(IRIDESCENCE) || defined(ANISOTROPY)
 #define BV_LIGHTPATH 1
 // The layers' state at the fragment, gathered once (bump.frag's hook) and used by every light
-// and the ambient or environment term.
+// and the environment or ambient term.
 struct bv_lightpath {
-    float ior;                 // KHR_materials_ior's, 1.5 until that layer is drawn
-    float transmission;        // the share of the dielectric's diffuse that is transmitted
-    vec3 transmitted;          // the refracted scene, attenuated, before base colour and Fresnel
+    float ior;                   // KHR_materials_ior's, 1.5 until that layer is drawn
+    float transmission;          // the share of the dielectric's diffuse that is transmitted
+    vec3 transmitted;            // the refracted scene, attenuated, before base colour and Fresnel
     float iridescence;
-    vec3 iridescence_fresnel;  // the film's Fresnel at N.V
+    vec3 iridescence_dielectric; // the film's Fresnel at N.V over the dielectric base
+    vec3 iridescence_metal;      // and over the metal
 #ifdef ANISOTROPY
     bv_anisotropy anisotropy;
 #endif
 };
 
-// The Fresnel of the surface at v_dot_h: Schlick's, replaced by the film's where iridescent
-// (the Sample Viewer evaluates the film once at N.V and mixes by the factor).
-vec3 bv_lightpath_fresnel(bv_lightpath lp, vec3 f0, float v_dot_h)
-{
-    vec3 f = bv_fresnel(f0, v_dot_h);
-#ifdef IRIDESCENCE
-    f = mix(f, lp.iridescence_fresnel, lp.iridescence);
-#endif
-    return f;
-}
-
-// bv_pbr_light with the layers: anisotropic GGX, the film's Fresnel, and light from behind a
-// transmissive surface through its mirrored lobe (in place of the diffuse it transmits).
+// bv_pbr_light with the layers: anisotropic GGX; the film's Fresnel in place of Schlick's (the
+// Sample Viewer evaluates the film once, at N.V, and mixes by the factor); and light from
+// behind a transmissive surface through its mirrored lobe, in place of the diffuse it transmits.
 vec3 bv_lightpath_light(bv_pbr_surface s, bv_lightpath lp, vec3 geometric_n, vec3 l, vec3 radiance)
 {
     vec3 h = normalize(l + s.v);
     float n_dot_l = clamp(dot(s.n, l), 0.0, 1.0);
     float n_dot_v = clamp(abs(dot(s.n, s.v)), 1e-4, 1.0);
-    vec3 f0 = mix(vec3(0.04), s.base, s.metallic);
-    vec3 f = bv_lightpath_fresnel(lp, f0, clamp(dot(s.v, h), 0.0, 1.0));
+    vec3 f0 = mix(s.f0_dielectric, s.base, s.metallic);
+    vec3 f = bv_fresnel(f0, clamp(dot(s.v, h), 0.0, 1.0));
+#ifdef IRIDESCENCE
+    f = mix(f, mix(lp.iridescence_dielectric, lp.iridescence_metal, s.metallic), lp.iridescence);
+#endif
     float facing = step(0.0, dot(geometric_n, l));
     vec3 c_diff = mix(s.base, vec3(0.0), s.metallic);
     vec3 diffuse = facing * c_diff / BV_PI * n_dot_l;
@@ -340,35 +334,35 @@ vec3 bv_lightpath_light(bv_pbr_surface s, bv_lightpath lp, vec3 geometric_n, vec
     return ((1.0 - f) * diffuse + facing * specular) * radiance;
 }
 
-// bv_pbr_ambient with the layers (the uniform sky of `level`): the transmitted scene in place
-// of the diffuse it replaces, the film's Fresnel. With an environment (ibl.glsl), the split-sum
-// specular along the (bent, for anisotropy) reflection and the irradiance.
-vec3 bv_lightpath_ambient(bv_pbr_surface s, bv_lightpath lp, float level, float occlusion)
+// The light from all around with the layers: bv_pbr_environment's mix of the lobes (or
+// bv_pbr_ambient's uniform sky without an environment) with the transmitted scene in place of
+// the diffuse it replaces, the film's Fresnel, and the anisotropic lobe's bent reflection.
+vec3 bv_lightpath_surround(bv_pbr_surface s, bv_lightpath lp)
 {
-    vec3 f0 = mix(vec3(0.04), s.base, s.metallic);
     float n_dot_v = clamp(abs(dot(s.n, s.v)), 1e-4, 1.0);
-    vec3 c_diff = mix(s.base, vec3(0.0), s.metallic);
 #ifdef ENVIRONMENT
-    float perceptual = sqrt(s.alpha);
     vec3 r = reflect(-s.v, s.n);
 #ifdef ANISOTROPY
-    r = bv_anisotropic_reflection(lp.anisotropy, s.n, s.v, perceptual);
+    r = bv_anisotropic_reflection(lp.anisotropy, s.n, s.v, s.perceptual_roughness);
 #endif
-    vec2 ab = bv_brdf_lut_ggx(n_dot_v, perceptual);
-    vec3 albedo = f0 * ab.x + ab.y;
-    vec3 specular_light = bv_ibl_specular(r, perceptual);
-    vec3 diffuse = bv_ibl_irradiance(s.n) * c_diff * occlusion;
+    vec3 specular = bv_ibl_specular(r, s.perceptual_roughness);
+    vec3 diffuse = bv_ibl_irradiance(s.n) * s.base;
+    vec3 f_dielectric = bv_ibl_ggx_fresnel(n_dot_v, s.perceptual_roughness, s.f0_dielectric, s.specular_weight);
+    vec3 f_metal = bv_ibl_ggx_fresnel(n_dot_v, s.perceptual_roughness, s.base, 1.0);
 #else
-    vec3 albedo = bv_fresnel(f0, n_dot_v);
-    vec3 specular_light = vec3(level * (1.0 - 0.7 * s.alpha));
-    vec3 diffuse = level * c_diff * occlusion;
+    vec3 specular = vec3(u_ambient * (1.0 - 0.7 * s.alpha));
+    vec3 diffuse = u_ambient * s.base;
+    vec3 f_dielectric = bv_fresnel(s.f0_dielectric, n_dot_v);
+    vec3 f_metal = bv_fresnel(s.base, n_dot_v);
 #endif
 #ifdef IRIDESCENCE
-    albedo = mix(albedo, lp.iridescence_fresnel, lp.iridescence);
+    f_dielectric = mix(f_dielectric, lp.iridescence_dielectric, lp.iridescence);
+    f_metal = mix(f_metal, lp.iridescence_metal, lp.iridescence);
 #endif
 #ifdef TRANSMISSION
-    diffuse = mix(diffuse, lp.transmitted * s.base * (1.0 - s.metallic), lp.transmission);
+    diffuse = mix(diffuse, lp.transmitted * s.base, lp.transmission);
 #endif
-    return (1.0 - albedo) * diffuse + albedo * specular_light * occlusion;
+    vec3 dielectric = mix(diffuse, specular, f_dielectric);
+    return mix(dielectric, specular * f_metal, s.metallic);
 }
 #endif

@@ -30,6 +30,8 @@
 static bv_context *context;
 static bv_target *target;
 static const char *work_dir;
+static bv_environment *environment; /* the "environment" case: the neutral studio */
+static bool skipped; /* ctest 77: no environment in this build */
 
 #define USED "\"KHR_materials_transmission\", \"KHR_materials_volume\", \"KHR_materials_dispersion\", " \
              "\"KHR_materials_iridescence\", \"KHR_materials_anisotropy\", \"KHR_materials_unlit\""
@@ -65,6 +67,8 @@ static bool render(const char *name, const ls_object *objects, int count, const 
     bv_view_desc view = *view_in;
     view.camera.file_camera = 1;
     view.tone_map = BV_TONE_MAP_NONE;
+    view.environment = environment;
+    view.environment_intensity = environment ? 1.0f : 0.0f;
     ok = ok && bv_render(target, loaded, &view) == BV_SUCCESS && bv_target_read_image(target, out) == BV_SUCCESS;
     CHECK(ok, "%s: %s", name, bv_last_error());
     if (ok) {
@@ -395,6 +399,51 @@ static void case_view(void)
     }
 }
 
+/* The layers' variants with image-based lighting: the pass-through, Beer-Lambert and dispersion
+ * numbers hold under the neutral studio (the environment adds light, which the difference of
+ * two backgrounds cancels), and the iridescent and anisotropic spheres draw and differ from
+ * their stripped renders. */
+static void case_environment(void)
+{
+    if (bv_environment_load(&(bv_environment_desc){.cache_dir = ""}, &environment) != BV_SUCCESS) {
+        printf("skipped: no neutral environment: %s\n", bv_last_error());
+        skipped = true;
+        return;
+    }
+    case_transmission();
+    case_volume();
+    case_dispersion();
+    const char *materials[4] = {
+        "{\"pbrMetallicRoughness\": {\"metallicFactor\": 1, \"roughnessFactor\": 0.4}, \"extensions\": "
+        "{\"KHR_materials_anisotropy\": {\"anisotropyStrength\": 0.8}}}",
+        "{\"pbrMetallicRoughness\": {\"metallicFactor\": 1, \"roughnessFactor\": 0.4}}",
+        "{\"pbrMetallicRoughness\": {\"baseColorFactor\": [0, 0, 0, 1], \"metallicFactor\": 0, \"roughnessFactor\": 0.1}, "
+        "\"extensions\": {\"KHR_materials_iridescence\": {\"iridescenceFactor\": 1}}}",
+        "{\"pbrMetallicRoughness\": {\"baseColorFactor\": [0, 0, 0, 1], \"metallicFactor\": 0, \"roughnessFactor\": 0.1}}",
+    };
+    static const char *const names[4] = {"environment_anisotropy", "environment_anisotropy_stripped",
+                                          "environment_iridescence", "environment_iridescence_stripped"};
+    bv_image images[4] = {{0}};
+    for (int i = 0; i < 4; i++) {
+        ls_object sphere = {.shape = LS_SPHERE, .material = materials[i]};
+        render(names[i], &sphere, 1, &(bv_view_desc){.light_direction = {0.0f, 0.0f, -1.0f}}, &images[i]);
+    }
+    for (int i = 0; i < 4; i += 2) {
+        double difference = 0.0;
+        for (size_t p = 0; images[i].pixels && images[i + 1].pixels && p < (size_t)3 * WIDTH * HEIGHT; p++) {
+            difference += fabs((double)images[i].pixels[p] - images[i + 1].pixels[p]);
+        }
+        difference /= 3.0 * WIDTH * HEIGHT;
+        printf("%s: mean difference from stripped %.2f levels\n", names[i], difference);
+        CHECK(difference > 0.5, "%s: the layer changes nothing (%.2f levels)", names[i], difference);
+    }
+    for (int i = 0; i < 4; i++) {
+        bv_image_free(&images[i]);
+    }
+    bv_environment_destroy(environment);
+    environment = NULL;
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) {
@@ -413,7 +462,8 @@ int main(int argc, char **argv)
         const char *name;
         void (*run)(void);
     } cases[] = {{"transmission", case_transmission}, {"volume", case_volume}, {"dispersion", case_dispersion},
-                 {"iridescence", case_iridescence}, {"anisotropy", case_anisotropy}, {"view", case_view}};
+                 {"iridescence", case_iridescence}, {"anisotropy", case_anisotropy}, {"view", case_view},
+                 {"environment", case_environment}};
     bool found = false;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         if (strcmp(argv[1], cases[i].name) == 0) {
@@ -424,5 +474,5 @@ int main(int argc, char **argv)
     CHECK(found, "unknown case %s", argv[1]);
     bv_target_destroy(target);
     bv_context_destroy(context);
-    return check_exit_code();
+    return skipped && check_failures == 0 ? 77 : check_exit_code();
 }

@@ -117,6 +117,8 @@ typedef struct bvi_program {
     GLint u_uv_set, u_uv_transform;
     GLint u_light_count, u_light_type, u_light_position, u_light_direction, u_light_radiance;
     GLint u_light_range, u_light_cone;
+    GLint u_environment_specular_lod, u_environment_sheen_lod, u_environment_sh;
+    GLint u_environment_intensity, u_environment_rotation;
     /* The light-path layers (render/layer_uniforms_lightpath.c). */
     GLint u_transmission_factor, u_transmission_levels, u_thickness_factor, u_attenuation_color;
     GLint u_attenuation_distance, u_dispersion, u_iridescence_factor, u_iridescence_ior;

@@ -9,6 +9,7 @@
 #include "camera.h"
 #include "layer_uniforms_lightpath.h"
 #include "material_slots.h"
+#include "view_lighting.h"
 #include "scene_gpu.h"
 #include "texture/texture_detail.h"
 #include "target.h"
@@ -43,6 +44,7 @@ typedef struct view_setup {
     bvi_view_matrices camera;
     float shininess, error_scale;
     light_uniforms lights; /* the file's (PBR) or the key light */
+    bvi_view_lighting lighting;
     /* Drawing the opaque scene behind transmissive surfaces (transmission_pass.c), and the
      * levels of the texture it made for the draws after it. */
     bool transmission_source;
@@ -81,6 +83,12 @@ static bv_result check_view(const bv_view_desc *desc, const bv_scene *scene)
         (unsigned)desc->tone_map >= BV_TONE_MAP_COUNT) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "exposure %g EV (at most 64 either way) or tone "
                         "map %d", (double)desc->exposure_ev, (int)desc->tone_map);
+    }
+    if (!isfinite(desc->environment_intensity) || desc->environment_intensity < 0.0f ||
+        !isfinite(desc->environment_rotation_deg) || (unsigned)desc->sky >= BV_SKY_COUNT) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "environment intensity %g (finite, >= 0), rotation "
+                        "%g degrees (finite) or sky %d", (double)desc->environment_intensity,
+                        (double)desc->environment_rotation_deg, (int)desc->sky);
     }
     if ((unsigned)desc->normal_format >= BV_NORMAL_FORMAT_COUNT ||
         (unsigned)desc->view >= BV_VIEW_COUNT ||
@@ -179,6 +187,8 @@ static uint64_t draw_features(const bvi_material *material, const bvi_primitive 
     features |= pbr ? BVI_FEATURE_SHADING_PBR : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_ACES ? BVI_FEATURE_TONE_MAP_ACES : 0;
     features |= pbr && desc->tone_map == BV_TONE_MAP_NONE ? BVI_FEATURE_TONE_MAP_NONE : 0;
+    features |= pbr && desc->tone_map == BV_TONE_MAP_AGX ? BVI_FEATURE_TONE_MAP_AGX : 0;
+    features |= pbr && desc->environment ? BVI_FEATURE_ENVIRONMENT : 0;
     features |= primitive->colors ? BVI_FEATURE_VERTEX_COLOR : 0;
     features |= material->alpha_mode == BVI_ALPHA_MASK ? BVI_FEATURE_ALPHA_MASK : 0;
     features |= material->alpha_mode == BVI_ALPHA_BLEND ? BVI_FEATURE_ALPHA_BLEND : 0;
@@ -353,6 +363,9 @@ static void set_view_uniforms(const bvi_program *p, const view_setup *setup)
     glUniform3fv(p->u_light_radiance, l->count, &l->radiance[0][0]);
     glUniform1fv(p->u_light_range, l->count, l->range);
     glUniform2fv(p->u_light_cone, l->count, &l->cone[0][0]);
+    if (p->features & BVI_FEATURE_ENVIRONMENT) {
+        bvi_view_lighting_set_uniforms(p, &setup->lighting);
+    }
     glUniform1f(p->u_transmission_levels, setup->transmission_levels);
 }
 
@@ -559,7 +572,7 @@ static void setup_view(const bv_target *target, const bv_scene *scene, const bv_
      * lights instead when it has any. */
     if (desc->shading == BV_SHADING_PBR && scene->data.light_count > 0) {
         add_file_lights(&scene->data, &setup->lights);
-    } else {
+    } else if (!desc->no_key_light) {
         add_key_light(desc, &setup->lights);
     }
 }
@@ -582,6 +595,7 @@ static void clear_target(const bv_target *target, const bv_view_desc *desc)
     glViewport(0, 0, target->width, target->height);
     glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); /* the environment's rough levels are a few texels wide */
     glCullFace(GL_BACK);
     glClearColor(clear[0], clear[1], clear[2], clear[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -603,13 +617,16 @@ static bv_result draw_transmission_source(bv_target *target, bv_scene *scene, vi
     clear_color(setup->desc, clear);
     bv_result result = bvi_transmission_pass_begin(&target->transmission, target->width, target->height, clear);
     if (result == BV_SUCCESS) {
+        result = bvi_view_lighting_draw_sky(target->context, &setup->lighting, setup->desc,
+                                            setup->camera.view_projection);
+    }
+    if (result == BV_SUCCESS) {
         setup->transmission_source = true;
         result = draw_scene(scene, setup);
         setup->transmission_source = false;
         bvi_transmission_pass_end(&target->transmission);
         setup->transmission_levels = bvi_transmission_pass_levels(&target->transmission);
     }
-    clear_target(target, setup->desc);
     return result;
 }
 
@@ -647,15 +664,25 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
 
     view_setup setup;
     setup_view(target, scene, desc, &setup);
-    clear_target(target, desc);
+    result = bvi_view_lighting_begin(target->context, desc, &setup.lighting);
+    /* The scene behind transmissive surfaces first, into its own framebuffer (if any). */
+    if (result == BV_SUCCESS) {
+        result = draw_transmission_source(target, scene, &setup);
+    }
+    if (result == BV_SUCCESS) {
+        clear_target(target, desc);
+        result = bvi_view_lighting_draw_sky(target->context, &setup.lighting, desc,
+                                            setup.camera.view_projection);
+    }
+    if (result != BV_SUCCESS) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return result;
+    }
     if (!target->timer_query) {
         glGenQueries(1, &target->timer_query);
     }
     glBeginQuery(GL_TIME_ELAPSED, target->timer_query);
-    result = draw_transmission_source(target, scene, &setup);
-    if (result == BV_SUCCESS) {
-        result = draw_scene(scene, &setup);
-    }
+    result = draw_scene(scene, &setup);
     glEndQuery(GL_TIME_ELAPSED);
     glUseProgram(0);
     glFrontFace(GL_CCW);

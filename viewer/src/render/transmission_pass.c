@@ -58,6 +58,8 @@ bv_result bvi_transmission_pass_begin(bvi_transmission_pass *pass, int width, in
     glViewport(0, 0, width, height);
     /* Linear radiance goes in as it is: no sRGB encoding on the way. */
     glDisable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_DEPTH_TEST);
+    glCullFace(GL_BACK);
     glClearColor(clear[0], clear[1], clear[2], clear[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     return BV_SUCCESS;
