@@ -207,7 +207,6 @@ void parse_light(const json &entry, const json &defaults, bv_view_desc &view)
 struct lighting_spec {
     bvi_job_lighting kind = BVI_LIGHTING_NEUTRAL;
     std::string path;
-    bool defaulted = true;
 };
 
 lighting_spec parse_lighting(const json &entry, const json &defaults, const std::string &folder, bv_view_desc &view)
@@ -218,7 +217,6 @@ lighting_spec parse_lighting(const json &entry, const json &defaults, const std:
             throw bad_job("\"environment\": " + value->dump() + " is not \"neutral\", \"none\" or a file");
         }
         std::string name = value->get<std::string>();
-        spec.defaulted = false;
         spec.kind = name == "neutral" ? BVI_LIGHTING_NEUTRAL : name == "none" ? BVI_LIGHTING_NONE : BVI_LIGHTING_FILE;
         spec.path = spec.kind == BVI_LIGHTING_FILE ? resolve(folder, name) : "";
     }
@@ -314,7 +312,6 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
                     job.threshold_db = threshold;
                     job.samples = int(samples);
                     job.lighting = lighting.kind;
-                    job.lighting_defaulted = lighting.defaulted;
                     job.environment = lighting.path.empty() ? nullptr : copy_string(lighting.path);
                     jobs.push_back(job);
                 }

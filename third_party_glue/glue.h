@@ -58,9 +58,8 @@ typedef struct bvi_batch_job {
     int samples; /* MSAA samples; 0: the default (4) */
     bv_view_desc view; /* view.environment is set by the batch from `lighting` */
     bvi_job_lighting lighting;
-    char *environment;       /* BVI_LIGHTING_FILE: the file */
-    bool lighting_defaulted; /* the job did not name its lighting (the neutral default) */
-    char *error;             /* not NULL: the job fails with this, unrendered (a missing model) */
+    char *environment; /* BVI_LIGHTING_FILE: the file */
+    char *error;       /* not NULL: the job fails with this, unrendered (a missing model) */
 } bvi_batch_job;
 
 /* A scenario that was not turned into a job, and why (a model not at hand). */

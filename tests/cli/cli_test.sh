@@ -63,6 +63,11 @@ png_size() {
     echo "$(( (b[0] << 24) | (b[1] << 16) | (b[2] << 8) | b[3] ))x$(( (b[4] << 24) | (b[5] << 16) | (b[6] << 8) | b[7] ))"
 }
 
+# Batch jobs light with the neutral environment unless they say otherwise; those compared with a
+# shot say "environment": "none", and the shot says so too where it has the option.
+environment_none=""
+if "$bumpview" shot --help | grep -q -- '--environment'; then environment_none="--environment none"; fi
+
 case $case_name in
 help)
     run --help; expect_rc 0; expect_out "exit codes"; expect_out "3  bad input file" ;;
@@ -202,7 +207,7 @@ orbit_target)
     run shot -o orbit.png --size 64x48 --orbit 30,70,4; expect_rc 0
     run shot -o yaw.png --size 64x48 --yaw 30 --pitch 20 --distance 4; expect_rc 0
     cmp -s orbit.png yaw.png || fail "--orbit 30,70,4 differs from --yaw 30 --pitch 20 --distance 4"
-    run shot -o target.png --size 64x48 --orbit 30,70,4 --target 0.5,0,0; expect_rc 0
+    run shot -o target.png --size 64x48 --orbit 30,70,4 --target 0.5,0,0 $environment_none; expect_rc 0
     ! cmp -s orbit.png target.png || fail "--target 0.5,0,0 drew the same image as the bounds' centre"
     run shot -o x.png --orbit 1,2; expect_rc 2; expect_err "THETA,PHI,RADIUS"
     run shot -o x.png --orbit 0,200,1; expect_rc 2; expect_err "phi from 0 to 180"
@@ -211,7 +216,7 @@ orbit_target)
     run shot -o x.png --target nan,0,0; expect_rc 2; expect_err "X,Y,Z"
     mkdir -p jobs-out
     cat > camera.json <<'JSON'
-{"output_dir": "jobs-out", "defaults": {"size": "64x48"},
+{"output_dir": "jobs-out", "defaults": {"size": "64x48", "environment": "none"},
  "jobs": [{"name": "orbit", "orbit": [30, 70, 4]},
           {"name": "yaw", "yaw": 30, "pitch": 20, "distance": 4},
           {"name": "target", "orbit": [30, 70, 4], "target": [0.5, 0, 0], "fov": 45}]}
@@ -231,14 +236,14 @@ tone_map_options)
     # --tonemap and --exposure in shot and in batch jobs draw the same bytes; bad values are
     # usage errors (exit 2, 3 in a jobs file) naming what is wrong.
     run shot -o neutral.png --size 64x48; expect_rc 0
-    run shot -o aces.png --size 64x48 --tonemap aces --exposure 0.5; expect_rc 0
+    run shot -o aces.png --size 64x48 --tonemap aces --exposure 0.5 $environment_none; expect_rc 0
     ! cmp -s neutral.png aces.png || fail "--tonemap aces --exposure 0.5 drew the default image"
     run shot -o zero.png --size 64x48 --tonemap pbr-neutral --exposure 0; expect_rc 0
     cmp -s neutral.png zero.png || fail "--tonemap pbr-neutral --exposure 0 is not the default"
     run shot -o x.png --tonemap filmic; expect_rc 2; expect_err "'filmic' is not one of pbr-neutral, aces, agx, none"
     run shot -o x.png --exposure 100; expect_rc 2; expect_err "stops from -64 to 64"
     mkdir -p tone-out
-    echo '{"output_dir": "tone-out", "jobs": [{"name": "a", "size": "64x48", "tonemap": "aces", "exposure": 0.5}]}' > tone.json
+    echo '{"output_dir": "tone-out", "jobs": [{"name": "a", "size": "64x48", "tonemap": "aces", "exposure": 0.5, "environment": "none"}]}' > tone.json
     run batch tone.json; expect_rc 0
     cmp -s tone-out/a-pbr-rgb8-lit-64x48.png aces.png || fail "the job's tonemap and exposure differ from shot's"
     echo '{"jobs": [{"tonemap": "filmic"}]}' > bad-tone.json
@@ -246,13 +251,13 @@ tone_map_options)
 transparent_background)
     # --background transparent (and "background": "transparent" in a job) writes RGBA PNGs
     # (colour type 6 at byte 25), everything else RGB (2); the job's image is shot's.
-    run shot -o clear.png --size 64x48 --background transparent; expect_rc 0
+    run shot -o clear.png --size 64x48 --background transparent $environment_none; expect_rc 0
     [ "$(od -An -tu1 -j25 -N1 clear.png | tr -d ' ')" = 6 ] || fail "--background transparent did not write RGBA"
-    run shot -o grey.png --size 64x48 --background 0.5,0.5,0.5; expect_rc 0
+    run shot -o grey.png --size 64x48 --background 0.5,0.5,0.5 $environment_none; expect_rc 0
     [ "$(od -An -tu1 -j25 -N1 grey.png | tr -d ' ')" = 2 ] || fail "an opaque background did not write RGB"
     run shot -o x.png --background see-through; expect_rc 2; expect_err "or transparent"
     mkdir -p clear-out
-    echo '{"output_dir": "clear-out", "jobs": [{"name": "c", "size": "64x48", "background": "transparent"}, {"name": "g", "size": "64x48", "background": [0.5, 0.5, 0.5]}]}' > clear.json
+    echo '{"output_dir": "clear-out", "defaults": {"environment": "none"}, "jobs": [{"name": "c", "size": "64x48", "background": "transparent"}, {"name": "g", "size": "64x48", "background": [0.5, 0.5, 0.5]}]}' > clear.json
     run batch clear.json; expect_rc 0
     cmp -s clear-out/c-pbr-rgb8-lit-64x48.png clear.png || fail "the job's transparent image differs from shot's"
     cmp -s clear-out/g-pbr-rgb8-lit-64x48.png grey.png || fail "the job's background differs from shot's"
@@ -274,8 +279,6 @@ batch_lighting)
     mkdir -p sub
     echo '{"jobs": [{"name": "e", "size": "32x32", "environment": "maps/nowhere.hdr"}]}' > sub/env.json
     run batch sub/env.json; expect_rc 3; expect_err "e-pbr-rgb8-lit-32x32: error: environment sub/maps/nowhere.hdr"
-    environment_none=""
-    if "$bumpview" shot --help | grep -q -- '--environment'; then environment_none="--environment none"; fi
     run shot -o lit.png --size 64x48 --light 30,40 --tonemap aces --exposure 1 --background transparent $environment_none
     expect_rc 0
     mkdir -p lit-out

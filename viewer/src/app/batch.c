@@ -58,7 +58,6 @@ typedef struct batch_state {
     uint32_t target_count;
     loaded_environment *environments;
     uint32_t environment_count;
-    bool warned_no_neutral;
 } batch_state;
 
 /* ---- the finishing thread: PNG and comparison ---------------------------------------------------- */
@@ -176,10 +175,7 @@ static loaded_environment *environment_for(batch_state *state, const bvi_batch_j
     return loaded;
 }
 
-/* The job's view with its environment; false (the result failed) when it cannot be loaded. A job
- * that did not name its lighting gets the neutral studio; while environments are not built
- * (BV_ERROR_UNSUPPORTED) it keeps the lighting before them, said once, so that jobs files written
- * before environments still render. */
+/* The job's view with its environment; false (the result failed) when it cannot be loaded. */
 static bool lit_view(batch_state *state, const bvi_batch_job *job, bv_view_desc *view, job_result *result)
 {
     *view = job->view;
@@ -190,20 +186,12 @@ static bool lit_view(batch_state *state, const bvi_batch_job *job, bv_view_desc 
     loaded_environment *loaded = environment_for(state, job, &load_ms);
     result->load_ms += load_ms;
     view->environment = loaded->environment;
-    if (loaded->environment) {
-        return true;
+    if (!loaded->environment) {
+        result->status = JOB_FAILED;
+        snprintf(result->error, sizeof result->error, "%s", loaded->error);
+        return false;
     }
-    if (job->lighting_defaulted && loaded->code == BV_ERROR_UNSUPPORTED) {
-        if (!state->warned_no_neutral && state->desc->log) {
-            state->desc->log(BV_LOG_WARNING, "batch: environments are not built yet: jobs without an "
-                             "\"environment\" keep the lighting before them", state->desc->log_user_data);
-        }
-        state->warned_no_neutral = true;
-        return true;
-    }
-    result->status = JOB_FAILED;
-    snprintf(result->error, sizeof result->error, "%s", loaded->error);
-    return false;
+    return true;
 }
 
 static bv_target *target_for(batch_state *state, const bvi_batch_job *job, char *error, size_t size)
