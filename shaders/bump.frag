@@ -135,6 +135,35 @@ void light_at(int i, vec3 p, out vec3 l, out vec3 radiance)
     radiance *= attenuation;
 }
 
+#ifdef BV_LIGHTPATH
+// The light-path layers at this fragment (layers_lightpath.glsl), gathered once for all lights.
+bv_lightpath bv_lightpath_at(bv_pbr_surface s, bv_frame frame)
+{
+    bv_lightpath lp;
+    lp.ior = 1.5; // KHR_materials_ior's value once that layer is drawn
+    lp.transmission = 0.0;
+    lp.transmitted = vec3(0.0);
+    lp.iridescence = 0.0;
+    lp.iridescence_dielectric = lp.iridescence_metal = vec3(0.0);
+#ifdef TRANSMISSION
+    lp.transmission = bv_transmission_at(slot_uv(SLOT_TRANSMISSION));
+    float thickness = bv_volume_thickness_at(slot_uv(SLOT_THICKNESS));
+    lp.transmitted = bv_refracted_light(v_world_position, s.n, s.v, s.perceptual_roughness, lp.ior, thickness);
+#endif
+#ifdef IRIDESCENCE
+    lp.iridescence = bv_iridescence_factor_at(slot_uv(SLOT_IRIDESCENCE));
+    float film = bv_iridescence_thickness_at(slot_uv(SLOT_IRIDESCENCE_THICKNESS));
+    float n_dot_v = clamp(dot(s.n, s.v), 0.0, 1.0);
+    lp.iridescence_dielectric = bv_thin_film_fresnel(u_iridescence_ior, film, n_dot_v, s.f0_dielectric);
+    lp.iridescence_metal = bv_thin_film_fresnel(u_iridescence_ior, film, n_dot_v, s.base);
+#endif
+#ifdef ANISOTROPY
+    lp.anisotropy = bv_anisotropy_at(frame, slot_uv(SLOT_ANISOTROPY));
+#endif
+    return lp;
+}
+#endif
+
 void main()
 {
     vec4 base = u_base_color;
@@ -185,6 +214,13 @@ void main()
 #else
     o_color = vec4(0.0, 0.0, 0.0, 1.0);
 #endif
+#elif defined(VIEW_ANISOTROPY)
+    // KHR_materials_anisotropy's direction in world space; grey where the material has none.
+#ifdef ANISOTROPY
+    o_color = vec4(srgb_to_linear(bv_anisotropy_at(frame, slot_uv(SLOT_ANISOTROPY)).t * 0.5 + 0.5), 1.0);
+#else
+    o_color = vec4(srgb_to_linear(vec3(0.5)), 1.0);
+#endif
 #elif defined(UNLIT)
     // KHR_materials_unlit: the base colour is the output.
     o_color = base;
@@ -215,7 +251,10 @@ void main()
     bv_pbr_surface s = bv_pbr_surface_make(base.rgb, clamp(metallic, 0.0, 1.0), roughness, n, v);
     // Occlusion darkens the light from all around (environment or ambient), not the punctual
     // lights, as in the Sample Viewer.
-#ifdef ENVIRONMENT
+#if defined(BV_LIGHTPATH)
+    bv_lightpath lp = bv_lightpath_at(s, frame);
+    vec3 color = bv_lightpath_surround(s, lp) * occlusion;
+#elif defined(ENVIRONMENT)
     vec3 color = bv_pbr_environment(s) * occlusion;
 #else
     vec3 color = bv_pbr_ambient(s, u_ambient) * occlusion;
@@ -223,10 +262,19 @@ void main()
     for (int i = 0; i < u_light_count; i++) {
         vec3 l, radiance;
         light_at(i, v_world_position, l, radiance);
+#ifdef BV_LIGHTPATH
+        color += bv_lightpath_light(s, lp, frame.n, l, radiance);
+#else
         // Light from behind the geometric surface is stopped even where the map tilts toward it.
         color += step(0.0, dot(frame.n, l)) * bv_pbr_light(s, l, radiance);
+#endif
     }
     color += emissive;
+#ifdef LINEAR_OUTPUT
+    // The opaque scene behind transmissive surfaces: radiance, exposed and tone mapped with them.
+    o_color = vec4(color, 1.0);
+    return;
+#endif
     color *= u_exposure;
     o_color = vec4(bv_tone_map(color), base.a);
 #else

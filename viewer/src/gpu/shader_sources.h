@@ -22,5 +22,7 @@ extern const char bvi_shader_tone_map_glsl[];
 /* The environment drawn behind the scene (render/sky.c). */
 extern const char bvi_shader_sky_vert[];
 extern const char bvi_shader_sky_frag[];
+/* The light-path layers, each under its feature's #define. */
+extern const char bvi_shader_layers_lightpath_glsl[];
 
 #endif
