@@ -255,7 +255,7 @@ transparent_background)
     [ "$(od -An -tu1 -j25 -N1 clear.png | tr -d ' ')" = 6 ] || fail "--background transparent did not write RGBA"
     run shot -o grey.png --size 64x48 --background 0.5,0.5,0.5 $environment_none; expect_rc 0
     [ "$(od -An -tu1 -j25 -N1 grey.png | tr -d ' ')" = 2 ] || fail "an opaque background did not write RGB"
-    run shot -o x.png --background see-through; expect_rc 2; expect_err "or transparent"
+    run shot -o x.png --background see-through; expect_rc 2; expect_err "transparent, environment or blurred"
     mkdir -p clear-out
     echo '{"output_dir": "clear-out", "defaults": {"environment": "none"}, "jobs": [{"name": "c", "size": "64x48", "background": "transparent"}, {"name": "g", "size": "64x48", "background": [0.5, 0.5, 0.5]}]}' > clear.json
     run batch clear.json; expect_rc 0

@@ -139,7 +139,7 @@ for job in own["jobs"]:
         fail("%s: environment %s, expected %s under %s" % (job["name"], job["environment"], want, environments))
     if job["status"] == "error" and "environment" not in job.get("error", ""):
         fail("%s: failed for another reason than its environment: %s" % (job["name"], job.get("error")))
-    if job["status"] == "ok" and png.read_png(job["output"]).rgba == png.read_png(
+    if job["status"] == "ok" and png.read_png(os.path.join(work, job["output"])).rgba == png.read_png(
             os.path.join(work, "none", job["name"] + ".png")).rgba:
         fail("%s: its environment changed nothing" % job["name"])
 print("own environments: " + ", ".join("%s %s" % (j["name"], j["status"]) for j in own["jobs"]))
