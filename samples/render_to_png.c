@@ -35,13 +35,16 @@ int main(int argc, char **argv)
     }
     bv_context *context = NULL;
     bv_target *target = NULL;
+    bv_environment *studio = NULL; /* lit as `bumpview shot` lights by default */
     bv_image image = {0};
     int code = 0;
-    if (bv_context_create(&(bv_context_desc){0}, &context) != BV_SUCCESS) {
+    if (bv_environment_load(&(bv_environment_desc){0}, &studio) != BV_SUCCESS) {
+        code = fail("the neutral environment");
+    } else if (bv_context_create(&(bv_context_desc){0}, &context) != BV_SUCCESS) {
         code = fail("OpenGL context");
     } else if (bv_target_create(context, &target_desc, &target) != BV_SUCCESS) {
         code = fail("render target");
-    } else if (bv_render(target, scene, &(bv_view_desc){0}) != BV_SUCCESS) {
+    } else if (bv_render(target, scene, &(bv_view_desc){.environment = studio}) != BV_SUCCESS) {
         code = fail("rendering");
     } else if (bv_target_read_image(target, &image) != BV_SUCCESS) {
         code = fail("reading the image back");
@@ -53,5 +56,6 @@ int main(int argc, char **argv)
     bv_target_destroy(target);
     bv_scene_destroy(scene);
     bv_context_destroy(context);
+    bv_environment_destroy(studio);
     return code;
 }
