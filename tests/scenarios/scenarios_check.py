@@ -12,12 +12,13 @@ Viewer's tone mapping; the scenario whose model is missing listed as skipped (an
 environments: each resolved under ENVIRONMENTS by its file name, a missing one skipped. A config
 with a bad field is refused naming the scenario and the field. The real config of the Render
 Fidelity generator is run too when $BV_FIDELITY_CONFIG names it (every scenario rendered at its
-size or skipped). Exits 77 when the shared assets are absent."""
+size or skipped; a model that needs an extension this build does not draw may fail). Exits 77 when the shared assets are absent."""
 import importlib.machinery
 import json
 import math
 import os
 import shutil
+import struct
 import subprocess
 import sys
 
@@ -166,10 +167,17 @@ if real and os.path.isfile(real):
     if len(real_summary["jobs"]) + len(real_summary["skipped"]) != len(real_scenarios):
         fail("real config: %d jobs and %d skipped of %d scenarios" % (
             len(real_summary["jobs"]), len(real_summary["skipped"]), len(real_scenarios)))
+    sizes = {s["name"]: (s.get("dimensions", {}).get("width", 768), s.get("dimensions", {}).get("height", 768))
+             for s in real_scenarios}
     for job in real_summary["jobs"]:
-        if job["status"] != "ok":
+        if job["status"] != "ok" and "not supported" not in job.get("error", ""):
             fail("real config: %s: %s" % (job["name"], job.get("error")))
-    print("real config %s: %d rendered, %d skipped" % (real, len(real_summary["jobs"]), len(real_summary["skipped"])))
+        elif job["status"] == "ok":
+            with open(os.path.join(work, job["output"]), "rb") as f:
+                head = f.read(24)
+            if struct.unpack(">II", head[16:24]) != sizes[job["name"]]:
+                fail("real config: %s: not %dx%d" % (job["name"], *sizes[job["name"]]))
+    print("real config %s: %d jobs, %d skipped" % (real, len(real_summary["jobs"]), len(real_summary["skipped"])))
 else:
     print("note: $BV_FIDELITY_CONFIG names no Render Fidelity config: the real config was not run")
 
