@@ -22,6 +22,11 @@ void main()
     vec3 direction = normalize(far.xyz / far.w - near.xyz / near.w);
     vec3 color = u_environment_intensity *
                  textureLod(u_environment_specular, u_environment_rotation * direction, u_lod).rgb;
+#ifdef LINEAR_OUTPUT
+    // Behind transmissive surfaces: radiance, exposed and tone mapped with them.
+    o_color = vec4(color, 1.0);
+#else
     color *= u_exposure;
     o_color = vec4(bv_tone_map(color), 1.0);
+#endif
 }

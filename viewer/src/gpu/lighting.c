@@ -106,7 +106,7 @@ void bvi_lighting_cache_release(bvi_lighting_cache *cache)
 {
     release_environment(cache);
     glDeleteTextures(1, &cache->brdf_lut);
-    for (int i = 0; i < BV_TONE_MAP_COUNT; i++) {
+    for (int i = 0; i <= BV_TONE_MAP_COUNT; i++) {
         glDeleteProgram(cache->sky_programs[i]);
     }
     glDeleteVertexArrays(1, &cache->sky_vertex_array);

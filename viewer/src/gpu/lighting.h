@@ -16,7 +16,7 @@ typedef struct bvi_lighting_cache {
     GLuint specular, sheen;
     int specular_levels, sheen_levels;
     size_t environment_bytes;
-    GLuint sky_programs[BV_TONE_MAP_COUNT];
+    GLuint sky_programs[BV_TONE_MAP_COUNT + 1]; /* by tone map; the last: linear output */
     GLuint sky_vertex_array;
 } bvi_lighting_cache;
 

@@ -618,7 +618,7 @@ static bv_result draw_transmission_source(bv_target *target, bv_scene *scene, vi
     bv_result result = bvi_transmission_pass_begin(&target->transmission, target->width, target->height, clear);
     if (result == BV_SUCCESS) {
         result = bvi_view_lighting_draw_sky(target->context, &setup->lighting, setup->desc,
-                                            setup->camera.view_projection);
+                                            setup->camera.view_projection, true);
     }
     if (result == BV_SUCCESS) {
         setup->transmission_source = true;
@@ -672,7 +672,7 @@ bv_result bv_render(bv_target *target, bv_scene *scene, const bv_view_desc *desc
     if (result == BV_SUCCESS) {
         clear_target(target, desc);
         result = bvi_view_lighting_draw_sky(target->context, &setup.lighting, desc,
-                                            setup.camera.view_projection);
+                                            setup.camera.view_projection, false);
     }
     if (result != BV_SUCCESS) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);

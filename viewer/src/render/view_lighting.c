@@ -57,15 +57,17 @@ void bvi_view_lighting_set_uniforms(const bvi_program *p, const bvi_view_lightin
     glUniformMatrix3fv(p->u_environment_rotation, 1, GL_FALSE, lighting->rotation);
 }
 
-static const char *const tone_map_defines[BV_TONE_MAP_COUNT] = {
+/* By tone map, and last the linear radiance of the transmission pass. */
+static const char *const tone_map_defines[BV_TONE_MAP_COUNT + 1] = {
     [BV_TONE_MAP_PBR_NEUTRAL] = "",
     [BV_TONE_MAP_ACES] = "#define TONE_MAP_ACES 1\n",
     [BV_TONE_MAP_AGX] = "#define TONE_MAP_AGX 1\n",
     [BV_TONE_MAP_NONE] = "#define TONE_MAP_NONE 1\n",
+    [BV_TONE_MAP_COUNT] = "#define LINEAR_OUTPUT 1\n",
 };
 
 /* The sky's program for the view's tone map, built on first use. */
-static bv_result sky_program(bv_context *context, bv_tone_map tone_map, GLuint *out)
+static bv_result sky_program(bv_context *context, int tone_map, GLuint *out)
 {
     bvi_lighting_cache *cache = bvi_context_lighting(context);
     if (!cache->sky_programs[tone_map]) {
@@ -91,7 +93,8 @@ static bv_result sky_program(bv_context *context, bv_tone_map tone_map, GLuint *
 }
 
 bv_result bvi_view_lighting_draw_sky(bv_context *context, const bvi_view_lighting *lighting,
-                                     const bv_view_desc *desc, const float view_projection[16])
+                                     const bv_view_desc *desc, const float view_projection[16],
+                                     bool linear)
 {
     float inverse[16];
     if (desc->sky == BV_SKY_NONE || !lighting->environment ||
@@ -99,7 +102,7 @@ bv_result bvi_view_lighting_draw_sky(bv_context *context, const bvi_view_lightin
         return BV_SUCCESS;
     }
     GLuint program = 0;
-    bv_result result = sky_program(context, desc->tone_map, &program);
+    bv_result result = sky_program(context, linear ? BV_TONE_MAP_COUNT : (int)desc->tone_map, &program);
     if (result != BV_SUCCESS) {
         return result;
     }

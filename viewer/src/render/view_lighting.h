@@ -19,8 +19,10 @@ bv_result bvi_view_lighting_begin(bv_context *context, const bv_view_desc *desc,
                                   bvi_view_lighting *out);
 /* The environment's uniforms of a program with the ENVIRONMENT feature. */
 void bvi_view_lighting_set_uniforms(const bvi_program *program, const bvi_view_lighting *lighting);
-/* The environment behind the scene (desc->sky), into the bound framebuffer, before the draws. */
+/* The environment behind the scene (desc->sky), into the bound framebuffer, before the draws;
+ * `linear`: as radiance before exposure and tone map (the transmission pass's background). */
 bv_result bvi_view_lighting_draw_sky(bv_context *context, const bvi_view_lighting *lighting,
-                                     const bv_view_desc *desc, const float view_projection[16]);
+                                     const bv_view_desc *desc, const float view_projection[16],
+                                     bool linear);
 
 #endif
