@@ -40,6 +40,19 @@ bool read_pixels8(OIIO::ImageInput &input, int channels, uint8_t *pixels)
     return input.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels);
 }
 
+
+// A 2D image with pixels (not a volume, not empty); else false with `error` saying what it is.
+bool usable_spec(const OIIO::ImageSpec &spec, char *error, size_t error_size)
+{
+    if (spec.width >= 1 && spec.height >= 1 && spec.nchannels >= 1 && spec.depth == 1) {
+        return true;
+    }
+    set_error(error, error_size, "image of " + std::to_string(spec.width) + "x" +
+                                     std::to_string(spec.height) + "x" + std::to_string(spec.depth) +
+                                     " with " + std::to_string(spec.nchannels) + " channels");
+    return false;
+}
+
 int read_file(const char *path, void *(*alloc)(size_t), int *width, int *height, int *channels,
               uint8_t **pixels, char *error, size_t error_size)
 {
@@ -53,10 +66,7 @@ int read_file(const char *path, void *(*alloc)(size_t), int *width, int *height,
         return -1;
     }
     const OIIO::ImageSpec &spec = input->spec();
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth != 1) {
-        set_error(error, error_size, "image of " + std::to_string(spec.width) + "x" +
-                                         std::to_string(spec.height) + "x" + std::to_string(spec.depth) +
-                                         " with " + std::to_string(spec.nchannels) + " channels");
+    if (!usable_spec(spec, error, error_size)) {
         return -1;
     }
     int kept = spec.nchannels < 4 ? spec.nchannels : 4;
@@ -89,10 +99,7 @@ int read_float_file(const char *path, uint32_t max_side, void *(*alloc)(size_t),
         return -1;
     }
     const OIIO::ImageSpec &spec = input->spec();
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth != 1) {
-        set_error(error, error_size, "image of " + std::to_string(spec.width) + "x" +
-                                         std::to_string(spec.height) + "x" + std::to_string(spec.depth) +
-                                         " with " + std::to_string(spec.nchannels) + " channels");
+    if (!usable_spec(spec, error, error_size)) {
         return -1;
     }
     *width = spec.width;
