@@ -18,18 +18,6 @@
 #define PI 3.14159265358979323846
 #define SAMPLES 1024
 
-static void hammersley(uint32_t i, double *x, double *y)
-{
-    uint32_t bits = i;
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-    *x = (double)i / SAMPLES;
-    *y = (double)bits * 2.3283064365386963e-10;
-}
-
 static double smith_ggx_correlated(double n_dot_v, double n_dot_l, double alpha)
 {
     double a2 = alpha * alpha;
@@ -62,7 +50,7 @@ void bvi_brdf_lut_texel(double n_dot_v, double roughness, float out[3])
     double sheen_alpha = alpha < 1e-7 ? 1e-7 : alpha;
     for (uint32_t i = 0; i < SAMPLES; i++) {
         double x, y, n_dot_l, v_dot_h;
-        hammersley(i, &x, &y);
+        bvi_hammersley(i, SAMPLES, &x, &y);
         double cos_h = sqrt((1.0 - y) / (1.0 + (a2 - 1.0) * y));
         reflect_about(v, cos_h, 2.0 * PI * x, &n_dot_l, &v_dot_h);
         if (n_dot_l > 0.0 && v_dot_h > 0.0) {

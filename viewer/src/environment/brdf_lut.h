@@ -11,5 +11,8 @@
 void bvi_brdf_lut_compute(int size, uint16_t *out);
 /* One texel's values in float, at N.V = n_dot_v and perceptual roughness r. */
 void bvi_brdf_lut_texel(double n_dot_v, double roughness, float out[3]);
+/* Hammersley's point i of n (Dammertz's note): (i / n, the radical inverse of i in base 2); the
+ * low-discrepancy samples of the table and of the prefilter (defined in prefilter.c). */
+void bvi_hammersley(uint32_t i, uint32_t n, double *x, double *y);
 
 #endif

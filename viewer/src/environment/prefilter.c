@@ -17,6 +17,7 @@
  * hemisphere and weighted by D_Charlie(N.H) N.L: the same integrand, never empty. */
 #include "prefilter.h"
 
+#include "brdf_lut.h"
 #include "cube_map.h"
 #include "spherical_harmonics.h"
 
@@ -59,8 +60,7 @@ void bvi_prefilter_shape(int specular_edge, int *specular_levels, int *sheen_edg
     *sheen_levels = log2_int(e) - log2_int(LAST_EDGE) + 1;
 }
 
-/* Hammersley's point i of n (Dammertz's note): (i / n, the radical inverse of i in base 2). */
-static void hammersley(uint32_t i, uint32_t n, double *x, double *y)
+void bvi_hammersley(uint32_t i, uint32_t n, double *x, double *y)
 {
     uint32_t bits = i;
     bits = (bits << 16u) | (bits >> 16u);
@@ -87,7 +87,7 @@ static int ggx_table(double roughness, int base_edge, lobe_sample *table)
     int kept = 0;
     for (int i = 0; i < GGX_SAMPLES; i++) {
         double x, y;
-        hammersley((uint32_t)i, GGX_SAMPLES, &x, &y);
+        bvi_hammersley((uint32_t)i, GGX_SAMPLES, &x, &y);
         double cos_h = sqrt((1.0 - y) / (1.0 + (a2 - 1.0) * y)), sin_h = sqrt(1.0 - cos_h * cos_h);
         double phi = 2.0 * PI * x;
         double n_dot_l = 2.0 * cos_h * cos_h - 1.0;
@@ -119,7 +119,7 @@ static int sheen_table(double roughness, int base_edge, lobe_sample *table, doub
     float lod = sample_lod(1.0 / (2.0 * PI), SHEEN_SAMPLES, base_edge);
     for (int i = 0; i < SHEEN_SAMPLES; i++) {
         double x, y;
-        hammersley((uint32_t)i, SHEEN_SAMPLES, &x, &y);
+        bvi_hammersley((uint32_t)i, SHEEN_SAMPLES, &x, &y);
         double cos_l = 1.0 - y, sin_l = sqrt(1.0 - cos_l * cos_l), phi = 2.0 * PI * x;
         double sin2_h = 0.5 * (1.0 - cos_l); /* H halfway between N and L */
         table[i].l[0] = (float)(sin_l * cos(phi));
