@@ -6,6 +6,7 @@
 #include "gltf_draco.h"
 #include "gltf_facts_collect.h"
 #include "gltf_fs.h"
+#include "gltf_layers_coat.h"
 #include "gltf_precheck.h"
 #include "gltf_ranges.h"
 #include "gltf_rewrite.h"
@@ -41,6 +42,8 @@ using json = nlohmann::json;
 const char *const supported_extensions[] = {
     "KHR_draco_mesh_compression", "KHR_mesh_quantization", "KHR_texture_transform",
     "KHR_materials_unlit", "KHR_materials_emissive_strength", "KHR_lights_punctual",
+    // The coat layers (gltf_layers_coat.cpp).
+    "KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_sheen",
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since)
@@ -956,7 +959,7 @@ private:
                 return result;
             }
         }
-        return BV_SUCCESS;
+        return bvi_gltf_read_coat_layers(m, where, [this](auto &&...a) { return convert_texture_ref(a...); }, out);
     }
 
     static bvi_wrap wrap_mode(int gl)

@@ -2,6 +2,7 @@
 // draw a node with its world matrix, images embedded as PNG. Tangents we generated are written
 // only when asked for (export), so that the built-in sample's file keeps saying it has none.
 #include "glue.h"
+#include "gltf_layers_coat.h"
 #include "image/image_codec.h"
 #include "tinygltf_config.h"
 
@@ -186,6 +187,8 @@ private:
             out.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
             use_extension("KHR_materials_unlit");
         }
+        bvi_gltf_write_coat_layers(material, [this](const bvi_texture_ref &ref, tinygltf::TextureInfo &info) { add_texture(ref, info); },
+                                   [this](const char *name) { use_extension(name); }, out);
         static const char *const alpha_modes[] = {"OPAQUE", "MASK", "BLEND"};
         out.alphaMode = alpha_modes[material.alpha_mode];
         out.alphaCutoff = material.alpha_cutoff;

@@ -22,9 +22,16 @@ failures = []
 # 2b / 255 - 1: decoded as glTF says, 18% of its texels point below the surface and 17% are
 # further than 0.1 from unit length (read the other way they are unit to within 0.002).
 # Files that require an extension bumpview does not draw yet are refused (exit 3) with the
-# extension named; each leaves this list when its extension is supported.
-EXPECTED_REFUSED = {
-    "ClearCoatCarPaint/glTF-Binary/ClearCoatCarPaint.glb": "KHR_materials_clearcoat",
+# extension named; each leaves this list when its extension is supported (ClearCoatCarPaint left
+# it with KHR_materials_clearcoat: EXPECTED_DRAWN below).
+EXPECTED_REFUSED = {}
+
+# Extensions that the shared models use and bumpview draws: inspect lists each as supported,
+# with its required flag as the file has it, and no effect text.
+EXPECTED_DRAWN = {
+    "ClearCoatCarPaint/glTF-Binary/ClearCoatCarPaint.glb": {"KHR_materials_clearcoat": True},
+    "ClearCoatTest/glTF/ClearCoatTest.gltf": {"KHR_materials_clearcoat": False},
+    "TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf": {"KHR_materials_clearcoat": False},
 }
 
 EXPECTED_WARNINGS = {
@@ -41,8 +48,7 @@ EXPECTED_NOTES = {
     # "Inconsistent normal map of DamagedHelmet.gltf"): undetermined is the right answer.
     "DamagedHelmet/glTF/DamagedHelmet.gltf": {"mirrored-uv-islands", "green-convention"},
     "DamagedHelmet/glTF-Binary/DamagedHelmet.glb": {"mirrored-uv-islands", "green-convention"},
-    "ClearCoatTest/glTF/ClearCoatTest.gltf": {"unsupported-extension", "green-convention"},
-    "TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf": {"unsupported-extension"},
+    "ClearCoatTest/glTF/ClearCoatTest.gltf": {"green-convention"},
     "BrainStem/glTF-Draco/BrainStem.gltf": {"ignored-content"},
     "SimpleSparseAccessor/glTF/SimpleSparseAccessor.gltf": {"missing-normals"},
 }
@@ -260,6 +266,16 @@ def expect_warning(report, code, what):
 
 # ---- cases --------------------------------------------------------------------------------------------
 
+def check_drawn_extensions(rel, report):
+    listed = {e["name"]: e for e in report["extensions"]}
+    for name, required in EXPECTED_DRAWN.get(rel, {}).items():
+        e = listed.get(name)
+        if not e or not e["supported"] or e["effect"] or e["required"] != required:
+            fail("%s: %s should be listed as drawn (supported, required %s): %s" % (rel, name, required, e))
+    if rel in EXPECTED_DRAWN and "unsupported-extension" in codes(report, "note"):
+        fail("%s: an unsupported-extension note, but every extension it uses is drawn" % rel)
+
+
 def case_khronos():
     """Every shared model: exit 0, a well-formed report, no warning but those listed above, the
     notes listed above, and tangents as INDEX.md says."""
@@ -284,6 +300,7 @@ def case_khronos():
         missing = EXPECTED_NOTES.get(rel, set()) - codes(report, "note")
         if missing:
             fail("%s: notes %s missing" % (rel, sorted(missing)))
+        check_drawn_extensions(rel, report)
         if rel in TANGENTS_SUPPLIED:
             mapped = [p for p in report["primitives"] if p["normal_mapped"]]
             if not mapped or any(p["tangents_supplied"] != TANGENTS_SUPPLIED[rel] for p in mapped):

@@ -37,13 +37,24 @@ static bvi_color_layout linear_layout(const bvi_image *image)
     int channels = image->channels;
     bool occlusion = image->uses & BVI_USE_OCCLUSION;
     bool metallic_roughness = image->uses & BVI_USE_METALLIC_ROUGHNESS;
-    /* Grey: L kept once and read as (L, L, L); linear uses never read alpha. */
+    bool alpha = image->uses & BVI_USE_ALPHA;
+    /* Grey + alpha read as alpha (a layer's factor in A): L and A kept, read as (L, L, L, A). */
+    if (channels == 2 && alpha) {
+        bvi_color_layout layout = as_stored(2, GL_RG8);
+        layout.swizzle[1] = layout.swizzle[2] = GL_RED;
+        layout.swizzle[3] = GL_GREEN;
+        return layout;
+    }
+    /* Grey: L kept once and read as (L, L, L); the other linear uses never read alpha. */
     if (channels <= 2) {
         bvi_color_layout layout = as_stored(1, GL_R8);
         layout.copy = channels == 2;
         layout.swizzle[1] = layout.swizzle[2] = GL_RED;
         layout.swizzle[3] = GL_ONE;
         return layout;
+    }
+    if (alpha) {
+        return as_stored(channels, linear_formats[channels - 1]);
     }
     if (occlusion && !metallic_roughness) {
         bvi_color_layout layout = as_stored(1, GL_R8);

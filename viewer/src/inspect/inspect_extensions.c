@@ -9,13 +9,8 @@ typedef struct known_extension {
 /* The ratified Khronos extensions and the common EXT ones (github.com/KhronosGroup/glTF,
  * extensions/), as far as a renderer without them draws differently. */
 static const known_extension known[] = {
-    {"KHR_materials_clearcoat", "the clear-coat layer (and its clearcoatNormalTexture) is not "
-                                "drawn: coated surfaces show their base layer only"},
     {"KHR_materials_transmission", "transmission is not drawn: glass and thin plastic render opaque"},
     {"KHR_materials_volume", "volume thickness and attenuation are not drawn"},
-    {"KHR_materials_ior", "the index of refraction stays glTF's 1.5"},
-    {"KHR_materials_specular", "specular strength and colour stay glTF's defaults"},
-    {"KHR_materials_sheen", "the sheen layer (cloth, velvet) is not drawn"},
     {"KHR_materials_iridescence", "thin-film iridescence is not drawn"},
     {"KHR_materials_anisotropy", "highlights stay isotropic"},
     {"KHR_materials_dispersion", "dispersion is not drawn"},

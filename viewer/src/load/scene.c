@@ -77,6 +77,16 @@ static bv_result add_missing_normals(bvi_scene_data *data)
     return BV_SUCCESS;
 }
 
+/* The normal map whose texture coordinates the tangents follow: the base layer's, else the
+ * clearcoat's (KHR_materials_clearcoat: the same tangent frame), NULL for neither. */
+static const bvi_texture_ref *normal_map_of(const bvi_material *material)
+{
+    if (material->normal_texture.image >= 0) {
+        return &material->normal_texture;
+    }
+    return material->clearcoat_normal_texture.image >= 0 ? &material->clearcoat_normal_texture : NULL;
+}
+
 /* Tangents for normal-mapped primitives that have none (only those: others never need them),
  * or for all normal-mapped ones when `replace_supplied`. */
 static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplied,
@@ -85,10 +95,11 @@ static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplie
     double started = bvi_now_ms();
     for (uint32_t i = 0; i < data->primitive_count; i++) {
         bvi_primitive *primitive = &data->primitives[i];
-        if (primitive->material < 0 || data->materials[primitive->material].normal_texture.image < 0) {
+        const bvi_texture_ref *ref = primitive->material >= 0 ? normal_map_of(&data->materials[primitive->material])
+                                                              : NULL;
+        if (!ref) {
             continue;
         }
-        const bvi_texture_ref *ref = &data->materials[primitive->material].normal_texture;
         if (primitive->tangents && !replace_supplied) {
             continue;
         }

@@ -20,6 +20,7 @@ typedef enum bvi_image_use {
     BVI_USE_NORMAL = 1u << 2, /* as a normal map (with BVI_USE_LINEAR) */
     BVI_USE_OCCLUSION = 1u << 3,          /* reads R (with BVI_USE_LINEAR) */
     BVI_USE_METALLIC_ROUGHNESS = 1u << 4, /* reads G and B (with BVI_USE_LINEAR) */
+    BVI_USE_ALPHA = 1u << 5, /* reads A as linear data: specularTexture, sheenRoughnessTexture */
 } bvi_image_use;
 
 /* The space a colour texture's texels are in. */

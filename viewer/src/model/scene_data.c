@@ -77,5 +77,17 @@ bvi_material bvi_material_default(void)
         .emissive_texture = {.image = -1},
         .emissive_strength = 1.0f,
         .alpha_cutoff = 0.5f,
+        /* The coat layers' spec defaults: each extension's README, "Extending Materials". */
+        .ior = 1.5f,
+        .specular_factor = 1.0f,
+        .specular_texture = {.image = -1},
+        .specular_color_factor = {1.0f, 1.0f, 1.0f},
+        .specular_color_texture = {.image = -1},
+        .clearcoat_texture = {.image = -1},
+        .clearcoat_roughness_texture = {.image = -1},
+        .clearcoat_normal_texture = {.image = -1},
+        .clearcoat_normal_scale = 1.0f,
+        .sheen_color_texture = {.image = -1},
+        .sheen_roughness_texture = {.image = -1},
     };
 }

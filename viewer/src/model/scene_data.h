@@ -61,6 +61,30 @@ typedef struct bvi_material {
     float alpha_cutoff;
     bool double_sided;
     bool unlit;                         /* KHR_materials_unlit */
+
+    /* KHR_materials_ior: the dielectric F0 = ((ior - 1) / (ior + 1))^2. */
+    bool has_ior;
+    float ior;                                  /* 1.5 by default (F0 = 0.04) */
+    /* KHR_materials_specular: the dielectric lobe's strength and F0 colour. */
+    bool has_specular;
+    float specular_factor;                      /* 1 by default */
+    bvi_texture_ref specular_texture;           /* linear, A */
+    float specular_color_factor[3];             /* linear, 1 by default */
+    bvi_texture_ref specular_color_texture;     /* sRGB, RGB */
+    /* KHR_materials_clearcoat: a GGX layer (F0 0.04) over the base, with its own normal. */
+    bool has_clearcoat;
+    float clearcoat_factor;                     /* 0 by default */
+    bvi_texture_ref clearcoat_texture;          /* linear, R */
+    float clearcoat_roughness_factor;           /* 0 by default */
+    bvi_texture_ref clearcoat_roughness_texture; /* linear, G */
+    bvi_texture_ref clearcoat_normal_texture;   /* linear, tangent space as normal_texture */
+    float clearcoat_normal_scale;               /* 1 by default */
+    /* KHR_materials_sheen: a Charlie-distribution layer for cloth. */
+    bool has_sheen;
+    float sheen_color_factor[3];                /* linear, 0 by default */
+    bvi_texture_ref sheen_color_texture;        /* sRGB, RGB */
+    float sheen_roughness_factor;               /* 0 by default */
+    bvi_texture_ref sheen_roughness_texture;    /* linear, A */
 } bvi_material;
 
 /* One triangle list. Attribute arrays hold vertex_count entries; tangents may be NULL. */
