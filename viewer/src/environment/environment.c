@@ -196,13 +196,3 @@ bv_result bv_environment_get_stats(const bv_environment *environment, bv_environ
     return BV_SUCCESS;
 }
 
-#include "environment_data.h"
-
-/* Placeholder: a 1x1 table of (1, 0, 0) until the baked table lands. */
-static const uint16_t placeholder_lut_texels[3] = {0x3c00, 0, 0};
-static const bvi_brdf_lut placeholder_lut = {1, placeholder_lut_texels};
-
-const bvi_brdf_lut *bvi_brdf_lut_get(void)
-{
-    return &placeholder_lut;
-}
