@@ -213,6 +213,14 @@ void main()
     roughness = sqrt(min(alpha_toksvig, 1.0));
 #endif
     bv_pbr_surface s = bv_pbr_surface_make(base.rgb, clamp(metallic, 0.0, 1.0), roughness, n, v);
+#ifdef COAT_LAYERS
+    vec2 coat_uv[COAT_UV_COUNT];
+    for (int i = 0; i < COAT_UV_COUNT; i++) {
+        coat_uv[i] = slot_uv(SLOT_SPECULAR + i); // layers_coat.glsl's order is the slots'
+    }
+    bv_coat coat = bv_coat_make(s, frame, coat_uv, u_green_sign);
+    bv_coat_environment(coat, s, occlusion);
+#endif
     // Occlusion darkens the light from all around (environment or ambient), not the punctual
     // lights, as in the Sample Viewer.
 #ifdef ENVIRONMENT
@@ -225,8 +233,15 @@ void main()
         light_at(i, v_world_position, l, radiance);
         // Light from behind the geometric surface is stopped even where the map tilts toward it.
         color += step(0.0, dot(frame.n, l)) * bv_pbr_light(s, l, radiance);
+#ifdef COAT_LAYERS
+        bv_coat_light(coat, s, l, step(0.0, dot(frame.n, l)) * radiance);
+#endif
     }
+#ifdef COAT_LAYERS
+    color = bv_coat_combine(coat, color, emissive);
+#else
     color += emissive;
+#endif
     color *= u_exposure;
     o_color = vec4(bv_tone_map(color), base.a);
 #else

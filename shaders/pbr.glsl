@@ -54,8 +54,10 @@ vec3 bv_pbr_light(bv_pbr_surface s, vec3 l, vec3 radiance)
     float n_dot_v = clamp(abs(dot(s.n, s.v)), 1e-4, 1.0);
     float n_dot_h = clamp(dot(s.n, h), 0.0, 1.0);
     float v_dot_h = clamp(dot(s.v, h), 0.0, 1.0);
-    vec3 f0 = mix(s.f0_dielectric, s.base, s.metallic);
-    vec3 f = bv_fresnel(f0, v_dot_h);
+    // Schlick's Fresnel is linear in F0, so mixing the lobes' Fresnels by metallic is mixing
+    // their F0s; the dielectric's is scaled by its specular weight (KHR_materials_specular).
+    vec3 f = mix(s.specular_weight * bv_fresnel(s.f0_dielectric, v_dot_h), bv_fresnel(s.base, v_dot_h),
+                 s.metallic);
     vec3 c_diff = mix(s.base, vec3(0.0), s.metallic);
     vec3 diffuse = (1.0 - f) * c_diff / BV_PI;
     vec3 specular = f * bv_ggx_distribution(n_dot_h, s.alpha) *
@@ -67,8 +69,9 @@ vec3 bv_pbr_light(bv_pbr_surface s, vec3 l, vec3 radiance)
 // c_diff and specular from the Fresnel at normal incidence blended toward 1 at grazing angles.
 vec3 bv_pbr_ambient(bv_pbr_surface s, float level)
 {
-    vec3 f0 = mix(vec3(0.04), s.base, s.metallic);
-    vec3 f = bv_fresnel(f0, clamp(abs(dot(s.n, s.v)), 0.0, 1.0));
+    float n_dot_v = clamp(abs(dot(s.n, s.v)), 0.0, 1.0);
+    vec3 f = mix(s.specular_weight * bv_fresnel(s.f0_dielectric, n_dot_v), bv_fresnel(s.base, n_dot_v),
+                 s.metallic);
     vec3 c_diff = mix(s.base, vec3(0.0), s.metallic);
     return level * ((1.0 - f) * c_diff + f * (1.0 - 0.7 * s.alpha));
 }

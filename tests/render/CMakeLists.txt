@@ -77,9 +77,15 @@ add_test(NAME render.transparent_background COMMAND test_transparent ${BV_ASSETS
 # The coat layers (KHR_materials_ior, _specular, _clearcoat, _sheen) on synthetic scenes:
 # loaded and exported with every value, and each drawn with and without, against the numbers
 # their specs predict.
-foreach(case load)
+foreach(case load assets)
     add_test(NAME render.coat_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/coat_layers_test.py ${case}
                      $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coat)
     set_tests_properties(render.coat_${case} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+add_executable(test_coat_layers test_coat_layers.c)
+target_compile_options(test_coat_layers PRIVATE ${BV_WARNINGS})
+target_link_libraries(test_coat_layers PRIVATE bv_render_util)
+foreach(case clearcoat clearcoat_normal sheen ior specular)
+    add_test(NAME render.coat_${case} COMMAND test_coat_layers ${case} ${BV_ASSETS_DIR} ${BV_RENDER_OUT})
 endforeach()

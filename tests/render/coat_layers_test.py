@@ -217,7 +217,38 @@ def case_load():
         print("load: the four coat extensions parsed and exported with every value and texture")
 
 
-CASES = {"load": case_load}
+def case_assets():
+    """The shared Khronos assets with a coat layer, drawn with it and with its name changed in the
+    file (so the loader ignores it): the two renders must differ."""
+    models = [("ClearCoatTest", "glTF", "ClearCoatTest.gltf"),
+              ("TextureTransformMultiTest", "glTF", "TextureTransformMultiTest.gltf")]
+    found = [m for m in models if os.path.isfile(os.path.join(ASSETS, *m))]
+    if not found:
+        print("skipped: no coat assets under %s" % ASSETS)
+        sys.exit(77)
+    for model, variant, name in found:
+        folder = os.path.join(WORK, model)
+        shutil.copytree(os.path.join(ASSETS, model, variant), folder)
+        with open(os.path.join(folder, name)) as f:
+            text = f.read()
+        stripped = os.path.join(folder, "stripped-" + name)
+        with open(stripped, "w") as f:
+            f.write(text.replace("KHR_materials_clearcoat", "XXX_materials_clearcoat"))
+        images = []
+        for path in (os.path.join(folder, name), stripped):
+            images.append(path + ".png")
+            result = run("shot", path, "--output", images[-1], "--size", "320x240", "--tonemap", "none")
+            if result.returncode != 0:
+                fail("%s: exit %d: %s" % (path, result.returncode, result.stderr.strip()))
+                return
+        with open(images[0], "rb") as a, open(images[1], "rb") as b:
+            if a.read() == b.read():
+                fail("%s: the clearcoat changes nothing in the render" % model)
+    if not failures:
+        print("assets: %s drawn with their clearcoat differ from the stripped renders" % [m[0] for m in found])
+
+
+CASES = {"load": case_load, "assets": case_assets}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CASES:

@@ -33,6 +33,17 @@ static const struct {
     {BVI_FEATURE_TONE_MAP_NONE, "#define TONE_MAP_NONE 1\n"},
     {BVI_FEATURE_TONE_MAP_AGX, "#define TONE_MAP_AGX 1\n"},
     {BVI_FEATURE_ENVIRONMENT, "#define ENVIRONMENT 1\n"},
+    {BVI_FEATURE_IOR, "#define MATERIAL_IOR 1\n"},
+    {BVI_FEATURE_SPECULAR, "#define MATERIAL_SPECULAR 1\n"},
+    {BVI_FEATURE_SPECULAR_TEXTURE, "#define HAS_SPECULAR_TEXTURE 1\n"},
+    {BVI_FEATURE_SPECULAR_COLOR_TEXTURE, "#define HAS_SPECULAR_COLOR_TEXTURE 1\n"},
+    {BVI_FEATURE_CLEARCOAT, "#define MATERIAL_CLEARCOAT 1\n"},
+    {BVI_FEATURE_CLEARCOAT_TEXTURE, "#define HAS_CLEARCOAT_TEXTURE 1\n"},
+    {BVI_FEATURE_CLEARCOAT_ROUGHNESS_TEXTURE, "#define HAS_CLEARCOAT_ROUGHNESS_TEXTURE 1\n"},
+    {BVI_FEATURE_CLEARCOAT_NORMAL_MAP, "#define HAS_CLEARCOAT_NORMAL_MAP 1\n"},
+    {BVI_FEATURE_SHEEN, "#define MATERIAL_SHEEN 1\n"},
+    {BVI_FEATURE_SHEEN_COLOR_TEXTURE, "#define HAS_SHEEN_COLOR_TEXTURE 1\n"},
+    {BVI_FEATURE_SHEEN_ROUGHNESS_TEXTURE, "#define HAS_SHEEN_ROUGHNESS_TEXTURE 1\n"},
 };
 
 /* By bv_debug_view; lit needs none. */
@@ -72,7 +83,7 @@ uint32_t bvi_normal_format_feature(bv_normal_format format)
 /* A stage's source: the #version line, the features' #defines, then `sources` (NULL-terminated).
  * Returns the number of parts. */
 static GLsizei collect_parts(const char *version_line, uint64_t features,
-                             const char *const *sources, const char *parts[32])
+                             const char *const *sources, const char *parts[64])
 {
     GLsizei count = 0;
     parts[count++] = version_line;
@@ -188,6 +199,14 @@ static void find_uniforms(bvi_program *program)
     FIND(u_environment_sh);
     FIND(u_environment_intensity);
     FIND(u_environment_rotation);
+    FIND(u_ior);
+    FIND(u_specular_factor);
+    FIND(u_specular_color_factor);
+    FIND(u_clearcoat_factor);
+    FIND(u_clearcoat_roughness);
+    FIND(u_clearcoat_normal_scale);
+    FIND(u_sheen_color);
+    FIND(u_sheen_roughness);
 #undef FIND
     /* Samplers never change unit, so they are set once here rather than per draw. */
     static const struct {
@@ -204,6 +223,13 @@ static void find_uniforms(bvi_program *program)
         {"u_brdf_lut", BVI_UNIT_BRDF_LUT},
         {"u_environment_specular", BVI_UNIT_ENVIRONMENT_SPECULAR},
         {"u_environment_sheen", BVI_UNIT_ENVIRONMENT_SHEEN},
+        {"u_specular_texture", BVI_UNIT_SPECULAR},
+        {"u_specular_color_texture", BVI_UNIT_SPECULAR_COLOR},
+        {"u_clearcoat_texture", BVI_UNIT_CLEARCOAT},
+        {"u_clearcoat_roughness_texture", BVI_UNIT_CLEARCOAT_ROUGHNESS},
+        {"u_clearcoat_normal_texture", BVI_UNIT_CLEARCOAT_NORMAL},
+        {"u_sheen_color_texture", BVI_UNIT_SHEEN_COLOR},
+        {"u_sheen_roughness_texture", BVI_UNIT_SHEEN_ROUGHNESS},
     };
     glUseProgram(id);
     for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {
@@ -237,8 +263,9 @@ static bv_result build_program(const bvi_program_cache *cache, uint64_t features
     const char *const vertex_sources[] = {bvi_shader_bump_vert, NULL};
     const char *const fragment_sources[] = {bvi_shader_normal_decode_glsl, bvi_shader_surface_frame_glsl,
                                             bvi_shader_ibl_glsl, bvi_shader_pbr_glsl,
+                                            bvi_shader_layers_coat_glsl,
                                             bvi_shader_tone_map_glsl, bvi_shader_bump_frag, NULL};
-    const char *vertex_parts[32], *fragment_parts[32];
+    const char *vertex_parts[64], *fragment_parts[64];
     GLsizei vertex_count = collect_parts(version, features, vertex_sources, vertex_parts);
     GLsizei fragment_count = collect_parts(version, features, fragment_sources, fragment_parts);
     char name[64];

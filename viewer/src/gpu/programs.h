@@ -40,6 +40,18 @@ typedef enum bvi_feature {
 #define BVI_FEATURE_TONE_MAP_NONE BVI_FEATURE_BIT(22)
 #define BVI_FEATURE_TONE_MAP_AGX BVI_FEATURE_BIT(23)
 #define BVI_FEATURE_ENVIRONMENT BVI_FEATURE_BIT(24) /* image-based lighting */
+/* The coat layers (27-37): each layer's bit, and one per texture it samples (only with it). */
+#define BVI_FEATURE_IOR BVI_FEATURE_BIT(27)       /* KHR_materials_ior */
+#define BVI_FEATURE_SPECULAR BVI_FEATURE_BIT(28)  /* KHR_materials_specular */
+#define BVI_FEATURE_SPECULAR_TEXTURE BVI_FEATURE_BIT(29)
+#define BVI_FEATURE_SPECULAR_COLOR_TEXTURE BVI_FEATURE_BIT(30)
+#define BVI_FEATURE_CLEARCOAT BVI_FEATURE_BIT(31) /* KHR_materials_clearcoat */
+#define BVI_FEATURE_CLEARCOAT_TEXTURE BVI_FEATURE_BIT(32)
+#define BVI_FEATURE_CLEARCOAT_ROUGHNESS_TEXTURE BVI_FEATURE_BIT(33)
+#define BVI_FEATURE_CLEARCOAT_NORMAL_MAP BVI_FEATURE_BIT(34) /* through the normal-map path */
+#define BVI_FEATURE_SHEEN BVI_FEATURE_BIT(35)     /* KHR_materials_sheen */
+#define BVI_FEATURE_SHEEN_COLOR_TEXTURE BVI_FEATURE_BIT(36)
+#define BVI_FEATURE_SHEEN_ROUGHNESS_TEXTURE BVI_FEATURE_BIT(37)
 /* The debug view (bv_debug_view). */
 #define BVI_FEATURE_VIEW_SHIFT 48
 #define BVI_FEATURE_VIEW_MASK ((uint64_t)15 << BVI_FEATURE_VIEW_SHIFT)
@@ -105,6 +117,9 @@ typedef struct bvi_program {
     GLint u_light_range, u_light_cone;
     GLint u_environment_specular_lod, u_environment_sheen_lod, u_environment_sh;
     GLint u_environment_intensity, u_environment_rotation;
+    /* The coat layers (render/layer_uniforms_coat.c). */
+    GLint u_ior, u_specular_factor, u_specular_color_factor, u_clearcoat_factor;
+    GLint u_clearcoat_roughness, u_clearcoat_normal_scale, u_sheen_color, u_sheen_roughness;
 } bvi_program;
 
 /* One shader stage from its source parts (the #version line first), or 0 with the log in

@@ -22,5 +22,7 @@ extern const char bvi_shader_tone_map_glsl[];
 /* The environment drawn behind the scene (render/sky.c). */
 extern const char bvi_shader_sky_vert[];
 extern const char bvi_shader_sky_frag[];
+/* The coat layers (ior, specular, clearcoat, sheen), each inside its MATERIAL_* #ifdef. */
+extern const char bvi_shader_layers_coat_glsl[];
 
 #endif

@@ -12,6 +12,21 @@ static const bvi_material_slot slots[] = {
      BVI_FEATURE_OCCLUSION_TEXTURE, 0, false},
     {4, offsetof(bvi_material, emissive_texture), BVI_SRGB, BVI_UNIT_EMISSIVE,
      BVI_FEATURE_EMISSIVE_TEXTURE, 0, false},
+    /* The coat layers (KHR_materials_specular, _clearcoat, _sheen). */
+    {5, offsetof(bvi_material, specular_texture), BVI_LINEAR, BVI_UNIT_SPECULAR,
+     BVI_FEATURE_SPECULAR_TEXTURE, BVI_FEATURE_SPECULAR, false},
+    {6, offsetof(bvi_material, specular_color_texture), BVI_SRGB, BVI_UNIT_SPECULAR_COLOR,
+     BVI_FEATURE_SPECULAR_COLOR_TEXTURE, BVI_FEATURE_SPECULAR, false},
+    {7, offsetof(bvi_material, clearcoat_texture), BVI_LINEAR, BVI_UNIT_CLEARCOAT,
+     BVI_FEATURE_CLEARCOAT_TEXTURE, BVI_FEATURE_CLEARCOAT, false},
+    {8, offsetof(bvi_material, clearcoat_roughness_texture), BVI_LINEAR, BVI_UNIT_CLEARCOAT_ROUGHNESS,
+     BVI_FEATURE_CLEARCOAT_ROUGHNESS_TEXTURE, BVI_FEATURE_CLEARCOAT, false},
+    {9, offsetof(bvi_material, clearcoat_normal_texture), BVI_LINEAR, BVI_UNIT_CLEARCOAT_NORMAL,
+     BVI_FEATURE_CLEARCOAT_NORMAL_MAP, BVI_FEATURE_CLEARCOAT, true},
+    {10, offsetof(bvi_material, sheen_color_texture), BVI_SRGB, BVI_UNIT_SHEEN_COLOR,
+     BVI_FEATURE_SHEEN_COLOR_TEXTURE, BVI_FEATURE_SHEEN, false},
+    {11, offsetof(bvi_material, sheen_roughness_texture), BVI_LINEAR, BVI_UNIT_SHEEN_ROUGHNESS,
+     BVI_FEATURE_SHEEN_ROUGHNESS_TEXTURE, BVI_FEATURE_SHEEN, false},
 };
 
 _Static_assert(sizeof slots / sizeof slots[0] <= BVI_MAX_MATERIAL_SLOTS, "bump.frag's slot arrays");

@@ -7,6 +7,7 @@
 #include "util/srgb.h"
 #include "gpu/programs.h"
 #include "camera.h"
+#include "layer_uniforms_coat.h"
 #include "material_slots.h"
 #include "view_lighting.h"
 #include "scene_gpu.h"
@@ -165,9 +166,12 @@ static uint64_t texture_features(const bvi_material *material, const bvi_primiti
         features |= ref->texcoord == 1 ? BVI_FEATURE_UV1 : 0;
         features |= ref->transform.present ? BVI_FEATURE_TEXTURE_TRANSFORM : 0;
     }
-    if (sampled & BVI_FEATURE_NORMAL_MAP) {
+    /* The clearcoat's normal map is stored and framed as the base's (Toksvig is the base's). */
+    if (sampled & (BVI_FEATURE_NORMAL_MAP | BVI_FEATURE_CLEARCOAT_NORMAL_MAP)) {
         sampled |= bvi_normal_format_feature(desc->normal_format);
         sampled |= desc->derivative_tangents ? BVI_FEATURE_DERIVATIVE_TBN : 0;
+    }
+    if (sampled & BVI_FEATURE_NORMAL_MAP) {
         sampled |= desc->toksvig ? BVI_FEATURE_TOKSVIG : 0;
     }
     return features | sampled;
@@ -189,6 +193,7 @@ static uint64_t draw_features(const bvi_material *material, const bvi_primitive 
     features |= material->unlit ? BVI_FEATURE_UNLIT : 0;
     features |= material->double_sided ? BVI_FEATURE_DOUBLE_SIDED : 0;
     /* The layers' own bits come first: a layer's textures are sampled only where it is drawn. */
+    features |= bvi_coat_features(material, desc);
     return texture_features(material, primitive, desc, features);
 }
 
@@ -255,17 +260,20 @@ static bv_result bind_color_texture(const texture_use *use, const bvi_texture_re
     return result;
 }
 
-static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_ref *ref)
+/* A normal map in the view's storage format; the base layer's (on BVI_UNIT_NORMAL) with its
+ * Toksvig and error-view textures, a layer's (the clearcoat's) on its own unit alone. */
+static bv_result bind_normal_texture(const texture_use *use, const bvi_texture_ref *ref, GLenum unit)
 {
     const bv_view_desc *desc = use->setup->desc;
-    bvi_normal_request request = {.format = desc->normal_format, .toksvig = desc->toksvig,
-                                  .reference = desc->view == BV_VIEW_ERROR,
+    bool base = unit == BVI_UNIT_NORMAL;
+    bvi_normal_request request = {.format = desc->normal_format, .toksvig = base && desc->toksvig,
+                                  .reference = base && desc->view == BV_VIEW_ERROR,
                                   .first_level = first_level_for(use, ref)};
     bvi_normal_textures textures;
     glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
     bv_result result = bvi_scene_normal_texture(use->scene, ref->image, &request, &textures);
     if (result == BV_SUCCESS) {
-        bind_sampled(textures.normal, ref, BVI_UNIT_NORMAL);
+        bind_sampled(textures.normal, ref, unit);
         if (textures.toksvig) {
             bind_sampled(textures.toksvig, ref, BVI_UNIT_TOKSVIG);
         }
@@ -287,7 +295,7 @@ static bv_result bind_material_textures(const texture_use *use, const bvi_materi
             continue;
         }
         const bvi_texture_ref *ref = bvi_material_slot_ref(m, &slots[s]);
-        result = slots[s].normal_map ? bind_normal_texture(use, ref)
+        result = slots[s].normal_map ? bind_normal_texture(use, ref, (GLenum)slots[s].unit)
                                      : bind_color_texture(use, ref, slots[s].space, (GLenum)slots[s].unit);
     }
     return result;
@@ -321,6 +329,7 @@ static void set_material_uniforms(const bvi_program *p, const bvi_material *m)
     }
     glUniform3fv(p->u_emissive, 1, emissive);
     glUniform1f(p->u_alpha_cutoff, m->alpha_cutoff);
+    bvi_coat_set_uniforms(p, m);
     int count = 0;
     const bvi_material_slot *slots = bvi_material_slots(&count);
     GLint sets[BVI_MAX_MATERIAL_SLOTS] = {0};
