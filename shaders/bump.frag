@@ -140,7 +140,11 @@ void light_at(int i, vec3 p, out vec3 l, out vec3 radiance)
 bv_lightpath bv_lightpath_at(bv_pbr_surface s, bv_frame frame)
 {
     bv_lightpath lp;
-    lp.ior = 1.5; // KHR_materials_ior's value once that layer is drawn
+#ifdef MATERIAL_IOR
+    lp.ior = u_ior; // KHR_materials_ior (layers_coat.glsl)
+#else
+    lp.ior = 1.5;
+#endif
     lp.transmission = 0.0;
     lp.transmitted = vec3(0.0);
     lp.iridescence = 0.0;
@@ -249,6 +253,14 @@ void main()
     roughness = sqrt(min(alpha_toksvig, 1.0));
 #endif
     bv_pbr_surface s = bv_pbr_surface_make(base.rgb, clamp(metallic, 0.0, 1.0), roughness, n, v);
+#ifdef COAT_LAYERS
+    vec2 coat_uv[COAT_UV_COUNT];
+    for (int i = 0; i < COAT_UV_COUNT; i++) {
+        coat_uv[i] = slot_uv(SLOT_SPECULAR + i); // layers_coat.glsl's order is the slots'
+    }
+    bv_coat coat = bv_coat_make(s, frame, coat_uv, u_green_sign);
+    bv_coat_environment(coat, s, occlusion);
+#endif
     // Occlusion darkens the light from all around (environment or ambient), not the punctual
     // lights, as in the Sample Viewer.
 #if defined(BV_LIGHTPATH)
@@ -268,8 +280,15 @@ void main()
         // Light from behind the geometric surface is stopped even where the map tilts toward it.
         color += step(0.0, dot(frame.n, l)) * bv_pbr_light(s, l, radiance);
 #endif
+#ifdef COAT_LAYERS
+        bv_coat_light(coat, s, l, step(0.0, dot(frame.n, l)) * radiance);
+#endif
     }
+#ifdef COAT_LAYERS
+    color = bv_coat_combine(coat, color, emissive);
+#else
     color += emissive;
+#endif
 #ifdef LINEAR_OUTPUT
     // The opaque scene behind transmissive surfaces: radiance, exposed and tone mapped with them.
     o_color = vec4(color, 1.0);

@@ -292,7 +292,7 @@ vec3 bv_punctual_transmission(vec3 n, vec3 v, vec3 l, float alpha, float ior, ve
 // The layers' state at the fragment, gathered once (bump.frag's hook) and used by every light
 // and the environment or ambient term.
 struct bv_lightpath {
-    float ior;                   // KHR_materials_ior's, 1.5 until that layer is drawn
+    float ior;                   // KHR_materials_ior's (1.5 without it)
     float transmission;          // the share of the dielectric's diffuse that is transmitted
     vec3 transmitted;            // the refracted scene, attenuated, before base colour and Fresnel
     float iridescence;

@@ -7,6 +7,7 @@
 #include "gltf_facts_collect.h"
 #include "gltf_fs.h"
 #include "gltf_layers_lightpath.h"
+#include "gltf_layers_coat.h"
 #include "gltf_precheck.h"
 #include "gltf_ranges.h"
 #include "gltf_rewrite.h"
@@ -45,6 +46,8 @@ const char *const supported_extensions[] = {
     // The light-path layers (gltf_layers_lightpath.cpp).
     "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_dispersion",
     "KHR_materials_iridescence", "KHR_materials_anisotropy",
+    // The coat layers (gltf_layers_coat.cpp).
+    "KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_sheen",
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since)
@@ -964,7 +967,7 @@ private:
                 return result;
             }
         }
-        return BV_SUCCESS;
+        return bvi_gltf_read_coat_layers(m, where, [this](auto &&...a) { return convert_texture_ref(a...); }, out);
     }
 
     // The material layers' textureInfo objects are JSON values (tinygltf parses only the core

@@ -54,6 +54,18 @@ typedef enum bvi_feature {
 /* The opaque scene drawn for transmissive surfaces to refract (render/transmission_pass.c):
  * linear radiance, neither exposed nor tone mapped. Above the view's bits: 38-47 are full. */
 #define BVI_FEATURE_LINEAR_OUTPUT BVI_FEATURE_BIT(52)
+/* The coat layers (27-37): each layer's bit, and one per texture it samples (only with it). */
+#define BVI_FEATURE_IOR BVI_FEATURE_BIT(27)       /* KHR_materials_ior */
+#define BVI_FEATURE_SPECULAR BVI_FEATURE_BIT(28)  /* KHR_materials_specular */
+#define BVI_FEATURE_SPECULAR_TEXTURE BVI_FEATURE_BIT(29)
+#define BVI_FEATURE_SPECULAR_COLOR_TEXTURE BVI_FEATURE_BIT(30)
+#define BVI_FEATURE_CLEARCOAT BVI_FEATURE_BIT(31) /* KHR_materials_clearcoat */
+#define BVI_FEATURE_CLEARCOAT_TEXTURE BVI_FEATURE_BIT(32)
+#define BVI_FEATURE_CLEARCOAT_ROUGHNESS_TEXTURE BVI_FEATURE_BIT(33)
+#define BVI_FEATURE_CLEARCOAT_NORMAL_MAP BVI_FEATURE_BIT(34) /* through the normal-map path */
+#define BVI_FEATURE_SHEEN BVI_FEATURE_BIT(35)     /* KHR_materials_sheen */
+#define BVI_FEATURE_SHEEN_COLOR_TEXTURE BVI_FEATURE_BIT(36)
+#define BVI_FEATURE_SHEEN_ROUGHNESS_TEXTURE BVI_FEATURE_BIT(37)
 /* The debug view (bv_debug_view). */
 #define BVI_FEATURE_VIEW_SHIFT 48
 #define BVI_FEATURE_VIEW_MASK ((uint64_t)15 << BVI_FEATURE_VIEW_SHIFT)
@@ -123,6 +135,9 @@ typedef struct bvi_program {
     GLint u_transmission_factor, u_transmission_levels, u_thickness_factor, u_attenuation_color;
     GLint u_attenuation_distance, u_dispersion, u_iridescence_factor, u_iridescence_ior;
     GLint u_iridescence_thickness, u_anisotropy_strength, u_anisotropy_rotation;
+    /* The coat layers (render/layer_uniforms_coat.c). */
+    GLint u_ior, u_specular_factor, u_specular_color_factor, u_clearcoat_factor;
+    GLint u_clearcoat_roughness, u_clearcoat_normal_scale, u_sheen_color, u_sheen_roughness;
 } bvi_program;
 
 /* One shader stage from its source parts (the #version line first), or 0 with the log in

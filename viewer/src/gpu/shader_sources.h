@@ -24,5 +24,7 @@ extern const char bvi_shader_sky_vert[];
 extern const char bvi_shader_sky_frag[];
 /* The light-path layers, each under its feature's #define. */
 extern const char bvi_shader_layers_lightpath_glsl[];
+/* The coat layers (ior, specular, clearcoat, sheen), each inside its MATERIAL_* #ifdef. */
+extern const char bvi_shader_layers_coat_glsl[];
 
 #endif
