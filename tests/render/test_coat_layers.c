@@ -13,6 +13,7 @@
  * (coat_layers_test.py draws the shared Khronos assets with and without their layers.)
  * usage: test_coat_layers CASE ASSETS_DIR OUT_DIR */
 #include "check.h"
+#include "environment/hdr_write.h"
 
 #include "render_util.h"
 
@@ -40,7 +41,7 @@
 
 static const char *out_dir;
 static rt_session session;
-static bv_environment *white; /* NULL: the uniform ambient of L (see main) */
+static bv_environment *white; /* a uniform environment of radiance L (see main) */
 
 /* ---- scenes ------------------------------------------------------------------------------- */
 
@@ -412,10 +413,19 @@ int main(int argc, char **argv)
     }
     out_dir = argv[3];
     REQUIRE(rt_session_open(&session, SIZE, SIZE), "no context");
-    /* A white .hdr of radiance L loaded as the environment renders black in this build (the
-     * environment path of bv_render is the lead's, in progress), so the sky is the uniform
-     * ambient of L: the same uniform light through the layers' IBL functions. */
-    white = NULL;
+    /* The sky: a uniform white environment of radiance L, through the same .hdr read, prefilter
+     * and IBL lookups as a user's file. */
+    static float sky[64 * 32 * 3];
+    for (size_t i = 0; i < sizeof sky / sizeof sky[0]; i++) {
+        sky[i] = (float)L;
+    }
+    char sky_path[1024];
+    snprintf(sky_path, sizeof sky_path, "%s/coat-white-sky.hdr", out_dir);
+    REQUIRE(hdr_write(sky_path, 64, 32, sky), "%s: cannot be written", sky_path);
+    REQUIRE(bv_environment_load(&(bv_environment_desc){.path = sky_path, .cache_dir = "",
+                                                       .specular_size = 64},
+                                &white) == BV_SUCCESS,
+            "%s: %s", sky_path, bv_last_error());
     const char *name = argv[1];
     printf("%s:\n", name);
     if (!strcmp(name, "clearcoat")) {
@@ -433,5 +443,6 @@ int main(int argc, char **argv)
         return 2;
     }
     rt_session_close(&session);
+    bv_environment_destroy(white);
     return check_exit_code();
 }
