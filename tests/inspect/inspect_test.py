@@ -464,15 +464,16 @@ def case_bad_tangents():
 def case_extensions():
     """Extensions the renderer ignores are notes that say what is lost; supported ones none."""
     folder, path, doc = variant(NTT, "extensions")
-    doc["extensionsUsed"] = ["KHR_materials_sheen", "KHR_texture_transform", "EXT_made_up"]
+    doc["extensionsUsed"] = ["KHR_materials_sheen", "KHR_materials_diffuse_transmission",
+                             "KHR_texture_transform", "EXT_made_up"]
     save(path, doc)
     report = inspect_json(path)
     if report is None:
         return
     ignored = {e["name"]: e for e in report["extensions"] if not e["supported"]}
-    if set(ignored) != {"KHR_materials_sheen", "EXT_made_up"}:
+    if set(ignored) != {"KHR_materials_diffuse_transmission", "EXT_made_up"}:
         fail("ignored extensions: %s" % sorted(ignored))
-    if "sheen" not in ignored.get("KHR_materials_sheen", {}).get("effect", "") or \
+    if "diffuse transmission" not in ignored.get("KHR_materials_diffuse_transmission", {}).get("effect", "") or \
             "unknown" not in ignored.get("EXT_made_up", {}).get("effect", ""):
         fail("extension effects: %s" % ignored)
     notes = findings_of(report, "unsupported-extension")

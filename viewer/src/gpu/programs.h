@@ -151,7 +151,7 @@ bv_result bvi_program_build(const char *const *vertex_parts, GLsizei vertex_coun
 /* The #define that selects a format's decode in shaders/normal_decode.glsl ("" for RGB8). */
 const char *bvi_normal_format_define(bv_normal_format format);
 
-#define BVI_MAX_PROGRAMS 64
+#define BVI_MAX_PROGRAMS 256
 
 /* The programs built in one context (gpu/context.h keeps one per context). */
 typedef struct bvi_program_cache {
