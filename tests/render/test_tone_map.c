@@ -1,7 +1,8 @@
 /* PBR's exposure and tone maps against their published formulas: the built-in sample drawn with
  * no tone map at -1 EV gives each pixel's scene colour (to within 8-bit sRGB steps), and the
- * drawings with ACES (Hill's fit, the Khronos Sample Viewer's constants) and Khronos PBR
- * Neutral (the Khronos 3D Commerce specification) must be those formulas applied to it. Exposure:
+ * drawings with ACES (Hill's fit, the Khronos Sample Viewer's constants), Khronos PBR
+ * Neutral (the Khronos 3D Commerce specification) and AgX (Blender's inset and outset in
+ * Rec. 2020, the published log2 window and sigmoid fit) must be those formulas applied to it. Exposure:
  * +2 EV must quadruple every unclipped linear value. Single-sampled, so that no pixel mixes
  * samples before the comparison.
  * usage: test_tone_map */
@@ -32,6 +33,48 @@ static void aces_hill(const double in[3], double out[3])
     }
     for (int r = 0; r < 3; r++) {
         out[r] = from_ap1[r][0] * v[0] + from_ap1[r][1] * v[1] + from_ap1[r][2] * v[2];
+    }
+}
+
+static void multiply(const double m[3][3], const double in[3], double out[3])
+{
+    for (int r = 0; r < 3; r++) {
+        out[r] = m[r][0] * in[0] + m[r][1] * in[1] + m[r][2] * in[2];
+    }
+}
+
+/* AgX, base look, as its authors publish it (rows of the matrices: each sums to 1). */
+static void agx(const double in[3], double out[3])
+{
+    static const double to_2020[3][3] = {{0.6274, 0.3293, 0.0433}, {0.0691, 0.9195, 0.0113},
+                                         {0.0164, 0.0880, 0.8956}};
+    static const double from_2020[3][3] = {{1.6605, -0.5876, -0.0728}, {-0.1246, 1.1329, -0.0083},
+                                           {-0.0182, -0.1006, 1.1187}};
+    static const double inset[3][3] = {{0.856627153315983, 0.0951212405381588, 0.0482516061458583},
+                                       {0.137318972929847, 0.761241990602591, 0.101439036467562},
+                                       {0.11189821299995, 0.0767994186031903, 0.811302368396859}};
+    static const double outset[3][3] = {
+        {1.1271005818144368, -0.11060664309660323, -0.016493938717834573},
+        {-0.1413297634984383, 1.157823702216272, -0.016493938717834257},
+        {-0.14132976349843826, -0.11060664309660294, 1.2519364065950405}};
+    const double min_ev = -12.47393, max_ev = 4.026069;
+    double a[3], b[3], c[3];
+    multiply(to_2020, in, a);
+    multiply(inset, a, b);
+    for (int i = 0; i < 3; i++) {
+        double x = (log2(fmax(b[i], 1e-10)) - min_ev) / (max_ev - min_ev);
+        x = fmin(fmax(x, 0.0), 1.0);
+        double x2 = x * x, x4 = x2 * x2;
+        b[i] = 15.5 * x4 * x2 - 40.14 * x4 * x + 31.96 * x4 - 6.868 * x2 * x + 0.4298 * x2 +
+               0.1191 * x - 0.00232;
+    }
+    multiply(outset, b, c);
+    for (int i = 0; i < 3; i++) {
+        c[i] = pow(fmax(c[i], 0.0), 2.2);
+    }
+    multiply(from_2020, c, out);
+    for (int i = 0; i < 3; i++) {
+        out[i] = fmin(fmax(out[i], 0.0), 1.0);
     }
 }
 
@@ -125,15 +168,17 @@ int main(void)
         fprintf(stderr, "set-up: %s\n", bv_last_error());
         return 1;
     }
-    bv_image plain = {0}, plain_bright = {0}, aces = {0}, neutral = {0};
+    bv_image plain = {0}, plain_bright = {0}, aces = {0}, neutral = {0}, agx_image = {0};
     bool ok = render(target, scene, BV_TONE_MAP_NONE, -1.0f, &plain) &&
               render(target, scene, BV_TONE_MAP_NONE, 1.0f, &plain_bright) &&
               render(target, scene, BV_TONE_MAP_ACES, -1.0f, &aces) &&
-              render(target, scene, BV_TONE_MAP_PBR_NEUTRAL, -1.0f, &neutral);
+              render(target, scene, BV_TONE_MAP_PBR_NEUTRAL, -1.0f, &neutral) &&
+              render(target, scene, BV_TONE_MAP_AGX, -1.0f, &agx_image);
     CHECK(ok, "rendering failed: %s", bv_last_error());
     if (ok) {
         compare_with_formula(&plain, &aces, aces_hill, "aces");
         compare_with_formula(&plain, &neutral, pbr_neutral, "pbr-neutral");
+        compare_with_formula(&plain, &agx_image, agx, "agx");
         check_exposure(&plain, &plain_bright);
         CHECK(memcmp(aces.pixels, neutral.pixels, 3 * (size_t)WIDTH * HEIGHT) != 0,
               "ACES and PBR Neutral drew the same pixels");
@@ -142,6 +187,7 @@ int main(void)
     bv_image_free(&plain_bright);
     bv_image_free(&aces);
     bv_image_free(&neutral);
+    bv_image_free(&agx_image);
     bv_scene_destroy(scene);
     bv_target_destroy(target);
     bv_context_destroy(context);
