@@ -3,6 +3,7 @@
  * for neither. Links the core's environment sources; writes the same bytes on every run
  * (hexadecimal floats, no dates, no paths). Usage: environment_bake OUTPUT.c */
 #include "environment/brdf_lut.h"
+#include "environment/cube_map.h"
 #include "environment/embedded.h"
 #include "environment/prefilter.h"
 
@@ -61,6 +62,25 @@ static void write_file(FILE *out, const bv_environment *neutral, const uint16_t 
     fprintf(out, "    },\n};\n");
 }
 
+/* The file appears whole or not at all: written beside it, then renamed. */
+static int write_output(const char *path, const bv_environment *neutral, const uint16_t *lut)
+{
+    char temp[4096];
+    snprintf(temp, sizeof temp, "%s.tmp", path);
+    FILE *out = fopen(temp, "w");
+    if (!out) {
+        perror(temp);
+        return 1;
+    }
+    write_file(out, neutral, lut);
+    if (ferror(out) || fclose(out) != 0 || rename(temp, path) != 0) {
+        perror(path);
+        remove(temp);
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
@@ -77,18 +97,10 @@ int main(int argc, char **argv)
         return 1;
     }
     bvi_brdf_lut_compute(BVI_BRDF_LUT_SIZE, lut);
-    char temp[4096];
-    snprintf(temp, sizeof temp, "%s.tmp", argv[1]);
-    FILE *out = fopen(temp, "w");
-    if (!out) {
-        perror(temp);
-        return 1;
-    }
-    write_file(out, &neutral, lut);
-    if (ferror(out) || fclose(out) != 0 || rename(temp, argv[1]) != 0) {
-        perror(argv[1]);
-        remove(temp);
-        return 1;
-    }
-    return 0;
+    int code = write_output(argv[1], &neutral, lut);
+    bvi_cube_chain_free(&neutral.specular);
+    bvi_cube_chain_free(&neutral.sheen);
+    bvi_panorama_free(&studio);
+    free(lut);
+    return code;
 }
