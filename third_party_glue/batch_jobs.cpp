@@ -382,9 +382,14 @@ bv_result bvi_batch::hand_over(std::vector<bvi_batch_job> &jobs, std::vector<bvi
         }
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
     }
-    std::memcpy(out->jobs, jobs.data(), jobs.size() * sizeof(bvi_batch_job));
+    // An empty vector's data() may be null, which memcpy may not be given even for 0 bytes.
+    if (!jobs.empty()) {
+        std::memcpy(out->jobs, jobs.data(), jobs.size() * sizeof(bvi_batch_job));
+    }
     out->job_count = uint32_t(jobs.size());
-    std::memcpy(out->skipped, skipped.data(), skipped.size() * sizeof(bvi_skipped_job));
+    if (!skipped.empty()) {
+        std::memcpy(out->skipped, skipped.data(), skipped.size() * sizeof(bvi_skipped_job));
+    }
     out->skipped_count = uint32_t(skipped.size());
     jobs.clear();
     skipped.clear();

@@ -148,7 +148,9 @@ static void write_chunk(FILE *f, const char *type, const uint8_t *data, uint32_t
     put32(head, n);
     memcpy(head + 4, type, 4);
     fwrite(head, 1, 8, f);
-    fwrite(data, 1, n, f);
+    if (n > 0) { /* IEND has no data (and data may be NULL) */
+        fwrite(data, 1, n, f);
+    }
     uint32_t crc = crc32_of(data, n, crc32_of((const uint8_t *)type, 4, 0));
     uint8_t tail[4];
     put32(tail, crc);
