@@ -71,6 +71,7 @@ add_library(bumpview_glue OBJECT
     third_party_glue/asset_files.cpp
     third_party_glue/batch_jobs.cpp
     third_party_glue/gltf_accessor.cpp
+    third_party_glue/gltf_animation.cpp
     third_party_glue/gltf_draco.cpp
     third_party_glue/gltf_facts.cpp
     third_party_glue/gltf_fs.cpp

@@ -3,6 +3,7 @@
 // Nothing they do not reach is converted or decoded.
 #include "glue.h"
 #include "gltf_accessor.h"
+#include "gltf_animation.h"
 #include "gltf_draco.h"
 #include "gltf_facts_collect.h"
 #include "gltf_fs.h"
@@ -229,6 +230,9 @@ public:
             result = decode_images();
         }
         if (result == BV_SUCCESS) {
+            result = read_animation_data();
+        }
+        if (result == BV_SUCCESS) {
             count_skipped();
             if (options_.facts) {
                 collect_facts(*options_.facts);
@@ -246,6 +250,7 @@ public:
         for (bvi_image &image : images_) {
             bvi_image_release(&image);
         }
+        bvi_scene_data_free_animation(&animation_);
     }
 
 private:
@@ -625,6 +630,7 @@ private:
             for (uint32_t primitive : mesh_primitives_[size_t(node.mesh)]) {
                 bvi_draw draw{};
                 draw.primitive = primitive;
+                draw.node = index;
                 store_matrix(world, draw.world);
                 draws_.push_back(draw);
             }
@@ -731,6 +737,30 @@ private:
         return BV_SUCCESS;
     }
 
+    // ---- skins, morph targets and animations (gltf_animation.h) ---------------------------
+
+    bvi_animation_reader animation_reader()
+    {
+        return bvi_animation_reader{model_, options_.max_buffer_bytes, accessor_used_,
+                                    [this](const std::string &message) { warn(message); }};
+    }
+
+    bv_result read_deform(const tinygltf::Primitive &source, const std::string &where, bvi_primitive &out)
+    {
+        bvi_animation_reader reader = animation_reader();
+        bvi_problem found;
+        return bvi_read_primitive_deform(reader, source, where, out, found) ? BV_SUCCESS : invalid(found.where, found.what);
+    }
+
+    bv_result read_animation_data()
+    {
+        bvi_animation_reader reader = animation_reader();
+        bvi_problem found;
+        return bvi_read_animation_data(reader, node_reached_, mesh_primitives_, primitives_.data(), animation_, found)
+                   ? BV_SUCCESS
+                   : invalid(found.where, found.what);
+    }
+
     // Reads an optional attribute into a malloc'd array; absent attributes leave it NULL.
     bv_result read_attribute(const tinygltf::Primitive &primitive, const std::string &where,
                              const char *name, int components, int alternative, size_t vertex_count,
@@ -815,6 +845,7 @@ private:
         if (result == BV_SUCCESS && !widen_colors(out, color_components)) {
             result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", file_.c_str());
         }
+        if (result == BV_SUCCESS) result = read_deform(source, where, out);
         if (result == BV_SUCCESS) result = read_indices(source, where, mode, out);
         if (result == BV_SUCCESS) result = convert_material_of(source, where, out);
         if (result == BV_SUCCESS) {
@@ -1250,6 +1281,13 @@ private:
         out.draw_count = uint32_t(draws_.size());
         out.camera_count = uint32_t(cameras_.size());
         out.light_count = uint32_t(lights_.size());
+        out.nodes = animation_.nodes;
+        out.node_count = animation_.node_count;
+        out.skins = animation_.skins;
+        out.skin_count = animation_.skin_count;
+        out.animations = animation_.animations;
+        out.animation_count = animation_.animation_count;
+        animation_ = bvi_scene_data{};
         primitives_.clear(); // owned by `out` now
         images_.clear();
         return BV_SUCCESS;
@@ -1280,6 +1318,7 @@ private:
     std::vector<bvi_draw> draws_;
     std::vector<bvi_camera> cameras_;
     std::vector<bvi_light> lights_;
+    bvi_scene_data animation_{}; // its nodes, skins and animations only, until handed over
 };
 
 } // namespace

@@ -80,6 +80,7 @@ public:
             }
             for_each_index(node, "children", nodes_, [&](size_t child) { stack.push_back(child); });
         }
+        visit_animation_data();
         return !failed_;
     }
 
@@ -164,12 +165,41 @@ private:
             if (index(primitive, "indices", accessors_, a)) {
                 accessor(a);
             }
+            auto targets = primitive.find("targets");
+            for (size_t t = 0; targets != primitive.end() && targets->is_array() && t < targets->size(); t++) {
+                for (const json &value : (*targets)[t]) {
+                    if (index_value(value, accessors_, a)) {
+                        accessor(a);
+                    }
+                }
+            }
             if (index(primitive, "material", materials_, m)) {
                 visit_material(materials_[m]);
             }
             if (const json *extensions = member(primitive, "extensions")) {
                 if (const json *draco = member(*extensions, "KHR_draco_mesh_compression")) {
                     view(*draco);
+                }
+            }
+        }
+    }
+
+    // Skins and animations are read whole (gltf_animation.cpp): their accessors are small.
+    void visit_animation_data()
+    {
+        size_t a = 0;
+        for (const json &skin : top(doc_, "skins")) {
+            if (index(skin, "inverseBindMatrices", accessors_, a)) {
+                accessor(a);
+            }
+        }
+        for (const json &animation : top(doc_, "animations")) {
+            auto samplers = animation.find("samplers");
+            for (size_t s = 0; samplers != animation.end() && samplers->is_array() && s < samplers->size(); s++) {
+                for (const char *key : {"input", "output"}) {
+                    if (index((*samplers)[s], key, accessors_, a)) {
+                        accessor(a);
+                    }
                 }
             }
         }

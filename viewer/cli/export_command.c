@@ -4,12 +4,14 @@
 #include <stdio.h>
 
 static const char export_usage[] =
-    "usage: bumpview export FILE --output OUT.glb [--generate-tangents] [loading options]\n";
+    "usage: bumpview export FILE --output OUT.glb [--generate-tangents]\n"
+    "                       [--time SECONDS [--animation all|N|NAME] --bake-pose] [loading options]\n";
 
 static const char export_about[] =
     "bumpview export: the drawn scene written back as binary glTF with a TANGENT on each\n"
     "normal-mapped primitive: the file's where present, MikkTSpace's elsewhere (all of them\n"
-    "MikkTSpace's with --generate-tangents).\n";
+    "MikkTSpace's with --generate-tangents). Skinned and morphed meshes are written as posed (as\n"
+    "authored, or at --time with --bake-pose), without skins, morph targets or animations.\n";
 
 static const char export_epilog[] =
     "exit codes: 0 written, 2 usage error, 3 bad input file, 4 output not writable\n";
@@ -22,6 +24,10 @@ static const bvc_option export_options[] = {
      .help = "the binary glTF file to write"},
     {.name = "--generate-tangents", .offset = SHOT(scene.generate_tangents),
      .help = "MikkTSpace's tangents on every normal-mapped primitive, in place of the file's"},
+    {.name = "--bake-pose", .offset = SHOT(pose.bake),
+     .help = "write the posed geometry (positions, normals, tangents after morphing and skinning, "
+             "node transforms applied) at --time, or as authored without it; needed with --time, "
+             "since the file written has no skins or animations"},
     {.name = "--verbose", .short_name = 'v', .offset = SHOT(verbose),
      .help = "print what was loaded and skipped"},
 };
@@ -33,6 +39,8 @@ static int parse_export(int argc, char **argv, bvc_shot_options *out)
     const bvc_option_group groups[] = {
         {.title = "options:", .options = export_options, .count = BVC_COUNT_OF(export_options),
          .target = out},
+        {.title = "animation (with --bake-pose):", .options = bvc_pose_option_table,
+         .count = bvc_pose_option_count, .target = &out->pose},
         {.title = "loading options:", .options = bvc_loading_options,
          .count = bvc_loading_option_count, .target = &out->scene},
         {.title = "accepted as for 'bumpview shot', so that one command line can serve both (of "
@@ -51,6 +59,10 @@ static int parse_export(int argc, char **argv, bvc_shot_options *out)
     int code = bvc_parse_output_command(&line, argc, argv, &out->output);
     if (code == BVC_PARSED && !out->input) {
         return bvc_usage_failure("export needs an input FILE", bvc_usage_text);
+    }
+    if (code == BVC_PARSED && out->pose.timed && !out->pose.bake) {
+        return bvc_usage_failure("export --time and --animation need --bake-pose: the file written has no skins "
+                                 "or animations, only the posed geometry", bvc_usage_text);
     }
     return code;
 }

@@ -304,6 +304,35 @@ const bvc_option bvc_shot_option_table[] = {
 };
 const int bvc_shot_option_count = BVC_COUNT_OF(bvc_shot_option_table);
 
+static bool time_value(bvc_parser *p, const bvc_option *option, const char *value, void *field)
+{
+    bvc_pose_options *pose = field;
+    pose->timed = true;
+    return bvc_parse_float(p, option->name, value, &pose->desc.time);
+}
+
+static bool animation_value(bvc_parser *p, const bvc_option *option, const char *value, void *field)
+{
+    (void)p, (void)option;
+    bvc_pose_options *pose = field;
+    pose->timed = true;
+    pose->desc.animation = value;
+    return true;
+}
+
+#define POSE(field) offsetof(bvc_pose_options, field)
+
+const bvc_option bvc_pose_option_table[] = {
+    {.name = "--time", .value = "SECONDS", .parse = time_value, .offset = 0,
+     .help = "pose the scene's animations at this time (clamped to their keys); without it the "
+             "scene is drawn as authored: static node transforms, default morph weights, skins "
+             "at their joints' static transforms"},
+    {.name = "--animation", .value = "all|N|NAME", .parse = animation_value, .offset = 0,
+     .help = "which animations --time plays: all of them at once (default), the N-th (from 0) "
+             "or the one of that name; alone it poses at time 0"},
+};
+const int bvc_pose_option_count = BVC_COUNT_OF(bvc_pose_option_table);
+
 const bvc_option bvc_drawing_options[] = {
     {.name = "--yaw", .value = "DEG", .parse = bvc_store_float, .offset = SHOT(view.camera.yaw_deg),
      .help = "orbit the camera about the scene's vertical axis (default 0: from +Z)"},

@@ -100,6 +100,9 @@ bv_result bvc_load_scene(bvc_shot_options *options, bv_scene **scene)
     options->scene.log = bvc_print_log;
     options->scene.log_user_data = &options->verbose;
     bv_result result = bv_scene_create(&options->scene, scene);
+    if (result == BV_SUCCESS && options->pose.timed) {
+        result = bv_scene_pose(*scene, &options->pose.desc);
+    }
     if (result == BV_SUCCESS && options->verbose) {
         bvc_print_scene(*scene, options->input);
     }
@@ -156,6 +159,41 @@ static int render_and_write(const bvc_shot_options *options, bv_target *target, 
     return code;
 }
 
+/* --frames: the sequence posed frame by frame into numbered files, the camera held where the
+ * first frame puts it. Without --frames, the one shot. */
+static int render_frames(bvc_shot_options *options, bv_target *target, bv_scene *scene, phase_clock *clock)
+{
+    bvc_frames frames;
+    if (!options->pose.frames) {
+        return render_and_write(options, target, scene, clock);
+    }
+    bvc_parse_frames(options->pose.frames, &frames); /* checked by parse_shot */
+    double started = bv_now_ms();
+    for (uint32_t i = 0; i < frames.count; i++) {
+        options->pose.desc.time = frames.start + (float)i * frames.step;
+        bv_result result = bv_scene_pose(scene, &options->pose.desc);
+        if (result != BV_SUCCESS) {
+            return bvc_fail(result);
+        }
+        if (i == 0) {
+            bvc_hold_camera(&options->view, &options->target, scene);
+        }
+        char path[4096];
+        bvc_frame_path(options->output, i, path, sizeof path); /* checked by parse_shot */
+        bvc_shot_options frame = *options;
+        frame.output = path;
+        int code = render_and_write(&frame, target, scene, clock);
+        if (code != EXIT_OK) {
+            return code;
+        }
+    }
+    if (options->timings || options->verbose) {
+        double ms = bv_now_ms() - started;
+        fprintf(stderr, "frames: %u in %.1f ms, %.2f ms per frame\n", frames.count, ms, ms / frames.count);
+    }
+    return EXIT_OK;
+}
+
 /* The context and target are made on another thread while this one loads the scene. A bad input
  * file is still reported first, and alone. Returns the exit code. */
 static int load_render_and_write(bvc_shot_options *options, phase_clock *clock)
@@ -191,7 +229,7 @@ static int load_render_and_write(bvc_shot_options *options, phase_clock *clock)
         if (options->verbose) {
             bvc_print_context(context);
         }
-        code = render_and_write(options, target, scene, clock);
+        code = render_frames(options, target, scene, clock);
         rendered = true;
     }
     bv_target_destroy(target);
@@ -204,6 +242,15 @@ static int load_render_and_write(bvc_shot_options *options, phase_clock *clock)
     return code;
 }
 
+static const bvc_option frame_options[] = {
+    {.name = "--frames", .value = "START:END:STEP", .parse = bvc_store_string,
+     .offset = offsetof(bvc_pose_options, frames),
+     .help = "an image sequence in one process: the animations posed at START, START+STEP, ... up "
+             "to END (seconds), frame i written to the output path with its %d conversion (such "
+             "as shot_%04d.png) filled with i, or else with _NNNN before the extension; the "
+             "camera stays where the first frame frames it"},
+};
+
 /* Parses the arguments after "shot"; BVC_PARSED, or the exit code when there is nothing to run
  * (a usage error, or the help printed). */
 static int parse_shot(int argc, char **argv, bvc_shot_options *out)
@@ -213,6 +260,10 @@ static int parse_shot(int argc, char **argv, bvc_shot_options *out)
          .target = out},
         {.title = "camera and drawing options:", .options = bvc_drawing_options,
          .count = bvc_drawing_option_count, .target = out},
+        {.title = "animation:", .options = bvc_pose_option_table, .count = bvc_pose_option_count,
+         .target = &out->pose},
+        {.title = "image sequence:", .options = frame_options, .count = BVC_COUNT_OF(frame_options),
+         .target = &out->pose},
         {.title = "loading options:", .options = bvc_loading_options,
          .count = bvc_loading_option_count, .target = &out->scene},
         {.title = "comparison:", .options = bvc_comparison_options,
@@ -223,6 +274,19 @@ static int parse_shot(int argc, char **argv, bvc_shot_options *out)
         .groups = groups, .group_count = BVC_COUNT_OF(groups),
         .positional = bvc_take_input, .positional_target = &out->input};
     int code = bvc_parse_output_command(&line, argc, argv, &out->output);
+    if (code == BVC_PARSED && out->pose.frames) {
+        bvc_frames frames;
+        char path[4096];
+        if (!bvc_parse_frames(out->pose.frames, &frames)) {
+            return bvc_usage_failure("--frames takes START:END:STEP, seconds with END >= START and STEP > 0 "
+                                     "(at most 100000 frames)", bvc_usage_text);
+        }
+        if (!bvc_frame_path(out->output, 0, path, sizeof path)) {
+            return bvc_usage_failure("--frames: the output path may hold one %d conversion (such as %04d) and "
+                                     "no other", bvc_usage_text);
+        }
+        out->pose.timed = true;
+    }
     /* One view at one size: only the texture levels it can sample are uploaded. */
     out->view.visible_texture_detail = !out->full_textures;
     return code;

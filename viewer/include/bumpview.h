@@ -160,8 +160,12 @@ typedef struct bv_scene_info {
     uint32_t image_count;
     uint32_t camera_count;
     uint32_t light_count;
-    float bounds_min[3], bounds_max[3]; /* world-space bounds of what is drawn */
+    float bounds_min[3], bounds_max[3]; /* world-space bounds of what is drawn, as posed */
     bv_load_report load;      /* all zero for the built-in sample */
+    uint32_t animation_count;
+    uint32_t skin_count;
+    uint32_t morphed_primitive_count; /* primitives with morph targets */
+    float animation_start, animation_end; /* seconds: the first and last key of all animations */
 } bv_scene_info;
 
 /* Loads the file (or builds the sample) into CPU data; nothing touches OpenGL until the first
@@ -170,6 +174,19 @@ typedef struct bv_scene_info {
 bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene);
 void bv_scene_destroy(bv_scene *scene);
 void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info);
+
+/* A moment of the scene's animations (glTF 2.0 section 3.11), for bv_scene_pose. */
+typedef struct bv_pose_desc {
+    float time;            /* seconds; before the first key or after the last, clamped */
+    const char *animation; /* NULL or "all": every animation at once; a decimal index; a name */
+} bv_pose_desc;
+
+/* Poses the scene: `desc` NULL is the scene as authored (static node transforms, default morph
+ * weights, skins at their joints' static transforms), which is how bv_scene_create leaves it;
+ * else the chosen animations at desc->time. Draw transforms, skinned and morphed vertices and so
+ * the bounds (bv_scene_get_info, framing) follow, and the next render uploads the vertices that
+ * moved. Every pose starts again from the file's values: poses do not accumulate. */
+bv_result bv_scene_pose(bv_scene *scene, const bv_pose_desc *desc);
 typedef struct bv_export_desc {
     /* Write the TANGENTs we generated too (else only those the source supplied). */
     bool generated_tangents;

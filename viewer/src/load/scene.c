@@ -8,6 +8,7 @@
 #include "util/large_alloc.h"
 #include "util/math3d.h"
 #include "sample_scene.h"
+#include "pose/pose.h"
 #include "scene_load.h"
 #include "tangents/tangents.h"
 
@@ -136,6 +137,10 @@ bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene)
     if (result == BV_SUCCESS) {
         result = add_missing_tangents(&scene->data, desc->generate_tangents, &scene->load_report);
     }
+    scene->log = (bvi_log_sink){desc->log, desc->log_user_data};
+    if (result == BV_SUCCESS && bvi_scene_data_poseable(&scene->data)) {
+        result = bvi_scene_data_pose(&scene->data, scene->name, NULL, &scene->log); /* as authored */
+    }
     if (result != BV_SUCCESS) {
         bv_scene_destroy(scene);
         return result;
@@ -199,6 +204,20 @@ static void extend_bounds(const bvi_draw *draw, const bvi_primitive *primitive, 
     }
 }
 
+static void add_animation_info(const bvi_scene_data *data, bv_scene_info *info)
+{
+    info->animation_count = data->animation_count;
+    info->skin_count = data->skin_count;
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        info->morphed_primitive_count += data->primitives[i].target_count > 0;
+    }
+    for (uint32_t a = 0; a < data->animation_count; a++) {
+        const bvi_animation *animation = &data->animations[a];
+        if (a == 0 || animation->start < info->animation_start) info->animation_start = animation->start;
+        if (a == 0 || animation->end > info->animation_end) info->animation_end = animation->end;
+    }
+}
+
 void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
 {
     const bvi_scene_data *data = &scene->data;
@@ -223,7 +242,16 @@ void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
             info.bounds_min[axis] = info.bounds_max[axis] = 0.0f;
         }
     }
+    add_animation_info(data, &info);
     *out_info = info;
+}
+
+bv_result bv_scene_pose(bv_scene *scene, const bv_pose_desc *desc)
+{
+    if (!scene) {
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_pose: NULL scene");
+    }
+    return bvi_scene_data_pose(&scene->data, scene->name, desc, &scene->log);
 }
 
 bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_export_desc *desc)

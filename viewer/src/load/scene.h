@@ -4,6 +4,7 @@
 #define BV_SCENE_H
 
 #include "model/scene_data.h"
+#include "util/log.h"
 
 /* The scene's GPU half (gpu/scene_gpu.h): made by gpu/ on the first render and released through
  * `release_gpu`, which gpu/ sets when it makes it, so that the scene itself knows no GL. */
@@ -14,6 +15,7 @@ struct bv_scene {
     bvi_scene_data data;
     bv_load_report load_report;
     bool drop_decoded_images; /* bv_scene_desc's */
+    bvi_log_sink log;         /* bv_scene_desc's, for the warnings of later poses */
     uint32_t max_image_side;
     struct bvi_scene_gpu *gpu; /* NULL before the first render */
     void (*release_gpu)(struct bvi_scene_gpu *gpu);

@@ -16,6 +16,17 @@ void bvi_primitive_free(bvi_primitive *primitive)
     free(primitive->uv1);
     free(primitive->colors);
     free(primitive->indices);
+    free(primitive->joints);
+    free(primitive->weights);
+    for (uint32_t t = 0; t < primitive->target_count && primitive->targets; t++) {
+        free(primitive->targets[t].positions);
+        free(primitive->targets[t].normals);
+        free(primitive->targets[t].tangents);
+    }
+    free(primitive->targets);
+    free(primitive->rest_positions);
+    free(primitive->rest_normals);
+    free(primitive->rest_tangents);
     *primitive = (bvi_primitive){0};
 }
 
@@ -36,7 +47,36 @@ void bvi_scene_data_free(bvi_scene_data *data)
     free(data->draws);
     free(data->cameras);
     free(data->lights);
+    bvi_scene_data_free_animation(data);
     *data = (bvi_scene_data){0};
+}
+
+void bvi_scene_data_free_animation(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->node_count; i++) {
+        free(data->nodes[i].weights);
+    }
+    for (uint32_t i = 0; i < data->skin_count; i++) {
+        free(data->skins[i].joints);
+        free(data->skins[i].inverse_bind);
+    }
+    for (uint32_t i = 0; i < data->animation_count; i++) {
+        bvi_animation *a = &data->animations[i];
+        for (uint32_t s = 0; s < a->sampler_count && a->samplers; s++) {
+            free(a->samplers[s].times);
+            free(a->samplers[s].values);
+        }
+        free(a->samplers);
+        free(a->channels);
+        free(a->name);
+    }
+    free(data->nodes);
+    free(data->skins);
+    free(data->animations);
+    data->nodes = NULL;
+    data->skins = NULL;
+    data->animations = NULL;
+    data->node_count = data->skin_count = data->animation_count = 0;
 }
 
 void bvi_image_release(bvi_image *image)

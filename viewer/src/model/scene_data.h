@@ -87,6 +87,11 @@ typedef struct bvi_material {
     bvi_texture_ref anisotropy_texture;      /* linear: RG direction in [-1, 1], B strength */
 } bvi_material;
 
+/* A morph target's deltas (glTF 3.7.2.2), xyz per vertex; NULL where the target has none. */
+typedef struct bvi_morph_target {
+    float *positions, *normals, *tangents;
+} bvi_morph_target;
+
 /* One triangle list. Attribute arrays hold vertex_count entries; tangents may be NULL. */
 typedef struct bvi_primitive {
     uint32_t vertex_count;
@@ -101,12 +106,86 @@ typedef struct bvi_primitive {
     uint32_t *indices;
     int material;
     float bounds_min[3], bounds_max[3]; /* object space */
+
+    /* Skinning and morphing, laid out as a vertex shader reads them (pose/README.md):
+     * `influence_count` joints and weights per vertex (4 per JOINTS_n/WEIGHTS_n set), joints
+     * indexing the instancing node's skin. NULL and 0 when the file gives none. */
+    uint32_t influence_count;
+    uint16_t *joints;
+    float *weights;
+    uint32_t target_count;
+    bvi_morph_target *targets;
+    /* The arrays as loaded (and completed by load/), kept by the first pose that moves the
+     * vertices: positions, normals and tangents above then hold the posed ones. */
+    float *rest_positions, *rest_normals, *rest_tangents;
+    uint32_t revision; /* counts the poses that moved its vertices: the GPU half uploads again */
 } bvi_primitive;
 
 typedef struct bvi_draw {
     uint32_t primitive;
     float world[16]; /* column-major */
+    int node;        /* the node that draws it (bvi_scene_data.nodes); -1: none (the sample) */
 } bvi_draw;
+
+/* A node as the file gives it (glTF 3.5), in the file's order, so that animations and skins
+ * index it as the file does. The local transform is `matrix` when has_matrix, else T * R * S. */
+typedef struct bvi_node {
+    int parent; /* -1: a root */
+    bool has_matrix;
+    float matrix[16];
+    float translation[3], rotation[4], scale[3]; /* rotation: unit quaternion xyzw */
+    int mesh;   /* the file's mesh index, -1: none */
+    int skin;   /* -1: none */
+    bool reached; /* in the drawn scene's trees */
+    /* Morph weights when no animation sets them: node.weights, else mesh.weights, else 0;
+     * as many as the mesh's targets. */
+    uint32_t weight_count;
+    float *weights;
+} bvi_node;
+
+typedef struct bvi_skin {
+    uint32_t joint_count;
+    uint32_t *joints;     /* node indices */
+    float *inverse_bind;  /* 16 per joint, column-major; identity when the file gives none */
+    int skeleton;         /* -1: none (it does not change the result, glTF 3.8) */
+} bvi_skin;
+
+typedef enum bvi_animation_path {
+    BVI_PATH_TRANSLATION = 0,
+    BVI_PATH_ROTATION,
+    BVI_PATH_SCALE,
+    BVI_PATH_WEIGHTS,
+} bvi_animation_path;
+
+typedef enum bvi_interpolation {
+    BVI_INTERPOLATION_LINEAR = 0,
+    BVI_INTERPOLATION_STEP,
+    BVI_INTERPOLATION_CUBICSPLINE,
+} bvi_interpolation;
+
+/* Key times (strictly increasing) and their values: `components` floats per value, and for
+ * CUBICSPLINE three values per key (in-tangent, value, out-tangent), as glTF 3.11 lays them. */
+typedef struct bvi_animation_sampler {
+    uint32_t key_count;
+    float *times;
+    uint32_t components;
+    float *values;
+    bvi_interpolation interpolation;
+} bvi_animation_sampler;
+
+typedef struct bvi_animation_channel {
+    uint32_t sampler;
+    uint32_t node;
+    bvi_animation_path path;
+} bvi_animation_channel;
+
+typedef struct bvi_animation {
+    char *name; /* "" when the file gives none */
+    uint32_t sampler_count, channel_count;
+    bvi_animation_sampler *samplers;
+    bvi_animation_channel *channels;
+    float start, end; /* the first and last key over all samplers */
+} bvi_animation;
 
 typedef enum bvi_camera_type { BVI_CAMERA_PERSPECTIVE = 0, BVI_CAMERA_ORTHOGRAPHIC } bvi_camera_type;
 
@@ -135,6 +214,12 @@ typedef struct bvi_light {
     float world[16];
 } bvi_light;
 
+/* Sizes past which the loader refuses a file's animation data (limits that a real file stays
+ * far under, so that a bad count cannot make us allocate or loop without end). */
+#define BVI_MAX_JOINTS 65535u
+#define BVI_MAX_MORPH_TARGETS 256u
+#define BVI_MAX_INFLUENCE_SETS 8u
+
 typedef struct bvi_scene_data {
     bvi_primitive *primitives;
     uint32_t primitive_count;
@@ -148,11 +233,20 @@ typedef struct bvi_scene_data {
     uint32_t camera_count;
     bvi_light *lights;
     uint32_t light_count;
+    /* What re-posing needs (pose/): every node of the file, its skins and animations. */
+    bvi_node *nodes;
+    uint32_t node_count;
+    bvi_skin *skins;
+    uint32_t skin_count;
+    bvi_animation *animations;
+    uint32_t animation_count;
 } bvi_scene_data;
 
 void bvi_scene_data_free(bvi_scene_data *data);
 /* Frees a primitive's arrays and zeroes it. */
 void bvi_primitive_free(bvi_primitive *primitive);
+/* Frees the scene's nodes, skins and animations and zeroes their counts. */
+void bvi_scene_data_free_animation(bvi_scene_data *data);
 /* Recomputes a primitive's object-space bounds from its positions. */
 void bvi_primitive_compute_bounds(bvi_primitive *primitive);
 /* The default material of glTF (section 3.9.6): white, no textures. */

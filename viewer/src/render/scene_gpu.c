@@ -96,8 +96,16 @@ static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out)
 {
     bvi_gpu_primitive *gpu = &scene->gpu->primitives[primitive];
+    const bvi_primitive *p = &scene->data.primitives[primitive];
+    if (gpu->uploaded && gpu->revision != p->revision) { /* posed again (bv_scene_pose) */
+        glDeleteVertexArrays(1, &gpu->vertex_array);
+        glDeleteBuffers(1, &gpu->vertex_buffer);
+        glDeleteBuffers(1, &gpu->index_buffer);
+        gpu->uploaded = false;
+    }
     if (!gpu->uploaded) {
-        upload_primitive(&scene->data.primitives[primitive], gpu);
+        upload_primitive(p, gpu);
+        gpu->revision = p->revision;
         GLenum error = glGetError();
         if (error != GL_NO_ERROR) {
             return bvi_fail(BV_ERROR_GL, "upload of primitive %u failed (GL error 0x%x)",

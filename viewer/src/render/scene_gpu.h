@@ -11,6 +11,7 @@
 typedef struct bvi_gpu_primitive {
     GLuint vertex_array, vertex_buffer, index_buffer;
     bool uploaded;
+    uint32_t revision; /* the primitive's (bvi_primitive.revision) when uploaded */
 } bvi_gpu_primitive;
 
 /* One image's textures, each made when first needed, in the colour space or storage format of

@@ -1,0 +1,157 @@
+#include "pose.h"
+
+#include "deform.h"
+#include "node_pose.h"
+#include "skin.h"
+#include "util/error.h"
+
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+
+bool bvi_scene_data_poseable(const bvi_scene_data *data)
+{
+    if (data->animation_count || data->skin_count) {
+        return true;
+    }
+    for (uint32_t i = 0; i < data->primitive_count; i++) {
+        if (data->primitives[i].target_count) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* "all" (or NULL, or ""): every animation (*out -1); a decimal index; else a name. */
+static bv_result choose_animation(const bvi_scene_data *data, const char *name, const char *which, int *out)
+{
+    *out = -1;
+    if (!which || !*which || strcmp(which, "all") == 0) {
+        return BV_SUCCESS;
+    }
+    bool digits = true;
+    for (const char *c = which; *c; c++) {
+        digits = digits && isdigit((unsigned char)*c);
+    }
+    if (digits) {
+        long index = strtol(which, NULL, 10);
+        if (index >= 0 && index < (long)data->animation_count) {
+            *out = (int)index;
+            return BV_SUCCESS;
+        }
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: animation %s does not exist (the file has %u)", name,
+                        which, data->animation_count);
+    }
+    for (uint32_t a = 0; a < data->animation_count; a++) {
+        if (strcmp(data->animations[a].name, which) == 0) {
+            *out = (int)a;
+            return BV_SUCCESS;
+        }
+    }
+    return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: no animation is named \"%s\" (the file has %u%s)", name, which,
+                    data->animation_count, data->animation_count ? "; `bumpview inspect` lists them" : "");
+}
+
+static uint32_t max_joint_count(const bvi_scene_data *data)
+{
+    uint32_t most = 1;
+    for (uint32_t s = 0; s < data->skin_count; s++) {
+        most = data->skins[s].joint_count > most ? data->skins[s].joint_count : most;
+    }
+    return most;
+}
+
+typedef struct pose_pass {
+    bvi_scene_data *data;
+    const char *name;
+    const bvi_log_sink *log;
+    bvi_node_pose nodes;
+    float *joint_matrices;
+    uint8_t *posed; /* per primitive */
+    bool animated;
+} pose_pass;
+
+/* One draw: its world matrix, and its primitive's vertices when the node skins or morphs it. */
+static bv_result pose_draw(pose_pass *pass, bvi_draw *draw)
+{
+    bvi_scene_data *data = pass->data;
+    if (draw->node < 0 || (uint32_t)draw->node >= data->node_count) {
+        return BV_SUCCESS;
+    }
+    const bvi_node *node = &data->nodes[draw->node];
+    const float *world = &pass->nodes.world[16 * draw->node];
+    if (pass->animated) {
+        memcpy(draw->world, world, 16 * sizeof(float));
+    }
+    bvi_primitive *p = &data->primitives[draw->primitive];
+    bool skinned = node->skin >= 0 && p->influence_count;
+    bool morphed = p->target_count && node->weight_count == p->target_count;
+    if (!skinned && !morphed) {
+        return BV_SUCCESS;
+    }
+    if (pass->posed[draw->primitive]++) {
+        if (pass->posed[draw->primitive] == 2) {
+            bvi_log(pass->log, BV_LOG_WARNING, "%s: mesh %d is skinned or morphed on several nodes; primitive %u is "
+                    "drawn in the pose of the first", pass->name, node->mesh, draw->primitive);
+        }
+        pass->posed[draw->primitive] = 2;
+        return BV_SUCCESS;
+    }
+    bv_result result = bvi_primitive_keep_rest(p);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    bvi_deform deform = {.morph_weights = morphed ? pass->nodes.nodes[draw->node].weights : NULL};
+    if (skinned) {
+        if (!bvi_skin_joint_matrices(&data->skins[node->skin], pass->nodes.world, (uint32_t)draw->node,
+                                     pass->joint_matrices)) {
+            float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+            memcpy(draw->world, identity, sizeof identity); /* the vertices are in world space */
+        }
+        deform.joint_matrices = pass->joint_matrices;
+    }
+    bvi_primitive_deform(p, &deform);
+    return BV_SUCCESS;
+}
+
+static void animate(pose_pass *pass, int chosen, float time)
+{
+    for (uint32_t a = 0; a < pass->data->animation_count; a++) {
+        if (chosen < 0 || (uint32_t)chosen == a) {
+            bvi_node_pose_animate(&pass->nodes, &pass->data->animations[a], time);
+        }
+    }
+}
+
+bv_result bvi_scene_data_pose(bvi_scene_data *data, const char *name, const bv_pose_desc *desc,
+                              const bvi_log_sink *log)
+{
+    int chosen = -1;
+    bv_result result = desc ? choose_animation(data, name, desc->animation, &chosen) : BV_SUCCESS;
+    if (result != BV_SUCCESS || data->node_count == 0) {
+        return result;
+    }
+    pose_pass pass = {.data = data, .name = name, .log = log, .animated = desc != NULL};
+    result = bvi_node_pose_make(data, &pass.nodes);
+    if (result != BV_SUCCESS) {
+        return result;
+    }
+    pass.joint_matrices = malloc((size_t)max_joint_count(data) * 16 * sizeof(float));
+    pass.posed = calloc(data->primitive_count ? data->primitive_count : 1, 1);
+    if (!pass.joint_matrices || !pass.posed) {
+        result = bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: posing: out of memory", name);
+    }
+    if (result == BV_SUCCESS && desc) {
+        animate(&pass, chosen, desc->time);
+    }
+    if (result == BV_SUCCESS) {
+        bvi_node_pose_world(&pass.nodes, data);
+    }
+    for (uint32_t i = 0; i < data->draw_count && result == BV_SUCCESS; i++) {
+        result = pose_draw(&pass, &data->draws[i]);
+    }
+    free(pass.joint_matrices);
+    free(pass.posed);
+    bvi_node_pose_free(&pass.nodes);
+    return result;
+}
