@@ -48,6 +48,10 @@ bv_result bvi_flat_normals_generate(bvi_primitive *p)
             memcpy(&normals[3 * (t + k)], normal, sizeof normal);
         }
     }
+    if (bvi_primitive_reindex_deform(p, p->indices, n) != BV_SUCCESS) {
+        free(positions), free(uv0), free(uv1), free(colors), free(normals), free(indices);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "flat normals: out of memory");
+    }
     for (uint32_t i = 0; i < n; i++) {
         indices[i] = i;
     }

@@ -6,6 +6,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 void bvi_primitive_free(bvi_primitive *primitive)
 {
@@ -130,4 +131,34 @@ bvi_material bvi_material_default(void)
         .iridescence_thickness_texture = {.image = -1},
         .anisotropy_texture = {.image = -1},
     };
+}
+
+/* `components` elements of `size` bytes per vertex, gathered by source_of; NULL in, NULL out. */
+static bool gather(void **array, size_t element, const uint32_t *source_of, uint32_t count)
+{
+    if (!*array) {
+        return true;
+    }
+    unsigned char *out = malloc((size_t)count * element + 1);
+    if (!out) {
+        return false;
+    }
+    for (uint32_t i = 0; i < count; i++) {
+        memcpy(&out[(size_t)i * element], (unsigned char *)*array + (size_t)source_of[i] * element, element);
+    }
+    free(*array);
+    *array = out;
+    return true;
+}
+
+bv_result bvi_primitive_reindex_deform(bvi_primitive *p, const uint32_t *source_of, uint32_t count)
+{
+    bool ok = gather((void **)&p->joints, p->influence_count * sizeof(uint16_t), source_of, count) &&
+              gather((void **)&p->weights, p->influence_count * sizeof(float), source_of, count);
+    for (uint32_t t = 0; ok && t < p->target_count; t++) {
+        ok = gather((void **)&p->targets[t].positions, 3 * sizeof(float), source_of, count) &&
+             gather((void **)&p->targets[t].normals, 3 * sizeof(float), source_of, count) &&
+             gather((void **)&p->targets[t].tangents, 3 * sizeof(float), source_of, count);
+    }
+    return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "out of memory");
 }

@@ -247,6 +247,10 @@ void bvi_scene_data_free(bvi_scene_data *data);
 void bvi_primitive_free(bvi_primitive *primitive);
 /* Frees the scene's nodes, skins and animations and zeroes their counts. */
 void bvi_scene_data_free_animation(bvi_scene_data *data);
+/* After a pass that remade the vertices (flat normals, tangent splits): the skin influences and
+ * morph deltas of new vertex i become those of old vertex source_of[i], for `count` vertices.
+ * Call it before changing vertex_count. */
+bv_result bvi_primitive_reindex_deform(bvi_primitive *primitive, const uint32_t *source_of, uint32_t count);
 /* Recomputes a primitive's object-space bounds from its positions. */
 void bvi_primitive_compute_bounds(bvi_primitive *primitive);
 /* The default material of glTF (section 3.9.6): white, no textures. */

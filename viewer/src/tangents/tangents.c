@@ -28,6 +28,24 @@ static void copy_vertex(attribute_array *arrays, int count, uint32_t from, uint3
     }
 }
 
+/* The split vertices n.. take the skin influences and morph deltas of their origins too. */
+static bool split_deform(bvi_primitive *p, const uint32_t *origin, uint32_t n, uint32_t vertex_count)
+{
+    if (vertex_count == n || (!p->influence_count && !p->target_count)) {
+        return true;
+    }
+    uint32_t *source_of = malloc((size_t)vertex_count * sizeof(uint32_t));
+    if (!source_of) {
+        return false;
+    }
+    for (uint32_t v = 0; v < vertex_count; v++) {
+        source_of[v] = v < n ? v : origin[v - n];
+    }
+    bool ok = bvi_primitive_reindex_deform(p, source_of, vertex_count) == BV_SUCCESS;
+    free(source_of);
+    return ok;
+}
+
 static bool grow_arrays(attribute_array *arrays, int count, size_t vertices)
 {
     for (int a = 0; a < count; a++) {
@@ -98,6 +116,10 @@ static bv_result reindex(bvi_primitive *p, const float *corner_tangents, uint32_
     }
     for (uint32_t split = n; split < vertex_count; split++) {
         copy_vertex(arrays, array_count, origin[split - n], split);
+    }
+    if (!split_deform(p, origin, n, vertex_count)) {
+        free(tangents), free(origin);
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "tangent generation: out of memory");
     }
     free(origin);
     float *fitted = realloc(tangents, (size_t)vertex_count * 4 * sizeof(float));
