@@ -124,6 +124,7 @@ void normalize_weights(bvi_animation_reader &reader, const std::string &where, b
             w[k] = float(w[k] / sum);
         }
     }
+    out.weights_normalized = uint32_t(off + zero);
     if (off || zero) {
         reader.warn(where + ": the skin weights of " + str(off + zero) + " of " + str(out.vertex_count) +
                     " vertices do not sum to one (" + str(zero) + " are all zero); normalized");

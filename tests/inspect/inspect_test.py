@@ -43,7 +43,8 @@ EXPECTED_NOTES = {
     "DamagedHelmet/glTF-Binary/DamagedHelmet.glb": {"mirrored-uv-islands", "green-convention"},
     "ClearCoatTest/glTF/ClearCoatTest.gltf": {"unsupported-extension", "green-convention"},
     "TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf": {"unsupported-extension"},
-    "BrainStem/glTF-Draco/BrainStem.gltf": {"ignored-content"},
+    # Its targets move positions alone: the base normals are shaded on the moved surface.
+    "MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf": {"morph-without-normals"},
     "SimpleSparseAccessor/glTF/SimpleSparseAccessor.gltf": {"missing-normals"},
 }
 

@@ -37,7 +37,7 @@ def fail(message):
 
 def run(args, expect=0):
     done = subprocess.run(args, capture_output=True, text=True)
-    if done.returncode != expect:
+    if expect is not None and done.returncode != expect:
         fail('%s exited %d (expected %d): %s' % (' '.join(args), done.returncode, expect, done.stderr.strip()))
     return done
 
@@ -163,7 +163,7 @@ def frame_asset(path, mirror):
     """A grid of quads bent by two joints, the second scaled by (-1, 1, 1) when `mirror`, with
     NORMAL, TANGENT and a morph target with NORMAL and TANGENT deltas."""
     n = 6
-    pos, nrm, tan, joints, weights, dpos, dnrm, dtan, idx = [], [], [], [], [], [], [], [], []
+    pos, nrm, tan, joints, weights, dpos, dnrm, dtan, idx, uv = [], [], [], [], [], [], [], [], [], []
     for j in range(n):
         for i in range(n):
             x, y = i / (n - 1), j / (n - 1)
@@ -175,24 +175,25 @@ def frame_asset(path, mirror):
             dpos += [0.0, 0.0, 0.3 * x * y]
             dnrm += [0.4 * y, -0.3 * x, 0.0]
             dtan += [0.0, 0.2, 0.5 * x]
+            uv += [x, y]
     for j in range(n - 1):
         for i in range(n - 1):
             a = j * n + i
             idx += [a, a + 1, a + n + 1, a, a + n + 1, a + n]
     blobs = [packed(pos, 'f'), packed(nrm, 'f'), packed(tan, 'f'), packed(joints, 'H'), packed(weights, 'f'),
-             packed(dpos, 'f'), packed(dnrm, 'f'), packed(dtan, 'f'), packed(idx, 'H')]
+             packed(dpos, 'f'), packed(dnrm, 'f'), packed(dtan, 'f'), packed(idx, 'H'), packed(uv, 'f')]
     views, accessors, offset = [], [], 0
     kinds = [('VEC3', 5126), ('VEC3', 5126), ('VEC4', 5126), ('VEC4', 5123), ('VEC4', 5126),
-             ('VEC3', 5126), ('VEC3', 5126), ('VEC3', 5126), ('SCALAR', 5123)]
-    for blob, (kind, component) in zip(blobs, kinds):
+             ('VEC3', 5126), ('VEC3', 5126), ('VEC3', 5126), ('SCALAR', 5123), ('VEC2', 5126)]
+    for b, (blob, (kind, component)) in enumerate(zip(blobs, kinds)):
         views.append({'buffer': 0, 'byteOffset': offset, 'byteLength': len(blob)})
-        count = len(blob) // ({'VEC3': 12, 'VEC4': 16 if component == 5126 else 8, 'SCALAR': 2}[kind])
+        count = len(blob) // ({'VEC2': 8, 'VEC3': 12, 'VEC4': 16 if component == 5126 else 8, 'SCALAR': 2}[kind])
         accessor = {'bufferView': len(views) - 1, 'componentType': component, 'count': count, 'type': kind}
         if len(accessors) == 0:
             accessor['min'], accessor['max'] = [0, 0, 0], [1, 1, 0]
         accessors.append(accessor)
         offset += (len(blob) + 3) // 4 * 4
-        blobs[blobs.index(blob)] = blob + b'\0' * ((4 - len(blob) % 4) % 4)
+        blobs[b] = blob + b'\0' * ((4 - len(blob) % 4) % 4)
     scale = [-1.0, 1.0, 1.0] if mirror else [1.0, 1.0, 1.0]
     doc = {
         'asset': {'version': '2.0'}, 'scene': 0, 'scenes': [{'nodes': [0, 1]}],
@@ -360,6 +361,61 @@ def case_bad_input(bumpview, assets, work):
     print('bad input: each refused with the file named')
 
 
+def case_inspect(bumpview, assets, work):
+    """inspect lists animations (interpolations, duration), skins and morph targets, and finds
+    weights that do not sum to one, joints that move nothing, and NORMAL deltas without TANGENT."""
+    report = json.loads(run([bumpview, 'inspect', os.path.join(assets, ANIMATED['InterpolationTest']),
+                             '--json']).stdout)
+    by_kind = {k: sum(a[k] for a in report['animations']) for k in ('linear', 'step', 'cubic_spline')}
+    if len(report['animations']) != 9 or by_kind != {'linear': 3, 'step': 3, 'cubic_spline': 3}:
+        fail('InterpolationTest: animations %s' % report['animations'])
+    if abs(report['animations'][0]['end'] - 1.6666666) > 1e-4:
+        fail('InterpolationTest: animation 0 ends at %s' % report['animations'][0]['end'])
+    cesium = json.loads(run([bumpview, 'inspect', os.path.join(assets, ANIMATED['CesiumMan']), '--json']).stdout)
+    if cesium['skins'] != [{'joints': 19, 'skinned_primitives': 1, 'unused_joints': 0, 'max_influences': 4}]:
+        fail('CesiumMan: skins %s' % cesium['skins'])
+    morph = json.loads(run([bumpview, 'inspect', os.path.join(assets, ANIMATED['MorphPrimitivesTest']),
+                            '--json']).stdout)
+    if [p['default_weights'] for p in morph['primitives']] != [[0.5], [0.5]]:
+        fail('MorphPrimitivesTest: default weights %s' % [p['default_weights'] for p in morph['primitives']])
+
+    path = os.path.join(work, 'inspected.gltf')
+    doc = frame_asset(path, False)
+    data = bytearray(open(path + '.bin', 'rb').read())
+    weights_at = doc['bufferViews'][4]['byteOffset']
+    struct.pack_into('<4f', data, weights_at, 0.5, 0.2, 0.0, 0.0)  # vertex 0 sums to 0.7
+    open(path + '.bin', 'wb').write(bytes(data))
+    del doc['meshes'][0]['primitives'][0]['targets'][0]['TANGENT']
+    doc['skins'][0]['joints'] = [1, 2, 0]  # joint 2 weighs nothing
+    doc['materials'] = [{'normalTexture': {'index': 0}}]
+    doc['textures'] = [{'source': 0}]
+    png = os.path.join(work, 'flat.png')
+    open(png, 'wb').write(flat_png())
+    doc['images'] = [{'uri': 'flat.png'}]
+    doc['meshes'][0]['primitives'][0]['material'] = 0
+    doc['meshes'][0]['primitives'][0]['attributes']['TEXCOORD_0'] = 9
+    doc['buffers'][0]['uri'] = os.path.basename(path) + '.bin'
+    open(path, 'w').write(json.dumps(doc))
+    done = run([bumpview, 'inspect', path, '--json'], expect=None)
+    report = json.loads(done.stdout)
+    found = {f['code']: f for f in report['findings']}
+    for code, severity in (('skin-weights', 'warning'), ('unused-joints', 'note'), ('morph-without-tangents', 'warning')):
+        if code not in found or found[code]['severity'] != severity:
+            fail('inspect of %s: no %s %s among %s' % (path, severity, code, sorted(found)))
+    if report['skins'][0]['unused_joints'] != 1 or report['primitives'][0]['weights_normalized'] != 1:
+        fail('inspect of %s: skins %s, primitive %s' % (path, report['skins'], report['primitives'][0]))
+    print('inspect: animations, skins, morph targets and their findings')
+
+
+def flat_png():
+    import zlib
+    raw = b''.join(b'\0' + b'\x80\x80\xff' * 4 for _ in range(4))
+    def chunk(kind, body):
+        return struct.pack('>I', len(body)) + kind + body + struct.pack('>I', zlib.crc32(kind + body) & 0xffffffff)
+    return (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 4, 4, 8, 2, 0, 0, 0)) +
+            chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
+
+
 def main():
     case, bumpview, assets, work = sys.argv[1:5]
     os.makedirs(work, exist_ok=True)
@@ -374,6 +430,7 @@ def main():
         'shots': lambda: case_shots(bumpview, assets, work),
         'sequence': lambda: case_sequence(bumpview, assets, work),
         'bad_input': lambda: case_bad_input(bumpview, assets, work),
+        'inspect': lambda: case_inspect(bumpview, assets, work),
     }
     cases[case]()
 

@@ -667,7 +667,7 @@ typedef enum bv_finding_severity {
 
 typedef enum bv_finding_code {
     BV_FINDING_UNSUPPORTED_EXTENSION = 0, /* in extensionsUsed, ignored by the renderer */
-    BV_FINDING_IGNORED_CONTENT,      /* animations, skins, morph targets, points, lines */
+    BV_FINDING_IGNORED_CONTENT,      /* points and lines */
     BV_FINDING_MISSING_NORMALS,      /* no NORMAL: flat normals are drawn, TANGENT ignored */
     BV_FINDING_BAD_NORMALS,          /* zero or not unit length */
     BV_FINDING_DEGENERATE_TRIANGLES, /* no area in position space */
@@ -682,6 +682,10 @@ typedef enum bv_finding_code {
     BV_FINDING_HEIGHT_MAP,           /* a grey image used as a normal map */
     BV_FINDING_SRGB_TAGGED,          /* a normal map whose file claims a colour space */
     BV_FINDING_GREEN_CONVENTION,     /* -Y (warning) or undetermined (note) */
+    BV_FINDING_SKIN_WEIGHTS,         /* skin weights that do not sum to one (normalized) */
+    BV_FINDING_UNUSED_JOINTS,        /* joints that no drawn vertex weighs */
+    BV_FINDING_MORPH_WITHOUT_NORMALS,  /* targets move positions without NORMAL deltas (note) */
+    BV_FINDING_MORPH_WITHOUT_TANGENTS, /* NORMAL deltas without TANGENT deltas, normal-mapped */
     BV_FINDING_CODE_COUNT
 } bv_finding_code;
 
@@ -762,7 +766,30 @@ typedef struct bv_inspect_primitive {
     uint32_t tangent_angle_corners;  /* over bv_inspect_report.tangent_threshold_deg apart */
     uint32_t tangent_w_corners;      /* w opposite to the UV orientation (MikkTSpace's w) */
     float tangent_max_angle_deg;
+    /* Morph targets and skin influences (glTF 3.7.2.2, 3.7.3.3). */
+    uint32_t morph_targets;            /* of them, with POSITION, NORMAL, TANGENT deltas: */
+    uint32_t morph_position_targets, morph_normal_targets, morph_tangent_targets;
+    uint32_t default_weight_count;     /* of the first node that draws it (node, else mesh) */
+    const float *default_weights;
+    uint32_t influences;               /* joint slots per vertex: 4 per JOINTS_n set */
+    uint32_t max_influences;           /* the most non-zero weights on one vertex */
+    uint32_t weights_normalized;       /* vertices whose weights did not sum to one */
 } bv_inspect_primitive;
+
+typedef struct bv_inspect_animation {
+    const char *name;               /* "" when the file gives none */
+    uint32_t channels, samplers;    /* the channels played, the samplers they use */
+    uint32_t translation, rotation, scale, weights; /* channels by target path */
+    uint32_t linear, step, cubic_spline;           /* samplers used, by interpolation */
+    float start, end;               /* seconds: the first and last key */
+} bv_inspect_animation;
+
+typedef struct bv_inspect_skin {
+    uint32_t joints;
+    uint32_t skinned_primitives;    /* drawn primitives it deforms */
+    uint32_t unused_joints;         /* joints that no vertex of those weighs */
+    uint32_t max_influences;        /* the most non-zero weights on one vertex */
+} bv_inspect_skin;
 
 typedef struct bv_inspect_normal_map {
     int image;                 /* images[image] of the file */
@@ -808,6 +835,10 @@ typedef struct bv_inspect_report {
     uint32_t primitive_count;
     bv_inspect_normal_map *normal_maps; /* every image the drawn scene uses as a normal map */
     uint32_t normal_map_count;
+    bv_inspect_animation *animations;   /* every animation of the file */
+    uint32_t animation_count;
+    bv_inspect_skin *skins;             /* every skin of the file */
+    uint32_t skin_count;
     bv_inspect_extension *extensions;   /* extensionsUsed and extensionsRequired */
     uint32_t extension_count;
     bv_finding *findings;               /* warnings first, then notes, each in file order */

@@ -8,6 +8,7 @@
 #include "model/gltf_facts.h"
 #include "inspect_extensions.h"
 #include "inspect_findings.h"
+#include "inspect_animation.h"
 #include "inspect_map.h"
 #include "inspect_mesh.h"
 #include "inspect_report.h"
@@ -295,6 +296,9 @@ bv_result bv_inspect_file(const bv_inspect_desc *desc, bv_inspect_report **out_r
     }
     if (result == BV_SUCCESS) {
         bvi_inspect_find(in.owner, &in.data, &in.facts);
+        if (result == BV_SUCCESS) {
+            result = bvi_inspect_animation_data(in.owner, &in.data);
+        }
         bvi_inspect_sort_findings(in.owner);
         in.owner->report.inspect_ms = bvi_now_ms() - started;
     }

@@ -181,27 +181,12 @@ static void find_in_file(bvi_inspect_owner *owner)
                                     "%s is not supported and ignored: %s", e->name, e->effect);
         }
     }
-    const bv_inspect_counts *c = &r->counts;
-    if (c->animations) {
-        bvi_inspect_add_finding(owner, BV_FINDING_NOTE, BV_FINDING_IGNORED_CONTENT, "animations",
-                                "%u animations are not played: the scene is drawn at rest", c->animations);
-    }
-    if (c->skins) {
-        bvi_inspect_add_finding(owner, BV_FINDING_NOTE, BV_FINDING_IGNORED_CONTENT, "skins",
-                                "%u skins are not applied: skinned meshes are drawn in their bind pose",
-                                c->skins);
-    }
 }
 
 void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data, const bvi_gltf_facts *facts)
 {
     const bv_inspect_report *r = &owner->report;
     find_in_file(owner);
-    if (facts->morph_target_primitives) {
-        bvi_inspect_add_finding(owner, BV_FINDING_NOTE, BV_FINDING_IGNORED_CONTENT, "meshes",
-                                "%u drawn primitives have morph targets: not applied, the base "
-                                "geometry is drawn", facts->morph_target_primitives);
-    }
     if (facts->non_triangle_primitives) {
         bvi_inspect_add_finding(owner, BV_FINDING_NOTE, BV_FINDING_IGNORED_CONTENT, "meshes",
                                 "%u primitives of the drawn scene are points or lines: not drawn",

@@ -81,7 +81,7 @@ static void json_primitive(FILE *out, const bv_inspect_primitive *p)
                  "\"mirrored_uv_islands\": %u, \"zero_normals\": %u, \"non_unit_normals\": %u, "
                  "\"non_perpendicular_tangents\": %u,\n"
                  "     \"compared_corners\": %u, \"tangent_angle_corners\": %u, \"tangent_w_corners\": %u, "
-                 "\"tangent_max_angle_deg\": %.4f}",
+                 "\"tangent_max_angle_deg\": %.4f,\n",
             p->mesh, p->primitive, p->material, p->draws, p->vertices, p->triangles,
             bvi_json_bool(p->normal_mapped), bvi_json_bool(p->normals_supplied),
             bvi_json_bool(p->tangents_supplied), p->tangents_used ? "supplied" : "generated",
@@ -89,6 +89,30 @@ static void json_primitive(FILE *out, const bv_inspect_primitive *p)
             p->uv_islands, p->mirrored_uv_islands, p->zero_normals, p->non_unit_normals,
             p->non_perpendicular_tangents, p->compared_corners, p->tangent_angle_corners,
             p->tangent_w_corners, (double)p->tangent_max_angle_deg);
+    fprintf(out, "     \"morph_targets\": %u, \"morph_position_targets\": %u, \"morph_normal_targets\": %u, "
+                 "\"morph_tangent_targets\": %u, \"default_weights\": [",
+            p->morph_targets, p->morph_position_targets, p->morph_normal_targets, p->morph_tangent_targets);
+    for (uint32_t w = 0; w < p->default_weight_count; w++) {
+        fprintf(out, "%s%g", w ? ", " : "", (double)p->default_weights[w]);
+    }
+    fprintf(out, "], \"influences\": %u, \"max_influences\": %u, \"weights_normalized\": %u}", p->influences,
+            p->max_influences, p->weights_normalized);
+}
+
+static void json_animation(FILE *out, const bv_inspect_animation *a)
+{
+    fprintf(out, "    {\"name\": ");
+    bvi_json_string(out, a->name);
+    fprintf(out, ", \"channels\": %u, \"samplers\": %u, \"translation\": %u, \"rotation\": %u, \"scale\": %u, "
+                 "\"weights\": %u, \"linear\": %u, \"step\": %u, \"cubic_spline\": %u, \"start\": %g, \"end\": %g}",
+            a->channels, a->samplers, a->translation, a->rotation, a->scale, a->weights, a->linear, a->step,
+            a->cubic_spline, (double)a->start, (double)a->end);
+}
+
+static void json_skin(FILE *out, const bv_inspect_skin *s)
+{
+    fprintf(out, "    {\"joints\": %u, \"skinned_primitives\": %u, \"unused_joints\": %u, \"max_influences\": %u}",
+            s->joints, s->skinned_primitives, s->unused_joints, s->max_influences);
 }
 
 static void json_normal_map(FILE *out, const bv_inspect_normal_map *m)
@@ -151,6 +175,8 @@ void bvi_inspect_write_json(FILE *out, const bv_inspect_report *r)
     JSON_LIST(out, "images", r->images, r->image_count, json_image);
     JSON_LIST(out, "primitives", r->primitives, r->primitive_count, json_primitive);
     JSON_LIST(out, "normal_maps", r->normal_maps, r->normal_map_count, json_normal_map);
+    JSON_LIST(out, "animations", r->animations, r->animation_count, json_animation);
+    JSON_LIST(out, "skins", r->skins, r->skin_count, json_skin);
     JSON_LIST(out, "extensions", r->extensions, r->extension_count, json_extension);
     JSON_LIST(out, "findings", r->findings, r->finding_count, json_finding);
     fprintf(out, "  \"load_messages\": [");

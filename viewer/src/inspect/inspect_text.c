@@ -70,7 +70,7 @@ static void text_image(FILE *out, const bv_inspect_image *image)
     fprintf(out, "\n");
 }
 
-static void text_primitive(FILE *out, const bv_inspect_primitive *p, float threshold_deg)
+static void text_mesh(FILE *out, const bv_inspect_primitive *p, float threshold_deg)
 {
     fprintf(out, "  meshes[%d].primitives[%d]: material %d, drawn %u time%s, %u vertices, %u triangles%s\n",
             p->mesh, p->primitive, p->material, p->draws, p->draws == 1 ? "" : "s", p->vertices,
@@ -97,6 +97,46 @@ static void text_primitive(FILE *out, const bv_inspect_primitive *p, float thres
                 percent(p->tangent_angle_corners, p->compared_corners), (double)p->tangent_max_angle_deg,
                 p->tangent_w_corners, percent(p->tangent_w_corners, p->compared_corners),
                 p->non_perpendicular_tangents);
+    }
+}
+
+/* The primitive's mesh measures, then its morph targets and skin influences. */
+static void text_primitive(FILE *out, const bv_inspect_primitive *p, float threshold_deg)
+{
+    text_mesh(out, p, threshold_deg);
+    if (p->morph_targets) {
+        fprintf(out, "    morph targets: %u (POSITION deltas in %u, NORMAL in %u, TANGENT in %u); default weights",
+                p->morph_targets, p->morph_position_targets, p->morph_normal_targets, p->morph_tangent_targets);
+        for (uint32_t w = 0; w < p->default_weight_count; w++) {
+            fprintf(out, "%s%g", w ? ", " : " ", (double)p->default_weights[w]);
+        }
+        fprintf(out, "%s\n", p->default_weight_count ? "" : ": none drawn");
+    }
+    if (p->influences) {
+        fprintf(out, "    skin influences: %u slots per vertex, up to %u weighted; %u vertices' weights normalized\n",
+                p->influences, p->max_influences, p->weights_normalized);
+    }
+}
+
+static void text_animations(FILE *out, const bv_inspect_report *r)
+{
+    if (r->animation_count) {
+        fprintf(out, "\nanimations\n");
+    }
+    for (uint32_t i = 0; i < r->animation_count; i++) {
+        const bv_inspect_animation *a = &r->animations[i];
+        fprintf(out, "  animations[%u] \"%s\": %.3f to %.3f s (%.3f s); %u channels (translation %u, rotation %u, "
+                     "scale %u, weights %u); %u samplers (LINEAR %u, STEP %u, CUBICSPLINE %u)\n",
+                i, a->name, (double)a->start, (double)a->end, (double)(a->end - a->start), a->channels,
+                a->translation, a->rotation, a->scale, a->weights, a->samplers, a->linear, a->step, a->cubic_spline);
+    }
+    if (r->skin_count) {
+        fprintf(out, "\nskins\n");
+    }
+    for (uint32_t i = 0; i < r->skin_count; i++) {
+        const bv_inspect_skin *s = &r->skins[i];
+        fprintf(out, "  skins[%u]: %u joints (%u influence nothing), %u drawn primitives, up to %u influences "
+                     "per vertex\n", i, s->joints, s->unused_joints, s->skinned_primitives, s->max_influences);
     }
 }
 
@@ -134,6 +174,7 @@ void bvi_inspect_write_text(FILE *out, const bv_inspect_report *r)
     for (uint32_t i = 0; i < r->primitive_count; i++) {
         text_primitive(out, &r->primitives[i], r->tangent_threshold_deg);
     }
+    text_animations(out, r);
     if (r->normal_map_count) {
         fprintf(out, "\nnormal maps\n");
     }

@@ -113,6 +113,7 @@ typedef struct bvi_primitive {
     uint32_t influence_count;
     uint16_t *joints;
     float *weights;
+    uint32_t weights_normalized; /* vertices whose weights the loader normalized (inspect) */
     uint32_t target_count;
     bvi_morph_target *targets;
     /* The arrays as loaded (and completed by load/), kept by the first pose that moves the

@@ -73,6 +73,10 @@ static const char *const finding_code_names[BV_FINDING_CODE_COUNT] = {
     [BV_FINDING_HEIGHT_MAP] = "height-map",
     [BV_FINDING_SRGB_TAGGED] = "srgb-tagged",
     [BV_FINDING_GREEN_CONVENTION] = "green-convention",
+    [BV_FINDING_SKIN_WEIGHTS] = "skin-weights",
+    [BV_FINDING_UNUSED_JOINTS] = "unused-joints",
+    [BV_FINDING_MORPH_WITHOUT_NORMALS] = "morph-without-normals",
+    [BV_FINDING_MORPH_WITHOUT_TANGENTS] = "morph-without-tangents",
 };
 
 #define COUNT_OF(array) ((int)(sizeof(array) / sizeof((array)[0])))
