@@ -11,3 +11,12 @@ foreach(case IN LISTS BV_POSE_CASES)
                      $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_${case})
     set_tests_properties(pose.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+add_executable(test_pose_api test_pose_api.c)
+target_compile_options(test_pose_api PRIVATE ${BV_WARNINGS})
+target_link_libraries(test_pose_api PRIVATE bumpview_core m)
+add_test(NAME pose.api
+         COMMAND test_pose_api ${BV_ASSETS_DIR}/CesiumMan/glTF-Binary/CesiumMan.glb
+                 ${BV_ASSETS_DIR}/BrainStem/glTF-Draco/BrainStem.gltf
+                 ${BV_ASSETS_DIR}/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb
+                 ${BV_ASSETS_DIR}/BoxAnimated/glTF-Binary/BoxAnimated.glb)

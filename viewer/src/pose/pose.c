@@ -68,7 +68,6 @@ typedef struct pose_pass {
     bvi_node_pose nodes;
     float *joint_matrices;
     uint8_t *posed; /* per primitive */
-    bool animated;
 } pose_pass;
 
 /* One draw: its world matrix, and its primitive's vertices when the node skins or morphs it. */
@@ -80,9 +79,7 @@ static bv_result pose_draw(pose_pass *pass, bvi_draw *draw)
     }
     const bvi_node *node = &data->nodes[draw->node];
     const float *world = &pass->nodes.world[16 * draw->node];
-    if (pass->animated) {
-        memcpy(draw->world, world, 16 * sizeof(float));
-    }
+    memcpy(draw->world, world, 16 * sizeof(float)); /* as authored too: a NULL pose undoes a timed one */
     bvi_primitive *p = &data->primitives[draw->primitive];
     bool skinned = node->skin >= 0 && p->influence_count;
     bool morphed = p->target_count && node->weight_count == p->target_count;
@@ -131,7 +128,7 @@ bv_result bvi_scene_data_pose(bvi_scene_data *data, const char *name, const bv_p
     if (result != BV_SUCCESS || data->node_count == 0) {
         return result;
     }
-    pose_pass pass = {.data = data, .name = name, .log = log, .animated = desc != NULL};
+    pose_pass pass = {.data = data, .name = name, .log = log};
     result = bvi_node_pose_make(data, &pass.nodes);
     if (result != BV_SUCCESS) {
         return result;
