@@ -257,6 +257,54 @@ std::string base_name(const std::string &asset)
     return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+// "time" (seconds, one or a list) and "animation" (all, an index or a name): each job of the
+// entry posed at each time, "{time}" in its output (else "-tT" before the extension) and its name
+// telling them apart. `first` is the entry's first job.
+void expand_times(const json &entry, const json &defaults, size_t first, std::vector<bvi_batch_job> &jobs)
+{
+    const json *animation = lookup(entry, defaults, "animation");
+    if (!lookup(entry, defaults, "time") && !animation) {
+        return;
+    }
+    if (animation && !animation->is_string() && !animation->is_number_unsigned()) {
+        throw bad_job("\"animation\" must be \"all\", an index or a name");
+    }
+    std::string chosen = !animation ? "all" : animation->is_string() ? animation->get<std::string>()
+                                                                    : std::to_string(animation->get<uint64_t>());
+    std::vector<bvi_batch_job> untimed(jobs.begin() + long(first), jobs.end());
+    jobs.resize(first);
+    for (const json &time : choices(entry, defaults, "time", 0.0)) {
+        if (!time.is_number() || !std::isfinite(time.get<double>())) {
+            throw bad_job("\"time\" must be seconds, or a list of them");
+        }
+        char text_time[32];
+        std::snprintf(text_time, sizeof text_time, "%g", time.get<double>());
+        for (const bvi_batch_job &base : untimed) {
+            std::string output = base.output, name = std::string(base.name) + "-t" + text_time;
+            size_t at = output.find("{time}");
+            if (at != std::string::npos) {
+                output.replace(at, 6, text_time);
+            } else {
+                size_t dot = output.find_last_of('.'), slash = output.find_last_of('/');
+                at = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? output.size() : dot;
+                output.insert(at, std::string("-t") + text_time);
+            }
+            bvi_batch_job job = base;
+            job.name = copy_string(name);
+            job.output = copy_string(output);
+            job.asset = base.asset ? copy_string(base.asset) : nullptr;
+            job.reference = base.reference ? copy_string(base.reference) : nullptr;
+            job.environment = base.environment ? copy_string(base.environment) : nullptr;
+            job.error = nullptr;
+            job.timed = true;
+            job.time = float(time.get<double>());
+            job.animation = copy_string(chosen);
+            jobs.push_back(job);
+        }
+    }
+    bvi_batch::free_jobs(untimed);
+}
+
 void expand_entry(const json &entry, const json &defaults, const std::string &folder,
                   const std::string &output_dir, std::vector<bvi_batch_job> &jobs)
 {
@@ -347,7 +395,9 @@ extern "C" bv_result bvi_glue_read_batch(const char *path, const char *output_di
         size_t index = 0;
         for (const json &entry : root["jobs"]) {
             try {
+                size_t first = jobs.size();
                 expand_entry(entry, defaults, folder, output_dir, jobs);
+                expand_times(entry, defaults, first, jobs);
             } catch (const bad_job &problem) {
                 free_jobs(jobs);
                 return bvi_fail(BV_ERROR_INVALID_FILE, "%s: jobs[%zu]: %s", path, index, problem.what());

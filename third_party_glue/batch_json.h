@@ -51,6 +51,7 @@ inline void free_job(bvi_batch_job &job)
     std::free(job.reference);
     std::free(job.environment);
     std::free(job.error);
+    std::free(job.animation);
     job = bvi_batch_job{};
 }
 

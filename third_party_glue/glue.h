@@ -60,6 +60,9 @@ typedef struct bvi_batch_job {
     bvi_job_lighting lighting;
     char *environment; /* BVI_LIGHTING_FILE: the file */
     char *error;       /* not NULL: the job fails with this, unrendered (a missing model) */
+    bool timed;        /* "time" or "animation" given: posed (bv_scene_pose), else as authored */
+    float time;
+    char *animation;   /* NULL: all */
 } bvi_batch_job;
 
 /* A scenario that was not turned into a job, and why (a model not at hand). */

@@ -4,7 +4,7 @@
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-set(BV_POSE_CASES skins nodes morphs interpolation frames defaults shots sequence bad_input inspect)
+set(BV_POSE_CASES skins nodes morphs interpolation frames defaults shots sequence bad_input inspect batch)
 foreach(case IN LISTS BV_POSE_CASES)
     add_test(NAME pose.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pose_test.py ${case}

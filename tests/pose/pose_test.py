@@ -416,6 +416,32 @@ def flat_png():
             chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
 
 
+def case_batch(bumpview, assets, work):
+    """Batch "time" (a list) and "animation": each job the image of shot --time with the same
+    camera; a job without them is the scene as authored again."""
+    box = os.path.abspath(os.path.join(assets, ANIMATED['BoxAnimated']))  # the jobs file is elsewhere
+    jobs = os.path.join(work, 'jobs.json')
+    camera = {'size': '64x48', 'distance': 6, 'target': [0, 0, 0]}
+    entries = [dict(asset=box, time=[0.5, 1.5], **camera), dict(asset=box, name='rest', **camera),
+               dict(asset=box, name='named', time=1.0, animation='0', output='named-{time}.ppm', **camera)]
+    open(jobs, 'w').write(json.dumps({'output_dir': 'out', 'jobs': entries}))
+    run([bumpview, 'batch', jobs])
+    out = os.path.join(work, 'out')
+    checks = [('BoxAnimated-pbr-rgb8-lit-64x48-t0.5.png', ['--time', '0.5']),
+              ('BoxAnimated-pbr-rgb8-lit-64x48-t1.5.png', ['--time', '1.5']),
+              ('rest-pbr-rgb8-lit-64x48.png', []), ('named-1.ppm', ['--time', '1', '--animation', '0'])]
+    for name, args in checks:
+        single = os.path.join(work, 'single' + os.path.splitext(name)[1])
+        run([bumpview, 'shot', box, '-o', single, '--size', '64x48', '--distance', '6', '--target', '0,0,0'] + args)
+        if not os.path.exists(os.path.join(out, name)) or ref_pixels(os.path.join(out, name)) != ref_pixels(single):
+            fail('batch job %s is not the shot %s' % (name, ' '.join(args)))
+    print('batch: time lists and animation match the shots')
+
+
+def ref_pixels(path):
+    return open(path, 'rb').read()
+
+
 def main():
     case, bumpview, assets, work = sys.argv[1:5]
     os.makedirs(work, exist_ok=True)
@@ -431,6 +457,7 @@ def main():
         'sequence': lambda: case_sequence(bumpview, assets, work),
         'bad_input': lambda: case_bad_input(bumpview, assets, work),
         'inspect': lambda: case_inspect(bumpview, assets, work),
+        'batch': lambda: case_batch(bumpview, assets, work),
     }
     cases[case]()
 

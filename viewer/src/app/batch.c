@@ -263,9 +263,16 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
         result->status = JOB_FAILED;
         return false;
     }
+    /* A scene is shared by the jobs of its asset: each poses it its own way. */
+    bv_result r = bv_scene_pose(loaded->scene, job->timed ? &(bv_pose_desc){job->time, job->animation} : NULL);
+    if (r != BV_SUCCESS) {
+        result->status = JOB_FAILED;
+        snprintf(result->error, sizeof result->error, "%s", bv_last_error());
+        return false;
+    }
     make_parent_folders(job->output);
     double started = bvi_now_ms();
-    bv_result r = bv_render(target, loaded->scene, &view);
+    r = bv_render(target, loaded->scene, &view);
     result->render_ms = bvi_now_ms() - started;
     if (r == BV_SUCCESS) {
         started = bvi_now_ms();

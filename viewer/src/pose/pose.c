@@ -125,8 +125,8 @@ bv_result bvi_scene_data_pose(bvi_scene_data *data, const char *name, const bv_p
 {
     int chosen = -1;
     bv_result result = desc ? choose_animation(data, name, desc->animation, &chosen) : BV_SUCCESS;
-    if (result != BV_SUCCESS || data->node_count == 0) {
-        return result;
+    if (result != BV_SUCCESS || data->node_count == 0 || !bvi_scene_data_poseable(data)) {
+        return result; /* nothing moves: the draws keep the loader's matrices */
     }
     pose_pass pass = {.data = data, .name = name, .log = log};
     result = bvi_node_pose_make(data, &pass.nodes);
