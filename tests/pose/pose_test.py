@@ -117,6 +117,7 @@ def case_reference(bumpview, assets, work, names):
             baked = export(bumpview, path, out, t)
             expected = scene.draws(t)
             w = compare(name, t, baked, expected)
+            check_baked_frames('%s at t=%s' % (name, t), out)
             worst = [max(worst[0], w[0]), max(worst[1], w[1])]
         print('%s: %d times, positions within %.2g of the scene size, normals within %.2g' %
               (name, len(picks), worst[0], worst[1]))
@@ -227,6 +228,16 @@ def check_frames(label, normals, tangents):
     if worst_unit > 1e-4 or worst_dot > 1e-4:
         fail('%s: frames not orthonormal: |length - 1| %.3g, |n.t| %.3g' % (label, worst_unit, worst_dot))
     return worst_unit, worst_dot
+
+
+def check_baked_frames(label, path):
+    """Every baked primitive with TANGENT: unit, orthogonal to its normal, w exactly +1 or -1."""
+    baked = ref.Scene(path)
+    for mesh in baked.doc['meshes']:
+        for primitive in mesh['primitives']:
+            attributes = primitive['attributes']
+            if 'TANGENT' in attributes:
+                check_frames(label, baked.acc(attributes['NORMAL']), baked.acc(attributes['TANGENT']))
 
 
 def case_frames(bumpview, assets, work):

@@ -27,8 +27,13 @@ export_one tangent-test NormalTangentTest/glTF-Binary/NormalTangentTest.glb
 export_one mirror-generated NormalTangentMirrorTest/glTF-Binary/NormalTangentMirrorTest.glb --generate-tangents
 export_one transforms TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf
 export_one avocado-draco Avocado/glTF-Draco/Avocado.gltf
+# Posed geometry baked (no skins, morph targets or animations written).
+export_one cesium-posed CesiumMan/glTF-Binary/CesiumMan.glb --time 1.0 --bake-pose
+export_one morph-posed AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb --time 1.0 --bake-pose
+export_one brainstem-posed BrainStem/glTF-Draco/BrainStem.gltf --time 10 --bake-pose
 "$write_sample" "$work/sample.glb" || { echo "FAIL write_sample_glb"; status=1; }
 NODE_PATH="$here/node_modules" node "$here/validate.cjs" --require-tangents "$work"/helmet.glb \
     "$work"/tangent-test.glb "$work"/mirror-generated.glb "$work"/transforms.glb "$work"/avocado-draco.glb || status=1
-NODE_PATH="$here/node_modules" node "$here/validate.cjs" "$work/sample.glb" || status=1
+NODE_PATH="$here/node_modules" node "$here/validate.cjs" "$work/sample.glb" "$work"/cesium-posed.glb \
+    "$work"/morph-posed.glb "$work"/brainstem-posed.glb || status=1
 exit $status

@@ -128,11 +128,20 @@ static void skin_vertex(const float m[12], float *pos, float *nrm, float *tan)
 static void orthonormalize(float *nrm, float *tan)
 {
     normalize3(nrm);
-    if (tan) {
-        float d = nrm[0] * tan[0] + nrm[1] * tan[1] + nrm[2] * tan[2];
-        tan[0] -= d * nrm[0], tan[1] -= d * nrm[1], tan[2] -= d * nrm[2];
-        normalize3(tan);
+    if (!tan) {
+        return;
     }
+    float d = nrm[0] * tan[0] + nrm[1] * tan[1] + nrm[2] * tan[2];
+    tan[0] -= d * nrm[0], tan[1] -= d * nrm[1], tan[2] -= d * nrm[2];
+    if (tan[0] * tan[0] + tan[1] * tan[1] + tan[2] * tan[2] < 1e-12f) {
+        /* A tangent along its normal (AnimatedMorphCube has some): any perpendicular direction is
+         * as good as none, and keeps the frame orthonormal. The axis least along n is crossed. */
+        int axis = fabsf(nrm[0]) < fabsf(nrm[1]) ? (fabsf(nrm[0]) < fabsf(nrm[2]) ? 0 : 2)
+                                                 : (fabsf(nrm[1]) < fabsf(nrm[2]) ? 1 : 2);
+        float e[3] = {axis == 0, axis == 1, axis == 2};
+        cross(nrm, e, tan);
+    }
+    normalize3(tan);
 }
 
 static void deform_range(uint32_t begin, uint32_t end, int worker, void *user)
