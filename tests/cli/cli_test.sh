@@ -39,7 +39,8 @@ value_for() {
     WxH) echo 16x16 ;; N) echo 1 ;; DEG | DB) echo 30 ;; D | EXP) echo 2 ;; AZ,EL) echo 10,20 ;;
     R,G,B) echo 0,0,0 ;; F) echo rgb8 ;; S) echo phong ;; V) echo normal ;; T) echo generate ;;
     P) echo auto ;; MIB) echo 64 ;; PIXELS) echo 1024 ;; C) echo 0.5 ;; THETA,PHI,R) echo 30,60,2 ;; TM) echo aces ;; EV) echo 1 ;;
-    X,Y,Z) echo 0,1,0 ;; K) echo 2 ;; ENV) echo none ;; *) echo some-file ;;
+    X,Y,Z) echo 0,1,0 ;; K) echo 2 ;; ENV) echo none ;; SECONDS) echo 1 ;; "all|N|NAME") echo all ;;
+    START:END:STEP) echo 0:1:0.5 ;; *) echo some-file ;;
     esac
 }
 
