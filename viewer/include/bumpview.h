@@ -160,8 +160,12 @@ typedef struct bv_scene_info {
     uint32_t image_count;
     uint32_t camera_count;
     uint32_t light_count;
-    float bounds_min[3], bounds_max[3]; /* world-space bounds of what is drawn */
+    float bounds_min[3], bounds_max[3]; /* world-space bounds of what is drawn, as posed */
     bv_load_report load;      /* all zero for the built-in sample */
+    uint32_t animation_count;
+    uint32_t skin_count;
+    uint32_t morphed_primitive_count; /* primitives with morph targets */
+    float animation_start, animation_end; /* seconds: the first and last key of all animations */
 } bv_scene_info;
 
 /* Loads the file (or builds the sample) into CPU data; nothing touches OpenGL until the first
@@ -170,6 +174,19 @@ typedef struct bv_scene_info {
 bv_result bv_scene_create(const bv_scene_desc *desc, bv_scene **out_scene);
 void bv_scene_destroy(bv_scene *scene);
 void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info);
+
+/* A moment of the scene's animations (glTF 2.0 section 3.11), for bv_scene_pose. */
+typedef struct bv_pose_desc {
+    float time;            /* seconds; before the first key or after the last, clamped */
+    const char *animation; /* NULL or "all": every animation at once; a decimal index; a name */
+} bv_pose_desc;
+
+/* Poses the scene: `desc` NULL is the scene as authored (static node transforms, default morph
+ * weights, skins at their joints' static transforms), which is how bv_scene_create leaves it;
+ * else the chosen animations at desc->time. Draw transforms, skinned and morphed vertices and so
+ * the bounds (bv_scene_get_info, framing) follow, and the next render uploads the vertices that
+ * moved. Every pose starts again from the file's values: poses do not accumulate. */
+bv_result bv_scene_pose(bv_scene *scene, const bv_pose_desc *desc);
 typedef struct bv_export_desc {
     /* Write the TANGENTs we generated too (else only those the source supplied). */
     bool generated_tangents;
@@ -650,7 +667,7 @@ typedef enum bv_finding_severity {
 
 typedef enum bv_finding_code {
     BV_FINDING_UNSUPPORTED_EXTENSION = 0, /* in extensionsUsed, ignored by the renderer */
-    BV_FINDING_IGNORED_CONTENT,      /* animations, skins, morph targets, points, lines */
+    BV_FINDING_IGNORED_CONTENT,      /* points and lines */
     BV_FINDING_MISSING_NORMALS,      /* no NORMAL: flat normals are drawn, TANGENT ignored */
     BV_FINDING_BAD_NORMALS,          /* zero or not unit length */
     BV_FINDING_DEGENERATE_TRIANGLES, /* no area in position space */
@@ -665,6 +682,10 @@ typedef enum bv_finding_code {
     BV_FINDING_HEIGHT_MAP,           /* a grey image used as a normal map */
     BV_FINDING_SRGB_TAGGED,          /* a normal map whose file claims a colour space */
     BV_FINDING_GREEN_CONVENTION,     /* -Y (warning) or undetermined (note) */
+    BV_FINDING_SKIN_WEIGHTS,         /* skin weights that do not sum to one (normalized) */
+    BV_FINDING_UNUSED_JOINTS,        /* joints that no drawn vertex weighs */
+    BV_FINDING_MORPH_WITHOUT_NORMALS,  /* targets move positions without NORMAL deltas (note) */
+    BV_FINDING_MORPH_WITHOUT_TANGENTS, /* NORMAL deltas without TANGENT deltas, normal-mapped */
     BV_FINDING_CODE_COUNT
 } bv_finding_code;
 
@@ -745,7 +766,30 @@ typedef struct bv_inspect_primitive {
     uint32_t tangent_angle_corners;  /* over bv_inspect_report.tangent_threshold_deg apart */
     uint32_t tangent_w_corners;      /* w opposite to the UV orientation (MikkTSpace's w) */
     float tangent_max_angle_deg;
+    /* Morph targets and skin influences (glTF 3.7.2.2, 3.7.3.3). */
+    uint32_t morph_targets;            /* of them, with POSITION, NORMAL, TANGENT deltas: */
+    uint32_t morph_position_targets, morph_normal_targets, morph_tangent_targets;
+    uint32_t default_weight_count;     /* of the first node that draws it (node, else mesh) */
+    const float *default_weights;
+    uint32_t influences;               /* joint slots per vertex: 4 per JOINTS_n set */
+    uint32_t max_influences;           /* the most non-zero weights on one vertex */
+    uint32_t weights_normalized;       /* vertices whose weights did not sum to one */
 } bv_inspect_primitive;
+
+typedef struct bv_inspect_animation {
+    const char *name;               /* "" when the file gives none */
+    uint32_t channels, samplers;    /* the channels played, the samplers they use */
+    uint32_t translation, rotation, scale, weights; /* channels by target path */
+    uint32_t linear, step, cubic_spline;           /* samplers used, by interpolation */
+    float start, end;               /* seconds: the first and last key */
+} bv_inspect_animation;
+
+typedef struct bv_inspect_skin {
+    uint32_t joints;
+    uint32_t skinned_primitives;    /* drawn primitives it deforms */
+    uint32_t unused_joints;         /* joints that no vertex of those weighs */
+    uint32_t max_influences;        /* the most non-zero weights on one vertex */
+} bv_inspect_skin;
 
 typedef struct bv_inspect_normal_map {
     int image;                 /* images[image] of the file */
@@ -791,6 +835,10 @@ typedef struct bv_inspect_report {
     uint32_t primitive_count;
     bv_inspect_normal_map *normal_maps; /* every image the drawn scene uses as a normal map */
     uint32_t normal_map_count;
+    bv_inspect_animation *animations;   /* every animation of the file */
+    uint32_t animation_count;
+    bv_inspect_skin *skins;             /* every skin of the file */
+    uint32_t skin_count;
     bv_inspect_extension *extensions;   /* extensionsUsed and extensionsRequired */
     uint32_t extension_count;
     bv_finding *findings;               /* warnings first, then notes, each in file order */

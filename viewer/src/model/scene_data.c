@@ -6,6 +6,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 void bvi_primitive_free(bvi_primitive *primitive)
 {
@@ -16,6 +17,17 @@ void bvi_primitive_free(bvi_primitive *primitive)
     free(primitive->uv1);
     free(primitive->colors);
     free(primitive->indices);
+    free(primitive->joints);
+    free(primitive->weights);
+    for (uint32_t t = 0; t < primitive->target_count && primitive->targets; t++) {
+        free(primitive->targets[t].positions);
+        free(primitive->targets[t].normals);
+        free(primitive->targets[t].tangents);
+    }
+    free(primitive->targets);
+    free(primitive->rest_positions);
+    free(primitive->rest_normals);
+    free(primitive->rest_tangents);
     *primitive = (bvi_primitive){0};
 }
 
@@ -36,7 +48,36 @@ void bvi_scene_data_free(bvi_scene_data *data)
     free(data->draws);
     free(data->cameras);
     free(data->lights);
+    bvi_scene_data_free_animation(data);
     *data = (bvi_scene_data){0};
+}
+
+void bvi_scene_data_free_animation(bvi_scene_data *data)
+{
+    for (uint32_t i = 0; i < data->node_count; i++) {
+        free(data->nodes[i].weights);
+    }
+    for (uint32_t i = 0; i < data->skin_count; i++) {
+        free(data->skins[i].joints);
+        free(data->skins[i].inverse_bind);
+    }
+    for (uint32_t i = 0; i < data->animation_count; i++) {
+        bvi_animation *a = &data->animations[i];
+        for (uint32_t s = 0; s < a->sampler_count && a->samplers; s++) {
+            free(a->samplers[s].times);
+            free(a->samplers[s].values);
+        }
+        free(a->samplers);
+        free(a->channels);
+        free(a->name);
+    }
+    free(data->nodes);
+    free(data->skins);
+    free(data->animations);
+    data->nodes = NULL;
+    data->skins = NULL;
+    data->animations = NULL;
+    data->node_count = data->skin_count = data->animation_count = 0;
 }
 
 void bvi_image_release(bvi_image *image)
@@ -102,4 +143,34 @@ bvi_material bvi_material_default(void)
         .sheen_color_texture = {.image = -1},
         .sheen_roughness_texture = {.image = -1},
     };
+}
+
+/* `components` elements of `size` bytes per vertex, gathered by source_of; NULL in, NULL out. */
+static bool gather(void **array, size_t element, const uint32_t *source_of, uint32_t count)
+{
+    if (!*array) {
+        return true;
+    }
+    unsigned char *out = malloc((size_t)count * element + 1);
+    if (!out) {
+        return false;
+    }
+    for (uint32_t i = 0; i < count; i++) {
+        memcpy(&out[(size_t)i * element], (unsigned char *)*array + (size_t)source_of[i] * element, element);
+    }
+    free(*array);
+    *array = out;
+    return true;
+}
+
+bv_result bvi_primitive_reindex_deform(bvi_primitive *p, const uint32_t *source_of, uint32_t count)
+{
+    bool ok = gather((void **)&p->joints, p->influence_count * sizeof(uint16_t), source_of, count) &&
+              gather((void **)&p->weights, p->influence_count * sizeof(float), source_of, count);
+    for (uint32_t t = 0; ok && t < p->target_count; t++) {
+        ok = gather((void **)&p->targets[t].positions, 3 * sizeof(float), source_of, count) &&
+             gather((void **)&p->targets[t].normals, 3 * sizeof(float), source_of, count) &&
+             gather((void **)&p->targets[t].tangents, 3 * sizeof(float), source_of, count);
+    }
+    return ok ? BV_SUCCESS : bvi_fail(BV_ERROR_OUT_OF_MEMORY, "out of memory");
 }
