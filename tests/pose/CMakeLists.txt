@@ -20,3 +20,9 @@ add_test(NAME pose.api
                  ${BV_ASSETS_DIR}/BrainStem/glTF-Draco/BrainStem.gltf
                  ${BV_ASSETS_DIR}/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb
                  ${BV_ASSETS_DIR}/BoxAnimated/glTF-Binary/BoxAnimated.glb)
+
+# GPU skinning and morphing against the CPU bake (normal view, goldens' threshold).
+add_test(NAME pose.gpu_equals_cpu
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gpu_pose_test.py
+                 $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_gpu)
+set_tests_properties(pose.gpu_equals_cpu PROPERTIES SKIP_RETURN_CODE 77)

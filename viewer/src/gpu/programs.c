@@ -45,6 +45,8 @@ static const struct {
     {BVI_FEATURE_IRIDESCENCE_THICKNESS_TEXTURE, "#define HAS_IRIDESCENCE_THICKNESS_TEXTURE 1\n"},
     {BVI_FEATURE_ANISOTROPY_TEXTURE, "#define HAS_ANISOTROPY_TEXTURE 1\n"},
     {BVI_FEATURE_LINEAR_OUTPUT, "#define LINEAR_OUTPUT 1\n"},
+    {BVI_FEATURE_SKIN, "#define SKIN 1\n"},
+    {BVI_FEATURE_MORPH, "#define MORPH 1\n"},
 };
 
 /* By bv_debug_view; lit needs none. */
@@ -212,6 +214,9 @@ static void find_uniforms(bvi_program *program)
     FIND(u_iridescence_thickness);
     FIND(u_anisotropy_strength);
     FIND(u_anisotropy_rotation);
+    FIND(u_morph_weights);
+    FIND(u_morph_target_count);
+    FIND(u_morph_vertex_count);
 #undef FIND
     /* Samplers never change unit, so they are set once here rather than per draw. */
     static const struct {
@@ -234,6 +239,8 @@ static void find_uniforms(bvi_program *program)
         {"u_iridescence_thickness_texture", BVI_UNIT_IRIDESCENCE_THICKNESS},
         {"u_anisotropy_texture", BVI_UNIT_ANISOTROPY},
         {"u_transmission_framebuffer", BVI_UNIT_TRANSMISSION_FRAMEBUFFER},
+        {"u_joints", BVI_UNIT_JOINTS},
+        {"u_morph_targets", BVI_UNIT_MORPH_TARGETS},
     };
     glUseProgram(id);
     for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {

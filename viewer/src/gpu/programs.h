@@ -54,6 +54,10 @@ typedef enum bvi_feature {
 /* The opaque scene drawn for transmissive surfaces to refract (render/transmission_pass.c):
  * linear radiance, neither exposed nor tone mapped. Above the view's bits: 38-47 are full. */
 #define BVI_FEATURE_LINEAR_OUTPUT BVI_FEATURE_BIT(52)
+/* Skinning and morphing in the vertex shader (render/scene_gpu.c, shaders/bump.vert): only a
+ * draw that skins or morphs its primitive compiles them. */
+#define BVI_FEATURE_SKIN BVI_FEATURE_BIT(53)
+#define BVI_FEATURE_MORPH BVI_FEATURE_BIT(54)
 /* The debug view (bv_debug_view). */
 #define BVI_FEATURE_VIEW_SHIFT 48
 #define BVI_FEATURE_VIEW_MASK ((uint64_t)15 << BVI_FEATURE_VIEW_SHIFT)
@@ -93,6 +97,9 @@ enum {
     /* Uploads bind (and unbind) through this unit, which no shader samples, so that making a
      * texture never disturbs the bindings of the draw being set up. */
     BVI_UNIT_UPLOAD = 23,
+    /* The vertex stage's buffer textures: joint matrices and morph-target deltas. */
+    BVI_UNIT_JOINTS = 24,
+    BVI_UNIT_MORPH_TARGETS = 25,
 };
 
 /* Vertex attribute locations, as in shaders/bump.vert. */
@@ -103,7 +110,16 @@ enum {
     BVI_ATTRIBUTE_UV0,
     BVI_ATTRIBUTE_UV1,
     BVI_ATTRIBUTE_COLOR,
+    BVI_ATTRIBUTE_JOINTS0, /* JOINTS_n as unsigned integers, WEIGHTS_n as floats, 4 each */
+    BVI_ATTRIBUTE_JOINTS1,
+    BVI_ATTRIBUTE_WEIGHTS0,
+    BVI_ATTRIBUTE_WEIGHTS1,
 };
+
+/* What the vertex shader deforms: joint influences per vertex (two JOINTS_n/WEIGHTS_n sets) and
+ * morph targets per draw (weights in a uniform array). More, and the scene is posed on the CPU. */
+#define BVI_GPU_MAX_INFLUENCES 8
+#define BVI_GPU_MAX_MORPH_TARGETS 64
 
 #define BVI_MAX_LIGHTS 8
 
@@ -123,6 +139,8 @@ typedef struct bvi_program {
     GLint u_transmission_factor, u_transmission_levels, u_thickness_factor, u_attenuation_color;
     GLint u_attenuation_distance, u_dispersion, u_iridescence_factor, u_iridescence_ior;
     GLint u_iridescence_thickness, u_anisotropy_strength, u_anisotropy_rotation;
+    /* Skinning and morphing (BVI_FEATURE_SKIN, BVI_FEATURE_MORPH). */
+    GLint u_morph_weights, u_morph_target_count, u_morph_vertex_count;
 } bvi_program;
 
 /* One shader stage from its source parts (the #version line first), or 0 with the log in

@@ -259,6 +259,12 @@ bv_result bv_scene_write_glb(const bv_scene *scene, const char *path, const bv_e
     if (!scene || !path) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "bv_scene_write_glb: NULL argument");
     }
+    /* Posed on the GPU, the vertices are still at rest: move them here first. The scene stays
+     * the same scene, only its vertices catch up, hence the cast. */
+    bv_result posed = bvi_scene_data_deform_vertices((bvi_scene_data *)&scene->data);
+    if (posed != BV_SUCCESS) {
+        return posed;
+    }
     bv_export_desc defaults = {0};
     bool generated = (desc ? desc : &defaults)->generated_tangents;
     const bvi_scene_data *data = &scene->data;

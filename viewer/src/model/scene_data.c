@@ -45,6 +45,10 @@ void bvi_scene_data_free(bvi_scene_data *data)
     free(data->primitives);
     free(data->materials);
     free(data->images);
+    for (uint32_t i = 0; i < data->draw_count; i++) {
+        free(data->draws[i].joint_matrices);
+        free(data->draws[i].morph_weights);
+    }
     free(data->draws);
     free(data->cameras);
     free(data->lights);

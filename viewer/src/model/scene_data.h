@@ -126,6 +126,12 @@ typedef struct bvi_draw {
     uint32_t primitive;
     float world[16]; /* column-major */
     int node;        /* the node that draws it (bvi_scene_data.nodes); -1: none (the sample) */
+    /* What the last pose gave this draw to deform its primitive with (pose/), owned by the draw,
+     * so that the vertex shader can skin and morph the rest mesh: the skin's joint matrices (16
+     * floats each) and the node's morph weights. 0 and NULL when the draw neither skins nor
+     * morphs. */
+    uint32_t joint_count, weight_count;
+    float *joint_matrices, *morph_weights;
 } bvi_draw;
 
 /* A node as the file gives it (glTF 3.5), in the file's order, so that animations and skins
@@ -241,6 +247,11 @@ typedef struct bvi_scene_data {
     uint32_t skin_count;
     bvi_animation *animations;
     uint32_t animation_count;
+    /* Set by render/ when it skins and morphs in the vertex shader: a pose then records each
+     * draw's joint matrices and weights and the posed bounds, and leaves the vertices at rest
+     * (vertices_stale) until something reads them (bvi_scene_data_deform_vertices). */
+    bool deform_on_gpu;
+    bool vertices_stale;
 } bvi_scene_data;
 
 void bvi_scene_data_free(bvi_scene_data *data);

@@ -3,6 +3,7 @@
 #include "util/error.h"
 #include "util/parallel.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -181,4 +182,39 @@ void bvi_primitive_deform(bvi_primitive *p, const bvi_deform *d)
     }
     bvi_primitive_compute_bounds(p);
     p->revision++;
+}
+
+/* The posed position of vertex v from the rest arrays: the same morph and blend as
+ * deform_range, without the normal and tangent. */
+static void posed_position(const bvi_primitive *p, const bvi_deform *d, uint32_t v, float out[3])
+{
+    const float *rest = p->rest_positions ? p->rest_positions : p->positions;
+    memcpy(out, &rest[3 * (size_t)v], 3 * sizeof(float));
+    for (uint32_t t = 0; d->morph_weights && t < p->target_count; t++) {
+        if (d->morph_weights[t] != 0.0f) {
+            add_delta(out, p->targets[t].positions, v, d->morph_weights[t]);
+        }
+    }
+    if (d->joint_matrices && p->influence_count) {
+        float m[12], q[3] = {out[0], out[1], out[2]};
+        blend_joints(p, d->joint_matrices, v, m);
+        for (int r = 0; r < 3; r++) {
+            out[r] = m[r] * q[0] + m[3 + r] * q[1] + m[6 + r] * q[2] + m[9 + r];
+        }
+    }
+}
+
+void bvi_primitive_posed_bounds(bvi_primitive *p, const bvi_deform *d)
+{
+    for (int axis = 0; axis < 3; axis++) {
+        p->bounds_min[axis] = FLT_MAX, p->bounds_max[axis] = -FLT_MAX;
+    }
+    for (uint32_t v = 0; v < p->vertex_count; v++) {
+        float pos[3];
+        posed_position(p, d, v, pos);
+        for (int axis = 0; axis < 3; axis++) {
+            p->bounds_min[axis] = pos[axis] < p->bounds_min[axis] ? pos[axis] : p->bounds_min[axis];
+            p->bounds_max[axis] = pos[axis] > p->bounds_max[axis] ? pos[axis] : p->bounds_max[axis];
+        }
+    }
 }

@@ -19,4 +19,9 @@ bv_result bvi_primitive_keep_rest(bvi_primitive *primitive);
  * mirroring matrix flips the bitangent's handedness). Recomputes the bounds; allocates nothing. */
 void bvi_primitive_deform(bvi_primitive *primitive, const bvi_deform *deform);
 
+/* Only the bounds of the posed positions (the rest arrays, or the vertices when none are kept,
+ * morphed and skinned as above), for a primitive that the vertex shader deforms: framing follows
+ * the drawn pose while the vertices stay at rest. */
+void bvi_primitive_posed_bounds(bvi_primitive *primitive, const bvi_deform *deform);
+
 #endif

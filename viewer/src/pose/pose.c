@@ -70,7 +70,46 @@ typedef struct pose_pass {
     uint8_t *posed; /* per primitive */
 } pose_pass;
 
-/* One draw: its world matrix, and its primitive's vertices when the node skins or morphs it. */
+/* Keeps `count` floats of `values` in *kept (grown as needed); NULL values: none kept. */
+static bool keep_floats(float **kept, uint32_t *kept_count, const float *values, uint32_t count)
+{
+    if (!values) {
+        *kept_count = 0;
+        return true;
+    }
+    if (*kept_count < count || !*kept) {
+        float *grown = realloc(*kept, (size_t)count * sizeof(float));
+        if (!grown) {
+            return false;
+        }
+        *kept = grown;
+    }
+    memcpy(*kept, values, (size_t)count * sizeof(float));
+    *kept_count = count;
+    return true;
+}
+
+/* The primitive moved by the draw's recorded joint matrices and weights: its vertices on the
+ * CPU, or only its bounds when the vertex shader deforms it (bvi_scene_data.deform_on_gpu). */
+static bv_result deform_primitive(bvi_scene_data *data, const bvi_draw *draw)
+{
+    bvi_primitive *p = &data->primitives[draw->primitive];
+    bvi_deform deform = {.morph_weights = draw->weight_count ? draw->morph_weights : NULL,
+                         .joint_matrices = draw->joint_count ? draw->joint_matrices : NULL};
+    if (data->deform_on_gpu) {
+        bvi_primitive_posed_bounds(p, &deform);
+        data->vertices_stale = true;
+        return BV_SUCCESS;
+    }
+    bv_result result = bvi_primitive_keep_rest(p);
+    if (result == BV_SUCCESS) {
+        bvi_primitive_deform(p, &deform);
+    }
+    return result;
+}
+
+/* One draw: its world matrix, and when the node skins or morphs its primitive the joint
+ * matrices and weights, kept in the draw, and the primitive deformed by them. */
 static bv_result pose_draw(pose_pass *pass, bvi_draw *draw)
 {
     bvi_scene_data *data = pass->data;
@@ -83,32 +122,55 @@ static bv_result pose_draw(pose_pass *pass, bvi_draw *draw)
     bvi_primitive *p = &data->primitives[draw->primitive];
     bool skinned = node->skin >= 0 && p->influence_count;
     bool morphed = p->target_count && node->weight_count == p->target_count;
+    draw->joint_count = draw->weight_count = 0;
     if (!skinned && !morphed) {
         return BV_SUCCESS;
     }
+    uint32_t joints = skinned ? data->skins[node->skin].joint_count : 0;
+    if (skinned && !bvi_skin_joint_matrices(&data->skins[node->skin], pass->nodes.world, (uint32_t)draw->node,
+                                            pass->joint_matrices)) {
+        float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+        memcpy(draw->world, identity, sizeof identity); /* the vertices are in world space */
+    }
+    if (!keep_floats(&draw->joint_matrices, &draw->joint_count, skinned ? pass->joint_matrices : NULL, 16 * joints) ||
+        !keep_floats(&draw->morph_weights, &draw->weight_count,
+                     morphed ? pass->nodes.nodes[draw->node].weights : NULL, p->target_count)) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: posing: out of memory", pass->name);
+    }
+    draw->joint_count /= 16;
     if (pass->posed[draw->primitive]++) {
-        if (pass->posed[draw->primitive] == 2) {
+        if (pass->posed[draw->primitive] == 2 && !data->deform_on_gpu) {
             bvi_log(pass->log, BV_LOG_WARNING, "%s: mesh %d is skinned or morphed on several nodes; primitive %u is "
                     "drawn in the pose of the first", pass->name, node->mesh, draw->primitive);
         }
         pass->posed[draw->primitive] = 2;
         return BV_SUCCESS;
     }
-    bv_result result = bvi_primitive_keep_rest(p);
-    if (result != BV_SUCCESS) {
-        return result;
+    return deform_primitive(data, draw);
+}
+
+bv_result bvi_scene_data_deform_vertices(bvi_scene_data *data)
+{
+    if (!data->vertices_stale) {
+        return BV_SUCCESS;
     }
-    bvi_deform deform = {.morph_weights = morphed ? pass->nodes.nodes[draw->node].weights : NULL};
-    if (skinned) {
-        if (!bvi_skin_joint_matrices(&data->skins[node->skin], pass->nodes.world, (uint32_t)draw->node,
-                                     pass->joint_matrices)) {
-            float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-            memcpy(draw->world, identity, sizeof identity); /* the vertices are in world space */
+    uint8_t *posed = calloc(data->primitive_count ? data->primitive_count : 1, 1);
+    if (!posed) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "posing: out of memory");
+    }
+    bool on_gpu = data->deform_on_gpu;
+    data->deform_on_gpu = false;
+    bv_result result = BV_SUCCESS;
+    for (uint32_t i = 0; i < data->draw_count && result == BV_SUCCESS; i++) {
+        const bvi_draw *draw = &data->draws[i];
+        if ((draw->joint_count || draw->weight_count) && !posed[draw->primitive]++) {
+            result = deform_primitive(data, draw);
         }
-        deform.joint_matrices = pass->joint_matrices;
     }
-    bvi_primitive_deform(p, &deform);
-    return BV_SUCCESS;
+    data->deform_on_gpu = on_gpu;
+    data->vertices_stale = result != BV_SUCCESS;
+    free(posed);
+    return result;
 }
 
 static void animate(pose_pass *pass, int chosen, float time)

@@ -13,6 +13,11 @@
 bv_result bvi_scene_data_pose(bvi_scene_data *data, const char *name, const bv_pose_desc *desc,
                               const bvi_log_sink *log);
 
+/* When the vertex shader deforms (bvi_scene_data.deform_on_gpu), a pose leaves the vertices at
+ * rest: this moves them on the CPU by each draw's recorded joint matrices and weights, for what
+ * reads them (export --bake-pose). Nothing to do when they are current. */
+bv_result bvi_scene_data_deform_vertices(bvi_scene_data *data);
+
 /* Whether the data has anything that a pose can move: animations, skins or morph targets. */
 bool bvi_scene_data_poseable(const bvi_scene_data *data);
 

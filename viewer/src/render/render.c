@@ -398,7 +398,7 @@ static bv_result prepare_draw(bv_scene *scene, const bvi_draw *draw, const bvi_m
                               GLuint *vertex_array)
 {
     const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
-    uint64_t features = draw_features(material, primitive, setup);
+    uint64_t features = draw_features(material, primitive, setup) | bvi_scene_draw_deform_features(scene, draw);
     bv_render_stats *stats = &scene->gpu->render_stats;
     double started = bvi_now_ms();
     bv_result result = bvi_program_get(bvi_context_programs(scene->gpu->context), features, program);
@@ -449,6 +449,11 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     glBindVertexArray(vertex_array);
     bool ignore_tangents = setup->desc->ignore_tangents && primitive->tangents;
     set_missing_attributes(primitive, ignore_tangents);
+    result = bvi_scene_bind_deform(scene, draw, program); /* skinning and morphing, if it does */
+    if (result != BV_SUCCESS) {
+        glBindVertexArray(0);
+        return result;
+    }
     glDrawElements(GL_TRIANGLES, (GLsizei)primitive->index_count, GL_UNSIGNED_INT, NULL);
     if (ignore_tangents) {
         glEnableVertexAttribArray(BVI_ATTRIBUTE_TANGENT); /* the VAO keeps its own state */

@@ -15,6 +15,40 @@
 
 static void release(bvi_scene_gpu *gpu);
 
+/* Whether the vertex shader can skin and morph every primitive: OpenGL 4.0 (RGB32F buffer
+ * textures), at most BVI_GPU_MAX_INFLUENCES joints per vertex and BVI_GPU_MAX_MORPH_TARGETS
+ * targets, and buffer textures within GL_MAX_TEXTURE_BUFFER_SIZE texels. Else the whole scene is
+ * posed on the CPU, as it is with BV_POSE_ON_CPU=1 in the environment (for tests that compare). */
+static bool deform_on_gpu(const bv_scene *scene, bv_context *context)
+{
+    const bvi_scene_data *data = &scene->data;
+    const char *forced = getenv("BV_POSE_ON_CPU");
+    if (forced && *forced && strcmp(forced, "0") != 0) {
+        return false;
+    }
+    const bvi_gl_caps *caps = bvi_context_caps(context);
+    GLint max_texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+    const char *why = caps->gl_major * 10 + caps->gl_minor < 40 ? "it needs OpenGL 4.0" : NULL;
+    for (uint32_t s = 0; s < data->skin_count && !why; s++) {
+        why = 4.0 * data->skins[s].joint_count > (double)max_texels ? "a skin has more joints than a buffer texture holds" : NULL;
+    }
+    for (uint32_t i = 0; i < data->primitive_count && !why; i++) {
+        const bvi_primitive *p = &data->primitives[i];
+        if (p->influence_count > BVI_GPU_MAX_INFLUENCES) {
+            why = "a vertex has more than 8 joint influences (two JOINTS_n sets)";
+        } else if (p->target_count > BVI_GPU_MAX_MORPH_TARGETS) {
+            why = "a mesh has more than 64 morph targets";
+        } else if (3.0 * p->target_count * p->vertex_count > (double)max_texels) {
+            why = "a mesh's morph deltas exceed GL_MAX_TEXTURE_BUFFER_SIZE";
+        }
+    }
+    if (why && (data->skin_count || data->animation_count)) {
+        bvi_log(bvi_context_log(context), BV_LOG_WARNING, "%s: skinned and morphed on the CPU: %s", scene->name, why);
+    }
+    return !why;
+}
+
 bv_result bvi_scene_gpu_begin(bv_scene *scene, bv_context *context, bvi_scene_gpu **out_gpu)
 {
     bvi_scene_gpu *gpu = scene->gpu;
@@ -39,25 +73,49 @@ bv_result bvi_scene_gpu_begin(bv_scene *scene, bv_context *context, bvi_scene_gp
         gpu->image_count = data->image_count;
         scene->gpu = gpu;
         scene->release_gpu = release;
+        scene->data.deform_on_gpu = deform_on_gpu(scene, context);
     }
     gpu->render_stats = (bv_render_stats){0};
     *out_gpu = gpu;
     return BV_SUCCESS;
 }
 
+/* The skin influences after the attributes: JOINTS_n as 16-bit integers, WEIGHTS_n as floats,
+ * `influence_count` per vertex, each set of 4 an attribute with that stride. */
+static void upload_influences(const bvi_primitive *p, size_t offset)
+{
+    size_t n = p->vertex_count, joint_bytes = n * p->influence_count * sizeof(uint16_t);
+    glBufferSubData(GL_ARRAY_BUFFER, (GLintptr)offset, (GLsizeiptr)joint_bytes, p->joints);
+    glBufferSubData(GL_ARRAY_BUFFER, (GLintptr)(offset + joint_bytes),
+                    (GLsizeiptr)(n * p->influence_count * sizeof(float)), p->weights);
+    for (uint32_t set = 0; set < p->influence_count / 4 && set < 2; set++) {
+        glEnableVertexAttribArray(BVI_ATTRIBUTE_JOINTS0 + set);
+        glVertexAttribIPointer(BVI_ATTRIBUTE_JOINTS0 + set, 4, GL_UNSIGNED_SHORT,
+                               (GLsizei)(p->influence_count * sizeof(uint16_t)),
+                               (const void *)(uintptr_t)(offset + 4 * set * sizeof(uint16_t)));
+        glEnableVertexAttribArray(BVI_ATTRIBUTE_WEIGHTS0 + set);
+        glVertexAttribPointer(BVI_ATTRIBUTE_WEIGHTS0 + set, 4, GL_FLOAT, GL_FALSE,
+                              (GLsizei)(p->influence_count * sizeof(float)),
+                              (const void *)(uintptr_t)(offset + joint_bytes + 4 * set * sizeof(float)));
+    }
+}
+
 /* One buffer holds the attribute arrays back to back: positions, normals, tangents, uv0, uv1,
- * colours. */
-static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
+ * colours, then the skin influences where the vertex shader skins. When it deforms, the arrays
+ * are the rest mesh (the pose kept them when it moved the vertices on the CPU). */
+static void upload_primitive(const bvi_primitive *p, bool deform_on_gpu, bvi_gpu_primitive *gpu)
 {
     size_t n = p->vertex_count;
+    bool rest = deform_on_gpu && p->rest_positions;
+    bool influences = deform_on_gpu && p->influence_count && p->joints && p->weights;
     struct {
         const float *data;
         int components;
         GLuint location;
     } attributes[] = {
-        {p->positions, 3, BVI_ATTRIBUTE_POSITION},
-        {p->normals, 3, BVI_ATTRIBUTE_NORMAL},
-        {p->tangents, 4, BVI_ATTRIBUTE_TANGENT},
+        {rest ? p->rest_positions : p->positions, 3, BVI_ATTRIBUTE_POSITION},
+        {rest ? p->rest_normals : p->normals, 3, BVI_ATTRIBUTE_NORMAL},
+        {rest ? p->rest_tangents : p->tangents, 4, BVI_ATTRIBUTE_TANGENT},
         {p->uv0, 2, BVI_ATTRIBUTE_UV0},
         {p->uv1, 2, BVI_ATTRIBUTE_UV1},
         {p->colors, 4, BVI_ATTRIBUTE_COLOR},
@@ -66,12 +124,13 @@ static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
     for (size_t i = 0; i < sizeof attributes / sizeof attributes[0]; i++) {
         total += attributes[i].data ? n * attributes[i].components * sizeof(float) : 0;
     }
+    size_t influence_bytes = influences ? n * p->influence_count * (sizeof(uint16_t) + sizeof(float)) : 0;
 
     glGenVertexArrays(1, &gpu->vertex_array);
     glBindVertexArray(gpu->vertex_array);
     glGenBuffers(1, &gpu->vertex_buffer);
     glBindBuffer(GL_ARRAY_BUFFER, gpu->vertex_buffer);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)total, NULL, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(total + influence_bytes), NULL, GL_STATIC_DRAW);
     size_t offset = 0;
     for (size_t i = 0; i < sizeof attributes / sizeof attributes[0]; i++) {
         if (!attributes[i].data) {
@@ -83,6 +142,9 @@ static void upload_primitive(const bvi_primitive *p, bvi_gpu_primitive *gpu)
         glVertexAttribPointer(attributes[i].location, attributes[i].components, GL_FLOAT, GL_FALSE,
                               0, (const void *)(uintptr_t)offset);
         offset += bytes;
+    }
+    if (influences) {
+        upload_influences(p, offset);
     }
     glGenBuffers(1, &gpu->index_buffer);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu->index_buffer);
@@ -97,14 +159,15 @@ bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, 
 {
     bvi_gpu_primitive *gpu = &scene->gpu->primitives[primitive];
     const bvi_primitive *p = &scene->data.primitives[primitive];
-    if (gpu->uploaded && gpu->revision != p->revision) { /* posed again (bv_scene_pose) */
+    /* Posed again on the CPU (bv_scene_pose): upload again. The shader's rest mesh stays. */
+    if (gpu->uploaded && gpu->revision != p->revision && !scene->data.deform_on_gpu) {
         glDeleteVertexArrays(1, &gpu->vertex_array);
         glDeleteBuffers(1, &gpu->vertex_buffer);
         glDeleteBuffers(1, &gpu->index_buffer);
         gpu->uploaded = false;
     }
     if (!gpu->uploaded) {
-        upload_primitive(p, gpu);
+        upload_primitive(p, scene->data.deform_on_gpu, gpu);
         gpu->revision = p->revision;
         GLenum error = glGetError();
         if (error != GL_NO_ERROR) {
@@ -214,6 +277,95 @@ bv_result bvi_scene_texture(bv_scene *scene, int image_index, bvi_color_space sp
     return BV_SUCCESS;
 }
 
+uint64_t bvi_scene_draw_deform_features(const bv_scene *scene, const bvi_draw *draw)
+{
+    const bvi_primitive *p = &scene->data.primitives[draw->primitive];
+    if (!scene->data.deform_on_gpu) {
+        return 0;
+    }
+    return (draw->joint_count && p->influence_count ? BVI_FEATURE_SKIN : 0) |
+           (draw->weight_count && p->target_count ? BVI_FEATURE_MORPH : 0);
+}
+
+/* A buffer texture over a new buffer of `bytes` (data may be NULL). */
+static void make_buffer_texture(GLenum format, const void *data, size_t bytes, GLuint *buffer, GLuint *texture)
+{
+    glGenBuffers(1, buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, *buffer);
+    glBufferData(GL_TEXTURE_BUFFER, (GLsizeiptr)bytes, data, data ? GL_STATIC_DRAW : GL_STREAM_DRAW);
+    glGenTextures(1, texture);
+    glActiveTexture(GL_TEXTURE0 + BVI_UNIT_UPLOAD);
+    glBindTexture(GL_TEXTURE_BUFFER, *texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, *buffer);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+/* The primitive's morph deltas as shaders/bump.vert reads them: per target and vertex the
+ * POSITION, NORMAL and TANGENT deltas, zero where the target has none and for tangents that
+ * MikkTSpace made (the file's deltas apply to the file's tangents only, as on the CPU). */
+static bv_result make_morph_texture(const bvi_primitive *p, bvi_gpu_primitive *gpu)
+{
+    size_t n = p->vertex_count, bytes = (size_t)p->target_count * n * 9 * sizeof(float);
+    float *texels = bvi_large_alloc(bytes);
+    if (!texels) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "morph targets: out of memory (%zu bytes)", bytes);
+    }
+    bool tangents = p->tangents && !p->tangents_generated;
+    for (uint32_t t = 0; t < p->target_count; t++) {
+        const float *deltas[3] = {p->targets[t].positions, p->targets[t].normals,
+                                  tangents ? p->targets[t].tangents : NULL};
+        for (size_t v = 0; v < n; v++) {
+            for (int a = 0; a < 3; a++) {
+                float *out = &texels[9 * ((size_t)t * n + v) + 3 * a];
+                out[0] = deltas[a] ? deltas[a][3 * v] : 0.0f;
+                out[1] = deltas[a] ? deltas[a][3 * v + 1] : 0.0f;
+                out[2] = deltas[a] ? deltas[a][3 * v + 2] : 0.0f;
+            }
+        }
+    }
+    make_buffer_texture(GL_RGB32F, texels, bytes, &gpu->morph_buffer, &gpu->morph_texture);
+    bvi_large_free(texels);
+    return BV_SUCCESS;
+}
+
+bv_result bvi_scene_bind_deform(bv_scene *scene, const bvi_draw *draw, const bvi_program *program)
+{
+    bvi_scene_gpu *gpu = scene->gpu;
+    const bvi_primitive *p = &scene->data.primitives[draw->primitive];
+    if (program->features & BVI_FEATURE_SKIN) {
+        if (!gpu->joint_texture) {
+            make_buffer_texture(GL_RGBA32F, NULL, 0, &gpu->joint_buffer, &gpu->joint_texture);
+        }
+        glBindBuffer(GL_TEXTURE_BUFFER, gpu->joint_buffer); /* orphaned: the last draw may still read it */
+        glBufferData(GL_TEXTURE_BUFFER, (GLsizeiptr)(draw->joint_count * 16 * sizeof(float)), draw->joint_matrices,
+                     GL_STREAM_DRAW);
+        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        glActiveTexture(GL_TEXTURE0 + BVI_UNIT_JOINTS);
+        glBindTexture(GL_TEXTURE_BUFFER, gpu->joint_texture);
+        if (p->influence_count < 8) { /* no second set: generic attributes are not VAO state */
+            glVertexAttribI4ui(BVI_ATTRIBUTE_JOINTS1, 0, 0, 0, 0);
+            glVertexAttrib4f(BVI_ATTRIBUTE_WEIGHTS1, 0.0f, 0.0f, 0.0f, 0.0f);
+        }
+    }
+    if (program->features & BVI_FEATURE_MORPH) {
+        bvi_gpu_primitive *primitive = &gpu->primitives[draw->primitive];
+        bv_result result = primitive->morph_texture ? BV_SUCCESS : make_morph_texture(p, primitive);
+        if (result != BV_SUCCESS) {
+            return result;
+        }
+        glActiveTexture(GL_TEXTURE0 + BVI_UNIT_MORPH_TARGETS);
+        glBindTexture(GL_TEXTURE_BUFFER, primitive->morph_texture);
+        glUniform1fv(program->u_morph_weights, (GLsizei)p->target_count, draw->morph_weights);
+        glUniform1i(program->u_morph_target_count, (GLint)p->target_count);
+        glUniform1i(program->u_morph_vertex_count, (GLint)p->vertex_count);
+    }
+    GLenum error = glGetError();
+    return error == GL_NO_ERROR ? BV_SUCCESS
+                                : bvi_fail(BV_ERROR_GL, "skinning or morphing draw of primitive %u failed "
+                                           "(GL error 0x%x)", draw->primitive, error);
+}
+
 static void release(bvi_scene_gpu *gpu)
 {
     if (gpu && gpu->context && bvi_context_make_current(gpu->context) == BV_SUCCESS) {
@@ -224,7 +376,11 @@ static void release(bvi_scene_gpu *gpu)
                 glDeleteBuffers(1, &primitive->vertex_buffer);
                 glDeleteBuffers(1, &primitive->index_buffer);
             }
+            glDeleteTextures(1, &primitive->morph_texture);
+            glDeleteBuffers(1, &primitive->morph_buffer);
         }
+        glDeleteTextures(1, &gpu->joint_texture);
+        glDeleteBuffers(1, &gpu->joint_buffer);
         for (uint32_t i = 0; i < gpu->image_count; i++) {
             bvi_gpu_image *image = &gpu->images[i];
             glDeleteTextures(2, image->color);

@@ -12,6 +12,7 @@ typedef struct bvi_gpu_primitive {
     GLuint vertex_array, vertex_buffer, index_buffer;
     bool uploaded;
     uint32_t revision; /* the primitive's (bvi_primitive.revision) when uploaded */
+    GLuint morph_buffer, morph_texture; /* its morph deltas, made on its first morphed draw */
 } bvi_gpu_primitive;
 
 /* One image's textures, each made when first needed, in the colour space or storage format of
@@ -33,12 +34,20 @@ typedef struct bvi_scene_gpu {
     bvi_gpu_primitive *primitives;
     bvi_gpu_image *images;
     bv_render_stats render_stats; /* of the bv_render in progress: its uploads add to it */
+    GLuint joint_buffer, joint_texture; /* the joint matrices of the skinned draw being drawn */
 } bvi_scene_gpu;
 
 /* The scene's GPU half in `context`, made on the first call; a scene renders in the context it
  * was first rendered in. Its render stats start again at zero. */
 bv_result bvi_scene_gpu_begin(bv_scene *scene, bv_context *context, bvi_scene_gpu **out_gpu);
 bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, GLuint *out);
+/* Skinning and morphing in the vertex shader (bvi_scene_data.deform_on_gpu, decided on the
+ * first render): the features a draw adds (BVI_FEATURE_SKIN, BVI_FEATURE_MORPH), and before it
+ * is drawn with `program` (its vertex array bound), its joint matrices, morph deltas and weights
+ * bound. The vertex buffers then hold the rest mesh, uploaded once: a pose changes only these. */
+uint64_t bvi_scene_draw_deform_features(const bv_scene *scene, const bvi_draw *draw);
+bv_result bvi_scene_bind_deform(bv_scene *scene, const bvi_draw *draw, const bvi_program *program);
+
 /* bvi_scene_image_pixels, its decoding counted as texture preparation. */
 bv_result bvi_scene_gpu_image_pixels(bv_scene *scene, int image, const bvi_image **out_image);
 /* A colour texture holding at least the levels from `first_level` down. */
