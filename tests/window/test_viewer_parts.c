@@ -160,11 +160,70 @@ static void test_camera_and_light(void)
     CHECK(d[0] == 0.0f && d[1] == 0.0f && d[2] == 0.0f, "l restores the default light");
 }
 
+/* Playback (viewer_playback.c) through the viewer's keys: play, the clock, the wrap, steps,
+ * scrubs, the animation cycle and the speed, each checked against the time it must reach. */
+static void test_playback(void)
+{
+    bvi_viewer_state s;
+    bvi_viewer_state_init(&s, &(bv_view_desc){0}, false);
+    CHECK(bvi_viewer_key(&s, ' ') == 0, "space does something in a scene without animations");
+    bvi_playback_set_scene(&s.playback, 2, 0.0f, 2.0f);
+    CHECK(!s.playback.posed && s.playback.time == 0.0f, "a new scene is posed before any key");
+    CHECK(bvi_viewer_key(&s, ' ') == (BVI_INPUT_POSE | BVI_INPUT_REDRAW) && s.playback.playing, "space plays");
+    CHECK(bvi_playback_advance(&s.playback, 0.5) && near(s.playback.time, 0.5f), "0.5 s played to %g", s.playback.time);
+    bvi_viewer_key(&s, '+');
+    bvi_playback_advance(&s.playback, 1.0); /* twice the speed: 0.5 + 2 = 2.5, wrapped to 0.5 */
+    CHECK(near(s.playback.time, 0.5f), "x2 for 1 s from 0.5 in a 2 s loop gave %g", s.playback.time);
+    bvi_viewer_key(&s, '-');
+    CHECK(s.playback.speed == 1.0f, "- halves the speed back to 1, not %g", s.playback.speed);
+    bvi_viewer_key(&s, '.');
+    CHECK(!s.playback.playing && near(s.playback.time, 0.5f + BVI_PLAYBACK_STEP_S), ". pauses and steps to %g",
+          s.playback.time);
+    CHECK(!bvi_playback_advance(&s.playback, 1.0), "paused, the clock moved the time");
+    bvi_viewer_key(&s, ',');
+    bvi_viewer_key(&s, ',');
+    CHECK(near(s.playback.time, 0.5f - BVI_PLAYBACK_STEP_S), ", steps back to %g", s.playback.time);
+    bvi_viewer_key(&s, ']');
+    CHECK(near(s.playback.time, 0.7f - BVI_PLAYBACK_STEP_S), "] scrubs a tenth of 2 s to %g", s.playback.time);
+    for (int i = 0; i < 20; i++) {
+        bvi_viewer_key(&s, ']');
+    }
+    CHECK(s.playback.time == 2.0f, "scrubbing stops at the end, not %g", s.playback.time);
+    bvi_viewer_key(&s, '0');
+    CHECK(s.playback.time == 0.0f, "0 goes back to the start");
+    int cycle[4];
+    for (int i = 0; i < 4; i++) {
+        bvi_viewer_key(&s, 'a');
+        cycle[i] = s.playback.animation;
+    }
+    CHECK(cycle[0] == 0 && cycle[1] == 1 && cycle[2] == -1 && cycle[3] == 0, "a cycles all, 0, 1: %d %d %d %d",
+          cycle[0], cycle[1], cycle[2], cycle[3]);
+    bvi_viewer_key(&s, 'A');
+    CHECK(s.playback.animation == -1, "A goes back to all, not %d", s.playback.animation);
+    for (int i = 0; i < 10; i++) {
+        bvi_viewer_key(&s, '+');
+    }
+    CHECK(s.playback.speed == BVI_PLAYBACK_MAX_SPEED, "the speed stops at its limit, not %g", s.playback.speed);
+    bv_pose_desc pose;
+    char name[16];
+    bvi_viewer_key(&s, 'a');
+    bvi_playback_pose(&s.playback, &pose, name);
+    CHECK(pose.time == s.playback.time && strcmp(pose.animation, "0") == 0, "the pose is animation %s at %g",
+          pose.animation, pose.time);
+    char title[256];
+    bvi_viewer_describe(&s, title, sizeof title);
+    CHECK(strstr(title, "anim 0 0.00/2.00 s x16") != NULL, "the title shows the animation and time: %s", title);
+    bvi_playback_set_scene(&s.playback, 0, 0.0f, 0.0f);
+    bvi_viewer_describe(&s, title, sizeof title);
+    CHECK(strstr(title, "anim") == NULL, "a scene without animations shows none: %s", title);
+}
+
 static int test_state(void)
 {
     test_formats_and_toggles();
     test_tangent_cycle();
     test_camera_and_light();
+    test_playback();
     return check_exit_code();
 }
 

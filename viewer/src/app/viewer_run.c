@@ -45,6 +45,7 @@ typedef struct viewer {
     bvi_drag drag;
     double cursor[2];
     double render_ms, frame_ms;
+    double played_at; /* when the playback last moved on (seconds, now_s) */
     char error[400];  /* the last failed load's message, in the title until a load succeeds */
     int next_screenshot;
     bv_result fatal;  /* a failure that ends the loop */
@@ -155,6 +156,20 @@ static bv_result draw(viewer *v, bv_image *out_shown)
     return BV_SUCCESS;
 }
 
+/* The scene at the playback's time, once a key or play has moved it (until then as authored). */
+static void pose_scene(viewer *v)
+{
+    if (!v->scene || !v->state.playback.posed) {
+        return;
+    }
+    char name[16];
+    bv_pose_desc pose;
+    bvi_playback_pose(&v->state.playback, &pose, name);
+    if (bv_scene_pose(v->scene, &pose) != BV_SUCCESS) {
+        viewer_log(v, BV_LOG_WARNING, "error: %s", bv_last_error());
+    }
+}
+
 static bv_result load_scene(const viewer *v, const char *path, bv_scene **out)
 {
     bv_scene_desc desc = v->desc->scene;
@@ -189,6 +204,10 @@ static bv_result open_scene(viewer *v, const char *path, bool keep_camera)
         bv_scene *old = v->scene;
         bvi_viewer_state before = v->state;
         v->scene = scene;
+        bv_scene_info info;
+        bv_scene_get_info(scene, &info);
+        bvi_playback_set_scene(&v->state.playback, info.animation_count, info.animation_start, info.animation_end);
+        pose_scene(v); /* a reload keeps the time */
         if (!keep_camera) {
             int width = 0, height = 0;
             bv_window_get_framebuffer_size(v->window, &width, &height);
@@ -261,6 +280,9 @@ static bv_result save_screenshot(viewer *v, const char *path)
 
 static void apply(viewer *v, unsigned effect)
 {
+    if (effect & BVI_INPUT_POSE) {
+        pose_scene(v);
+    }
     if (effect & BVI_INPUT_REDRAW) {
         v->dirty = true;
     }
@@ -473,6 +495,12 @@ static void run_loop(viewer *v)
             last_poll = now_s();
             check_files(v);
         }
+        double clock = now_s();
+        if (bvi_playback_advance(&v->state.playback, clock - v->played_at)) {
+            pose_scene(v);
+            v->dirty = true; /* so the loop polls instead of waiting: the next frame is due */
+        }
+        v->played_at = clock;
         if (v->dirty && v->fatal == BV_SUCCESS) {
             v->fatal = draw(v, NULL);
         }

@@ -30,6 +30,8 @@ static bool parse_key(const char *text, int *key)
         *key = BVI_KEY_ESCAPE;
     } else if (strcmp(text, "f1") == 0) {
         *key = BVI_KEY_F1;
+    } else if (strcmp(text, "space") == 0) {
+        *key = ' ';
     } else if (strlen(text) == 1 && isgraph((unsigned char)text[0])) {
         *key = (unsigned char)text[0];
     } else {
@@ -94,7 +96,7 @@ static bool parse_step(char *line, bvi_script_step *step, const char **why)
     rest = trim(rest);
     if (strcmp(word, "key") == 0) {
         step->op = BVI_SCRIPT_KEY;
-        *why = "key: expected one character, escape or f1";
+        *why = "key: expected one character, space, escape or f1";
         return parse_key(rest, &step->key);
     }
     if (strcmp(word, "drag") == 0) {

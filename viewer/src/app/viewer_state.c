@@ -35,6 +35,12 @@ static const char help_text[] =
     "  r                    reset the camera\n"
     "  l                    reset the light\n"
     "  s                    save a screenshot (bumpview-NNN.png)\n"
+    "  space                animation: play / pause (the title shows the animation and time)\n"
+    "  , / .                animation: a frame (1/30 s) back / forward, paused\n"
+    "  [ / ]                animation: a tenth of its length back / forward\n"
+    "  a / A                animation: next / previous (all, 0, 1, ...)\n"
+    "  + / -                animation: twice / half the speed\n"
+    "  0                    animation: back to the start\n"
     "  ? or h or F1         this list\n"
     "  q or Escape          quit\n";
 
@@ -77,6 +83,7 @@ void bvi_viewer_state_init(bvi_viewer_state *state, const bv_view_desc *view, bo
                                                                      : BV_NORMAL_FORMAT_RGB8;
     state->tangents = initial_tangents(view, generate_tangents);
     light_angles(view->light_direction, &state->light_azimuth_deg, &state->light_elevation_deg);
+    state->playback = (bvi_playback){.animation = -1, .speed = 1.0f}; /* all animations, paused */
 }
 
 void bvi_viewer_reset_camera(bvi_viewer_state *state, float framed_distance)
@@ -167,7 +174,7 @@ unsigned bvi_viewer_key(bvi_viewer_state *state, uint32_t codepoint)
     case '?':
     case 'h': return BVI_INPUT_HELP;
     case 'q': return BVI_INPUT_QUIT;
-    default: return 0;
+    default: return bvi_playback_key(&state->playback, codepoint) ? BVI_INPUT_POSE | BVI_INPUT_REDRAW : 0;
     }
 }
 
@@ -255,6 +262,10 @@ void bvi_viewer_describe(const bvi_viewer_state *state, char *out, size_t size)
         n += snprintf(out + n, size - (size_t)n, " | green flipped");
     }
     if (view->toksvig && n >= 0 && (size_t)n < size) {
-        snprintf(out + n, size - (size_t)n, " | toksvig");
+        n += snprintf(out + n, size - (size_t)n, " | toksvig");
+    }
+    if (state->playback.animation_count && n >= 0 && (size_t)n + 3 < size) {
+        n += snprintf(out + n, size - (size_t)n, " | ");
+        bvi_playback_describe(&state->playback, out + n, size - (size_t)n);
     }
 }

@@ -4,6 +4,7 @@
 #define BV_VIEWER_STATE_H
 
 #include "bumpview.h"
+#include "viewer_playback.h"
 
 /* Where the tangent frame comes from, in the order the tangent key cycles through. */
 typedef enum bvi_tangent_source {
@@ -30,6 +31,7 @@ enum {
     BVI_INPUT_SCREENSHOT = 1u << 2,
     BVI_INPUT_HELP = 1u << 3,
     BVI_INPUT_QUIT = 1u << 4,
+    BVI_INPUT_POSE = 1u << 5, /* the playback moved: the scene is posed again (bv_scene_pose) */
 };
 
 typedef struct bvi_viewer_state {
@@ -40,6 +42,7 @@ typedef struct bvi_viewer_state {
     bool generate_tangents;      /* what the scene must be loaded with */
     float framed_distance;       /* the orbit distance that frames the scene (reset) */
     float light_azimuth_deg, light_elevation_deg;
+    bvi_playback playback;       /* the animation's time (viewer_playback.h) */
 } bvi_viewer_state;
 
 void bvi_viewer_state_init(bvi_viewer_state *state, const bv_view_desc *view, bool generate_tangents);
