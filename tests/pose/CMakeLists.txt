@@ -26,3 +26,12 @@ add_test(NAME pose.gpu_equals_cpu
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gpu_pose_test.py
                  $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_gpu)
 set_tests_properties(pose.gpu_equals_cpu PROPERTIES SKIP_RETURN_CODE 77)
+
+add_executable(test_gpu_pose test_gpu_pose.c)
+target_compile_options(test_gpu_pose PRIVATE ${BV_WARNINGS})
+target_compile_definitions(test_gpu_pose PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(test_gpu_pose PRIVATE bumpview_core m)
+add_test(NAME pose.gpu_uploads_once
+         COMMAND test_gpu_pose ${BV_ASSETS_DIR}/CesiumMan/glTF-Binary/CesiumMan.glb
+                 ${BV_ASSETS_DIR}/BrainStem/glTF-Draco/BrainStem.gltf
+                 ${BV_ASSETS_DIR}/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb)

@@ -417,6 +417,7 @@ typedef struct bv_render_stats {
     double draw_ms;            /* the draws and the wait for them (llvmpipe compiles its
                                 * rasterizer code for a new shader here, at the first draw) */
     uint32_t texture_levels_uploaded, texture_levels_left_out; /* visible_texture_detail */
+    uint32_t primitives_uploaded; /* vertex buffers made: a pose skinned on the GPU makes none */
 } bv_render_stats;
 bv_result bv_target_get_render_stats(const bv_target *target, bv_render_stats *out_stats);
 

@@ -168,6 +168,7 @@ bv_result bvi_scene_primitive_vertex_array(bv_scene *scene, uint32_t primitive, 
     }
     if (!gpu->uploaded) {
         upload_primitive(p, scene->data.deform_on_gpu, gpu);
+        scene->gpu->render_stats.primitives_uploaded++;
         gpu->revision = p->revision;
         GLenum error = glGetError();
         if (error != GL_NO_ERROR) {
