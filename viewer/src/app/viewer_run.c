@@ -170,6 +170,15 @@ static void pose_scene(viewer *v)
     }
 }
 
+/* The playback told what the scene has, and the scene posed at its time. */
+static void playback_scene(viewer *v)
+{
+    bv_scene_info info;
+    bv_scene_get_info(v->scene, &info);
+    bvi_playback_set_scene(&v->state.playback, info.animation_count, info.animation_start, info.animation_end);
+    pose_scene(v);
+}
+
 static bv_result load_scene(const viewer *v, const char *path, bv_scene **out)
 {
     bv_scene_desc desc = v->desc->scene;
@@ -204,10 +213,7 @@ static bv_result open_scene(viewer *v, const char *path, bool keep_camera)
         bv_scene *old = v->scene;
         bvi_viewer_state before = v->state;
         v->scene = scene;
-        bv_scene_info info;
-        bv_scene_get_info(scene, &info);
-        bvi_playback_set_scene(&v->state.playback, info.animation_count, info.animation_start, info.animation_end);
-        pose_scene(v); /* a reload keeps the time */
+        playback_scene(v); /* a reload keeps the time */
         if (!keep_camera) {
             int width = 0, height = 0;
             bv_window_get_framebuffer_size(v->window, &width, &height);
@@ -552,6 +558,9 @@ bv_result bv_viewer_run(const bv_viewer_desc *desc, bv_viewer_report *out_report
     }
     if (result == BV_SUCCESS) {
         result = load_scene(&v, path, &v.scene);
+        if (result == BV_SUCCESS) {
+            playback_scene(&v);
+        }
     }
     if (result == BV_SUCCESS) {
         bv_window_desc window = desc->window;

@@ -330,6 +330,29 @@ static bv_result make_morph_texture(const bvi_primitive *p, bvi_gpu_primitive *g
     return BV_SUCCESS;
 }
 
+/* The draw's joint matrices into the joint buffer, unless it holds them already: the primitives
+ * of one skinned mesh share them, and a buffer respecified while earlier draws still read it
+ * makes a driver wait or copy (llvmpipe waits). */
+static bv_result hold_joints(bvi_scene_gpu *gpu, const bvi_draw *draw)
+{
+    size_t bytes = (size_t)draw->joint_count * 16 * sizeof(float);
+    if (gpu->joints_held && gpu->joints_held_count == draw->joint_count &&
+        memcmp(gpu->joints_held, draw->joint_matrices, bytes) == 0) {
+        return BV_SUCCESS;
+    }
+    float *held = realloc(gpu->joints_held, bytes);
+    if (!held) {
+        return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "joint matrices: out of memory");
+    }
+    memcpy(held, draw->joint_matrices, bytes);
+    gpu->joints_held = held;
+    gpu->joints_held_count = draw->joint_count;
+    glBindBuffer(GL_TEXTURE_BUFFER, gpu->joint_buffer); /* orphaned: the last draw may still read it */
+    glBufferData(GL_TEXTURE_BUFFER, (GLsizeiptr)bytes, draw->joint_matrices, GL_STREAM_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    return BV_SUCCESS;
+}
+
 bv_result bvi_scene_bind_deform(bv_scene *scene, const bvi_draw *draw, const bvi_program *program)
 {
     bvi_scene_gpu *gpu = scene->gpu;
@@ -338,10 +361,10 @@ bv_result bvi_scene_bind_deform(bv_scene *scene, const bvi_draw *draw, const bvi
         if (!gpu->joint_texture) {
             make_buffer_texture(GL_RGBA32F, NULL, 0, &gpu->joint_buffer, &gpu->joint_texture);
         }
-        glBindBuffer(GL_TEXTURE_BUFFER, gpu->joint_buffer); /* orphaned: the last draw may still read it */
-        glBufferData(GL_TEXTURE_BUFFER, (GLsizeiptr)(draw->joint_count * 16 * sizeof(float)), draw->joint_matrices,
-                     GL_STREAM_DRAW);
-        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        bv_result result = hold_joints(gpu, draw);
+        if (result != BV_SUCCESS) {
+            return result;
+        }
         glActiveTexture(GL_TEXTURE0 + BVI_UNIT_JOINTS);
         glBindTexture(GL_TEXTURE_BUFFER, gpu->joint_texture);
         if (p->influence_count < 8) { /* no second set: generic attributes are not VAO state */
@@ -390,6 +413,7 @@ static void release(bvi_scene_gpu *gpu)
         }
     }
     if (gpu) {
+        free(gpu->joints_held);
         free(gpu->primitives);
         free(gpu->images);
     }

@@ -35,6 +35,8 @@ typedef struct bvi_scene_gpu {
     bvi_gpu_image *images;
     bv_render_stats render_stats; /* of the bv_render in progress: its uploads add to it */
     GLuint joint_buffer, joint_texture; /* the joint matrices of the skinned draw being drawn */
+    float *joints_held;   /* what joint_buffer holds: draws of one skin upload it once a frame */
+    uint32_t joints_held_count;
 } bvi_scene_gpu;
 
 /* The scene's GPU half in `context`, made on the first call; a scene renders in the context it
