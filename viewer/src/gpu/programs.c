@@ -56,6 +56,8 @@ static const struct {
     {BVI_FEATURE_SHEEN, "#define MATERIAL_SHEEN 1\n"},
     {BVI_FEATURE_SHEEN_COLOR_TEXTURE, "#define HAS_SHEEN_COLOR_TEXTURE 1\n"},
     {BVI_FEATURE_SHEEN_ROUGHNESS_TEXTURE, "#define HAS_SHEEN_ROUGHNESS_TEXTURE 1\n"},
+    {BVI_FEATURE_SKIN, "#define SKIN 1\n"},
+    {BVI_FEATURE_MORPH, "#define MORPH 1\n"},
 };
 
 /* By bv_debug_view; lit needs none. */
@@ -231,6 +233,9 @@ static void find_uniforms(bvi_program *program)
     FIND(u_clearcoat_normal_scale);
     FIND(u_sheen_color);
     FIND(u_sheen_roughness);
+    FIND(u_morph_weights);
+    FIND(u_morph_target_count);
+    FIND(u_morph_vertex_count);
 #undef FIND
     /* Samplers never change unit, so they are set once here rather than per draw. */
     static const struct {
@@ -260,6 +265,8 @@ static void find_uniforms(bvi_program *program)
         {"u_clearcoat_normal_texture", BVI_UNIT_CLEARCOAT_NORMAL},
         {"u_sheen_color_texture", BVI_UNIT_SHEEN_COLOR},
         {"u_sheen_roughness_texture", BVI_UNIT_SHEEN_ROUGHNESS},
+        {"u_joints", BVI_UNIT_JOINTS},
+        {"u_morph_targets", BVI_UNIT_MORPH_TARGETS},
     };
     glUseProgram(id);
     for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {

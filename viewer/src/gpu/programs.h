@@ -66,6 +66,10 @@ typedef enum bvi_feature {
 #define BVI_FEATURE_SHEEN BVI_FEATURE_BIT(35)     /* KHR_materials_sheen */
 #define BVI_FEATURE_SHEEN_COLOR_TEXTURE BVI_FEATURE_BIT(36)
 #define BVI_FEATURE_SHEEN_ROUGHNESS_TEXTURE BVI_FEATURE_BIT(37)
+/* Skinning and morphing in the vertex shader (render/scene_gpu.c, shaders/bump.vert): only a
+ * draw that skins or morphs its primitive compiles them. */
+#define BVI_FEATURE_SKIN BVI_FEATURE_BIT(53)
+#define BVI_FEATURE_MORPH BVI_FEATURE_BIT(54)
 /* The debug view (bv_debug_view). */
 #define BVI_FEATURE_VIEW_SHIFT 48
 #define BVI_FEATURE_VIEW_MASK ((uint64_t)15 << BVI_FEATURE_VIEW_SHIFT)
@@ -105,6 +109,9 @@ enum {
     /* Uploads bind (and unbind) through this unit, which no shader samples, so that making a
      * texture never disturbs the bindings of the draw being set up. */
     BVI_UNIT_UPLOAD = 23,
+    /* The vertex stage's buffer textures: joint matrices and morph-target deltas. */
+    BVI_UNIT_JOINTS = 24,
+    BVI_UNIT_MORPH_TARGETS = 25,
 };
 
 /* Vertex attribute locations, as in shaders/bump.vert. */
@@ -115,7 +122,16 @@ enum {
     BVI_ATTRIBUTE_UV0,
     BVI_ATTRIBUTE_UV1,
     BVI_ATTRIBUTE_COLOR,
+    BVI_ATTRIBUTE_JOINTS0, /* JOINTS_n as unsigned integers, WEIGHTS_n as floats, 4 each */
+    BVI_ATTRIBUTE_JOINTS1,
+    BVI_ATTRIBUTE_WEIGHTS0,
+    BVI_ATTRIBUTE_WEIGHTS1,
 };
+
+/* What the vertex shader deforms: joint influences per vertex (two JOINTS_n/WEIGHTS_n sets) and
+ * morph targets per draw (weights in a uniform array). More, and the scene is posed on the CPU. */
+#define BVI_GPU_MAX_INFLUENCES 8
+#define BVI_GPU_MAX_MORPH_TARGETS 64
 
 #define BVI_MAX_LIGHTS 8
 
@@ -138,6 +154,8 @@ typedef struct bvi_program {
     /* The coat layers (render/layer_uniforms_coat.c). */
     GLint u_ior, u_specular_factor, u_specular_color_factor, u_clearcoat_factor;
     GLint u_clearcoat_roughness, u_clearcoat_normal_scale, u_sheen_color, u_sheen_roughness;
+    /* Skinning and morphing (BVI_FEATURE_SKIN, BVI_FEATURE_MORPH). */
+    GLint u_morph_weights, u_morph_target_count, u_morph_vertex_count;
 } bvi_program;
 
 /* One shader stage from its source parts (the #version line first), or 0 with the log in
