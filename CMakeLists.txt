@@ -77,6 +77,7 @@ add_library(bumpview_glue OBJECT
     third_party_glue/gltf_fs.cpp
     third_party_glue/gltf_layers_lightpath.cpp
     third_party_glue/gltf_layers_coat.cpp
+    third_party_glue/gltf_variants.cpp
     third_party_glue/gltf_load.cpp
     third_party_glue/gltf_precheck.cpp
     third_party_glue/gltf_ranges.cpp

@@ -257,6 +257,19 @@ std::string base_name(const std::string &asset)
     return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+// "variant" (KHR_materials_variants): a name or an index; "" when not given.
+std::string variant_of(const json &entry, const json &defaults)
+{
+    const json *variant = lookup(entry, defaults, "variant");
+    if (!variant) {
+        return "";
+    }
+    if (!variant->is_string() && !variant->is_number_unsigned()) {
+        throw bad_job("\"variant\" must be a variant's name or index");
+    }
+    return variant->is_string() ? variant->get<std::string>() : std::to_string(variant->get<uint64_t>());
+}
+
 // "time" (seconds, one or a list) and "animation" (all, an index or a name): each job of the
 // entry posed at each time, "{time}" in its output (else "-tT" before the extension) and its name
 // telling them apart. `first` is the entry's first job.
@@ -295,6 +308,7 @@ void expand_times(const json &entry, const json &defaults, size_t first, std::ve
             job.asset = base.asset ? copy_string(base.asset) : nullptr;
             job.reference = base.reference ? copy_string(base.reference) : nullptr;
             job.environment = base.environment ? copy_string(base.environment) : nullptr;
+            job.variant = base.variant ? copy_string(base.variant) : nullptr;
             job.error = nullptr;
             job.timed = true;
             job.time = float(time.get<double>());
@@ -323,6 +337,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
     if (!(samples >= 0.0 && samples <= 64.0 && samples == double(int(samples)))) {
         throw bad_job("\"samples\" must be a whole number from 1 to 64 (0: the default, 4)");
     }
+    std::string variant = variant_of(entry, defaults);
     bv_view_desc base = {};
     base.visible_texture_detail = true; // each job is one view at one size
     base.camera = parse_camera(entry, defaults);
@@ -361,6 +376,7 @@ void expand_entry(const json &entry, const json &defaults, const std::string &fo
                     job.samples = int(samples);
                     job.lighting = lighting.kind;
                     job.environment = lighting.path.empty() ? nullptr : copy_string(lighting.path);
+                    job.variant = variant.empty() ? nullptr : copy_string(variant);
                     jobs.push_back(job);
                 }
             }

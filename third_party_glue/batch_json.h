@@ -52,6 +52,7 @@ inline void free_job(bvi_batch_job &job)
     std::free(job.environment);
     std::free(job.error);
     std::free(job.animation);
+    std::free(job.variant);
     job = bvi_batch_job{};
 }
 

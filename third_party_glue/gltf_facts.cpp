@@ -3,6 +3,7 @@
 
 #include "gltf_accessor.h"
 #include "gltf_shared.h"
+#include "gltf_variants.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -164,6 +165,7 @@ void collect(const tinygltf::Model &model, const bvi_reach &reach, bvi_gltf_fact
     out.cameras = uint32_t(model.cameras.size());
     out.lights = uint32_t(model.lights.size());
     list_extensions(model, reach, out);
+    bvi_collect_variant_facts(model, out);
     const std::vector<bvi_primitive_source> &sources = *reach.primitive_sources;
     out.primitive_sources = new_array<bvi_primitive_source>(sources.size());
     std::copy(sources.begin(), sources.end(), out.primitive_sources);
@@ -204,6 +206,11 @@ extern "C" void bvi_gltf_facts_free(bvi_gltf_facts *facts)
     for (uint32_t i = 0; facts->extensions && i < facts->extension_count; i++) {
         std::free(facts->extensions[i].name);
     }
+    for (uint32_t i = 0; facts->variants && i < facts->variant_count; i++) {
+        std::free(facts->variants[i].name);
+        std::free(facts->variants[i].primitives);
+    }
+    std::free(facts->variants);
     std::free(facts->version);
     std::free(facts->generator);
     std::free(facts->images);

@@ -12,6 +12,7 @@
 #include "gltf_precheck.h"
 #include "gltf_ranges.h"
 #include "gltf_rewrite.h"
+#include "gltf_variants.h"
 #include "image_decode.h"
 #include "tinygltf_config.h"
 
@@ -49,6 +50,7 @@ const char *const supported_extensions[] = {
     "KHR_materials_iridescence", "KHR_materials_anisotropy",
     // The coat layers (gltf_layers_coat.cpp).
     "KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_sheen",
+    "KHR_materials_variants", // gltf_variants.cpp
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since)
@@ -517,7 +519,10 @@ private:
                            "scene " + std::to_string(scene) + " does not exist (the file has " +
                                std::to_string(model_.scenes.size()) + ")");
         }
-        bv_result result = check_node_graph();
+        bv_result result = choose_variant();
+        if (result == BV_SUCCESS) {
+            result = check_node_graph();
+        }
         if (result != BV_SUCCESS) {
             return result;
         }
@@ -915,20 +920,45 @@ private:
 
     // ---- materials and textures ----------------------------------------------------------
 
+    // KHR_materials_variants: the variant the caller names, by name or index; a usage error
+    // listing the file's variants when it names none of them.
+    bv_result choose_variant()
+    {
+        variant_ = -1;
+        if (!options_.variant) {
+            return BV_SUCCESS;
+        }
+        std::vector<std::string> names = bvi_variant_names(model_);
+        variant_ = bvi_variant_find(names, options_.variant);
+        if (variant_ >= 0) {
+            return BV_SUCCESS;
+        }
+        std::string list;
+        for (size_t i = 0; i < names.size(); i++) {
+            list += (i ? ", " : "") + std::to_string(i) + " \"" + bvi_printable(names[i]) + "\"";
+        }
+        return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: --variant: no variant '%s' (%s%s)", file_.c_str(),
+                        bvi_printable(options_.variant).c_str(), names.empty() ? "the file has no variants" : "the file's variants: ",
+                        list.c_str());
+    }
+
     bv_result convert_material_of(const tinygltf::Primitive &source, const std::string &where,
                                   bvi_primitive &out)
     {
         out.material = -1; // the default material
-        if (source.material < 0) {
+        int chosen = variant_ >= 0 ? bvi_variant_material(source, variant_) : -1;
+        int index = chosen >= 0 ? chosen : source.material;
+        if (index < 0) {
             return BV_SUCCESS;
         }
-        if (size_t(source.material) >= model_.materials.size()) {
-            return invalid(where + ".material", "material " + std::to_string(source.material) + " does not exist");
+        if (size_t(index) >= model_.materials.size()) {
+            return invalid(where + (chosen >= 0 ? ".extensions.KHR_materials_variants.mappings" : ".material"),
+                           "material " + std::to_string(index) + " does not exist");
         }
-        int &mapped = material_map_[size_t(source.material)];
+        int &mapped = material_map_[size_t(index)];
         if (mapped < 0) {
             bvi_material material = bvi_material_default();
-            bv_result result = convert_material(source.material, material);
+            bv_result result = convert_material(index, material);
             if (result != BV_SUCCESS) {
                 return result;
             }
@@ -1307,6 +1337,7 @@ private:
     std::vector<json_buffer> json_buffers_;
     std::vector<bvi_draco_primitive> draco_;
     tinygltf::Model model_;
+    int variant_ = -1; // KHR_materials_variants: the chosen variant, -1: default materials
     std::vector<int> parent_;
     std::vector<bool> node_reached_, mesh_converted_, accessor_used_, texture_reached_;
     std::vector<bvi_primitive_source> primitive_sources_;

@@ -27,6 +27,7 @@ typedef struct bvi_load_options {
     /* Keep each image's encoded bytes (bvi_image.encoded), so that its pixels can be dropped
      * after an upload and decoded again if needed (bv_scene_desc.drop_decoded_images). */
     bool keep_encoded_images;
+    const char *variant; /* KHR_materials_variants: a name or index; NULL: default materials */
 } bvi_load_options;
 
 /* Loads a .gltf or .glb file (gltf_load.cpp) into `out`, converting only what the drawn scene
@@ -63,6 +64,7 @@ typedef struct bvi_batch_job {
     bool timed;        /* "time" or "animation" given: posed (bv_scene_pose), else as authored */
     float time;
     char *animation;   /* NULL: all */
+    char *variant;     /* KHR_materials_variants, a name or index; NULL: default materials */
 } bvi_batch_job;
 
 /* A scenario that was not turned into a job, and why (a model not at hand). */

@@ -90,3 +90,12 @@ target_include_directories(test_coat_layers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
 foreach(case clearcoat clearcoat_normal sheen ior specular)
     add_test(NAME render.coat_${case} COMMAND test_coat_layers ${case} ${BV_ASSETS_DIR} ${BV_RENDER_OUT})
 endforeach()
+
+# KHR_materials_variants, EXT_mesh_gpu_instancing and the points and lines modes, on the shared
+# SheenChair, SimpleInstancing and MeshPrimitiveModes (scene_rest_test.py says what each checks).
+foreach(case variants)
+    add_test(NAME render.scene_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scene_rest_test.py ${case}
+                     $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene_rest)
+    set_tests_properties(render.scene_${case} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()

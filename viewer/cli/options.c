@@ -424,6 +424,10 @@ const bvc_option bvc_loading_options[] = {
     {.name = "--max-image-size", .value = "PIXELS", .parse = image_size_value,
      .offset = offsetof(bv_scene_desc, max_image_side), .min = 1, .max = 1 << 20,
      .help = "largest image side decoded (default 16384)"},
+    {.name = "--variant", .value = "NAME|INDEX", .parse = bvc_store_string,
+     .offset = offsetof(bv_scene_desc, variant),
+     .help = "KHR_materials_variants: draw the variant's materials (by name, else index; "
+             "'bumpview inspect' lists them) instead of each primitive's default"},
 };
 const int bvc_loading_option_count = BVC_COUNT_OF(bvc_loading_options);
 

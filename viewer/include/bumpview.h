@@ -120,6 +120,10 @@ typedef struct bv_scene_desc {
      * if a later render needs it: for a scene rendered once (the shot command) this saves the
      * memory of every decoded image, and a re-upload costs a decode. */
     bool drop_decoded_images;
+    /* KHR_materials_variants: the variant whose materials the primitives take, by name or
+     * index ("0"); NULL: each primitive's default material. A name the file lacks is
+     * BV_ERROR_INVALID_ARGUMENT, its message listing the file's variants. */
+    const char *variant;
     bv_log_fn log;             /* warnings while loading; NULL: to stderr */
     void *log_user_data;
 } bv_scene_desc;
@@ -823,6 +827,17 @@ typedef struct bv_inspect_extension {
     const char *effect;        /* what ignoring it means for the render; "" when supported */
 } bv_inspect_extension;
 
+/* A KHR_materials_variants variant and the primitives whose material it sets. */
+typedef struct bv_inspect_variant_mapping {
+    int mesh, primitive, material; /* the file's indices */
+} bv_inspect_variant_mapping;
+
+typedef struct bv_inspect_variant {
+    const char *name;
+    bv_inspect_variant_mapping *primitives;
+    uint32_t primitive_count;
+} bv_inspect_variant;
+
 typedef struct bv_inspect_report {
     const char *path;
     const char *version, *generator; /* the file's asset.version and asset.generator */
@@ -842,6 +857,8 @@ typedef struct bv_inspect_report {
     uint32_t skin_count;
     bv_inspect_extension *extensions;   /* extensionsUsed and extensionsRequired */
     uint32_t extension_count;
+    bv_inspect_variant *variants;       /* KHR_materials_variants (--variant), in file order */
+    uint32_t variant_count;
     bv_finding *findings;               /* warnings first, then notes, each in file order */
     uint32_t finding_count, warning_count, note_count;
     const char **load_messages;         /* the loader's own warnings, as it logged them */

@@ -29,6 +29,7 @@ typedef struct job_result {
 
 typedef struct loaded_scene {
     const char *asset; /* NULL: the sample */
+    const char *variant; /* NULL: default materials */
     bv_scene *scene;
     double load_ms;
     char error[512];
@@ -126,19 +127,20 @@ static bool same_asset(const char *a, const char *b)
 }
 
 /* The asset's scene, loaded on first use; *fresh says whether this call loaded it. */
-static loaded_scene *scene_for(batch_state *state, const char *asset, bool *fresh)
+static loaded_scene *scene_for(batch_state *state, const char *asset, const char *variant, bool *fresh)
 {
     *fresh = false;
     for (uint32_t i = 0; i < state->scene_count; i++) {
-        if (same_asset(state->scenes[i].asset, asset)) {
+        if (same_asset(state->scenes[i].asset, asset) && same_asset(state->scenes[i].variant, variant)) {
             return &state->scenes[i];
         }
     }
     *fresh = true;
     loaded_scene *loaded = &state->scenes[state->scene_count++];
-    *loaded = (loaded_scene){.asset = asset};
+    *loaded = (loaded_scene){.asset = asset, .variant = variant};
     double started = bvi_now_ms();
-    bv_scene_desc desc = {.path = asset, .log = state->desc->log, .log_user_data = state->desc->log_user_data};
+    bv_scene_desc desc = {.path = asset, .variant = variant, .log = state->desc->log,
+                          .log_user_data = state->desc->log_user_data};
     if (bv_scene_create(&desc, &loaded->scene) != BV_SUCCESS) {
         snprintf(loaded->error, sizeof loaded->error, "%s", bv_last_error());
         loaded->scene = NULL;
@@ -247,7 +249,7 @@ static bool render_job(batch_state *state, uint32_t index, finish_work *work)
         return false;
     }
     bool first_load;
-    loaded_scene *loaded = scene_for(state, job->asset, &first_load);
+    loaded_scene *loaded = scene_for(state, job->asset, job->variant, &first_load);
     result->load_ms = first_load ? loaded->load_ms : 0.0;
     if (!loaded->scene) {
         result->status = JOB_FAILED;

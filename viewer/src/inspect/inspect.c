@@ -232,6 +232,25 @@ static void list_extensions(inspection *in)
     }
 }
 
+/* KHR_materials_variants: what --variant can pick, and what each changes. */
+static void list_variants(inspection *in)
+{
+    bv_inspect_report *r = &in->owner->report;
+    r->variants = bvi_inspect_alloc(in->owner, in->facts.variant_count * sizeof *r->variants);
+    for (uint32_t i = 0; r->variants && i < in->facts.variant_count; i++) {
+        const bvi_variant_facts *f = &in->facts.variants[i];
+        bv_inspect_variant *v = &r->variants[i];
+        *v = (bv_inspect_variant){.name = bvi_inspect_printf(in->owner, "%s", f->name)};
+        v->primitives = bvi_inspect_alloc(in->owner, f->primitive_count * sizeof *v->primitives);
+        for (uint32_t k = 0; v->primitives && k < f->primitive_count; k++) {
+            v->primitives[k] = (bv_inspect_variant_mapping){f->primitives[k].mesh, f->primitives[k].primitive,
+                                                            f->primitives[k].material};
+            v->primitive_count++;
+        }
+        r->variant_count++;
+    }
+}
+
 static void describe_file(inspection *in, const char *path)
 {
     bv_inspect_report *r = &in->owner->report;
@@ -289,6 +308,7 @@ bv_result bv_inspect_file(const bv_inspect_desc *desc, bv_inspect_report **out_r
         describe_file(&in, desc->scene.path);
         count_all(&in);
         list_extensions(&in);
+        list_variants(&in);
         result = inspect_images(&in);
     }
     if (result == BV_SUCCESS) {

@@ -13,7 +13,6 @@ static const known_extension known[] = {
                                            "paper render opaque"},
     {"KHR_materials_pbrSpecularGlossiness", "drawn with the material's metallic-roughness values "
                                             "(or glTF's defaults), not its specular-glossiness ones"},
-    {"KHR_materials_variants", "only each primitive's default material is drawn"},
     {"KHR_texture_basisu", "KTX2 textures are not read: materials use the fallback image, if any"},
     {"EXT_texture_webp", "WebP textures are not read: materials use the fallback image, if any"},
     {"EXT_texture_avif", "AVIF textures are not read: materials use the fallback image, if any"},

@@ -140,6 +140,19 @@ static void json_extension(FILE *out, const bv_inspect_extension *e)
     fprintf(out, "}");
 }
 
+static void json_variant(FILE *out, const bv_inspect_variant *v)
+{
+    fprintf(out, "    {\"name\": ");
+    bvi_json_string(out, v->name);
+    fprintf(out, ", \"primitives\": [");
+    for (uint32_t k = 0; k < v->primitive_count; k++) {
+        const bv_inspect_variant_mapping *m = &v->primitives[k];
+        fprintf(out, "%s{\"mesh\": %d, \"primitive\": %d, \"material\": %d}", k ? ", " : "", m->mesh,
+                m->primitive, m->material);
+    }
+    fprintf(out, "]}");
+}
+
 static void json_finding(FILE *out, const bv_finding *f)
 {
     fprintf(out, "    {\"severity\": \"%s\", \"code\": \"%s\", \"subject\": ",
@@ -178,6 +191,7 @@ void bvi_inspect_write_json(FILE *out, const bv_inspect_report *r)
     JSON_LIST(out, "animations", r->animations, r->animation_count, json_animation);
     JSON_LIST(out, "skins", r->skins, r->skin_count, json_skin);
     JSON_LIST(out, "extensions", r->extensions, r->extension_count, json_extension);
+    JSON_LIST(out, "variants", r->variants, r->variant_count, json_variant);
     JSON_LIST(out, "findings", r->findings, r->finding_count, json_finding);
     fprintf(out, "  \"load_messages\": [");
     for (uint32_t i = 0; i < r->load_message_count; i++) {

@@ -118,6 +118,24 @@ static void text_primitive(FILE *out, const bv_inspect_primitive *p, float thres
     }
 }
 
+/* "  1 \"Mango Velvet\": meshes[0].primitives[0] -> materials[2], ..." per variant. */
+static void text_variants(FILE *out, const bv_inspect_report *r)
+{
+    if (r->variant_count) {
+        fprintf(out, "\nvariants (--variant NAME|INDEX)\n");
+    }
+    for (uint32_t i = 0; i < r->variant_count; i++) {
+        const bv_inspect_variant *v = &r->variants[i];
+        fprintf(out, "  %u \"%s\": %u primitive%s", i, v->name, v->primitive_count, v->primitive_count == 1 ? "" : "s");
+        for (uint32_t k = 0; k < v->primitive_count; k++) {
+            const bv_inspect_variant_mapping *m = &v->primitives[k];
+            fprintf(out, "%s meshes[%d].primitives[%d] -> materials[%d]", k ? "," : ":", m->mesh, m->primitive,
+                    m->material);
+        }
+        fprintf(out, "\n");
+    }
+}
+
 static void text_animations(FILE *out, const bv_inspect_report *r)
 {
     if (r->animation_count) {
@@ -187,6 +205,7 @@ void bvi_inspect_write_text(FILE *out, const bv_inspect_report *r)
         fprintf(out, "  %s%s: %s%s\n", e->name, e->required ? " (required)" : "",
                 e->supported ? "supported" : "ignored: ", e->effect);
     }
+    text_variants(out, r);
     if (r->load_message_count) {
         fprintf(out, "\nloader messages\n");
     }

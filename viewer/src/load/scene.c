@@ -37,6 +37,7 @@ bv_result bvi_scene_data_load(const bv_scene_desc *desc, bvi_scene_data *data,
         .facts = facts,
         .normal_map_pixels_only = facts != NULL,
         .keep_encoded_images = desc->drop_decoded_images,
+        .variant = desc->variant,
     };
     if (desc->override_scene && desc->scene < 0) {
         return bvi_fail(BV_ERROR_INVALID_ARGUMENT, "%s: scene %d does not exist", desc->path,

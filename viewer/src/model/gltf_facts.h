@@ -38,6 +38,18 @@ typedef struct bvi_extension_facts {
     bool required, supported;
 } bvi_extension_facts;
 
+/* A primitive whose material a KHR_materials_variants variant sets (the file's indices). */
+typedef struct bvi_variant_mapping {
+    int mesh, primitive, material;
+} bvi_variant_mapping;
+
+/* A variant: its name and the primitives whose material it changes. */
+typedef struct bvi_variant_facts {
+    char *name;
+    uint32_t primitive_count;
+    bvi_variant_mapping *primitives;
+} bvi_variant_facts;
+
 /* Where a primitive of bvi_scene_data came from. */
 typedef struct bvi_primitive_source {
     int mesh, primitive;
@@ -63,6 +75,8 @@ typedef struct bvi_gltf_facts {
     uint32_t primitive_source_count;
     int *material_sources;                   /* one per bvi_scene_data material: its file index */
     uint32_t material_source_count;
+    bvi_variant_facts *variants;             /* KHR_materials_variants, in the file's order */
+    uint32_t variant_count;
 } bvi_gltf_facts;
 
 void bvi_gltf_facts_free(bvi_gltf_facts *facts);
