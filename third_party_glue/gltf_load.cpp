@@ -51,6 +51,7 @@ const char *const supported_extensions[] = {
     // The coat layers (gltf_layers_coat.cpp).
     "KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_sheen",
     "KHR_materials_variants", // gltf_variants.cpp
+    "EXT_mesh_gpu_instancing", // a draw per instance (visit_node)
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point since)
@@ -105,6 +106,8 @@ mat4 multiply(const mat4 &a, const mat4 &b)
     return r;
 }
 
+mat4 trs(const double t[3], const double q[4], const double s[3]);
+
 // glTF 3.5.3: local = T * R * S, or the matrix when given.
 mat4 local_transform(const tinygltf::Node &node)
 {
@@ -117,6 +120,12 @@ mat4 local_transform(const tinygltf::Node &node)
     if (node.translation.size() == 3) std::copy(node.translation.begin(), node.translation.end(), t);
     if (node.rotation.size() == 4) std::copy(node.rotation.begin(), node.rotation.end(), q);
     if (node.scale.size() == 3) std::copy(node.scale.begin(), node.scale.end(), s);
+    return trs(t, q, s);
+}
+
+mat4 trs(const double t[3], const double q[4], const double s[3])
+{
+    mat4 r = identity();
     double x = q[0], y = q[1], z = q[2], w = q[3];
     double rotation[9] = {
         1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),
@@ -635,12 +644,26 @@ private:
             if (result != BV_SUCCESS) {
                 return result;
             }
+            std::vector<mat4> instances;
+            bool instanced = false;
+            result = read_instances(where, node, instances, instanced);
+            if (result != BV_SUCCESS) {
+                return result;
+            }
             for (uint32_t primitive : mesh_primitives_[size_t(node.mesh)]) {
                 bvi_draw draw{};
                 draw.primitive = primitive;
                 draw.node = index;
                 store_matrix(world, draw.world);
-                draws_.push_back(draw);
+                if (!instanced) {
+                    draws_.push_back(draw);
+                }
+                for (const mat4 &instance : instances) {
+                    draw.instanced = true;
+                    store_matrix(instance, draw.instance);
+                    store_matrix(multiply(world, instance), draw.world);
+                    draws_.push_back(draw);
+                }
             }
         }
         if (node.camera >= 0) {
@@ -657,6 +680,53 @@ private:
                                "light " + std::to_string(light_index) + " does not exist");
             }
             add_light(model_.lights[size_t(light_index)], world);
+        }
+        return BV_SUCCESS;
+    }
+
+    // EXT_mesh_gpu_instancing: each instance's T * R * S from the TRANSLATION, ROTATION and
+    // SCALE accessors (all of one count; an absent one is the identity). The node then draws its
+    // mesh once per instance, with world = node world * instance, and never on its own.
+    bv_result read_instances(const std::string &where, const tinygltf::Node &node, std::vector<mat4> &out,
+                             bool &instanced)
+    {
+        auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+        if (ext == node.extensions.end() || !ext->second.Has("attributes")) {
+            return BV_SUCCESS;
+        }
+        instanced = true;
+        const tinygltf::Value &attributes = ext->second.Get("attributes");
+        const char *names[3] = {"TRANSLATION", "ROTATION", "SCALE"};
+        const int components[3] = {3, 4, 3};
+        std::vector<float> values[3];
+        size_t count = SIZE_MAX;
+        for (int a = 0; a < 3; a++) {
+            if (!attributes.Has(names[a])) {
+                continue;
+            }
+            std::string at = where + ".extensions.EXT_mesh_gpu_instancing.attributes." + names[a];
+            int accessor = attributes.Get(names[a]).GetNumberAsInt(), have = 0;
+            std::string error;
+            if (accessor < 0 || size_t(accessor) >= model_.accessors.size()) {
+                return invalid(at, "accessor " + std::to_string(accessor) + " does not exist");
+            }
+            if (!bvi_read_float_accessor(model_, accessor, components[a], 0, options_.max_buffer_bytes, values[a],
+                                         have, error)) {
+                return invalid(at, error);
+            }
+            accessor_used_[size_t(accessor)] = true;
+            size_t n = values[a].size() / size_t(components[a]);
+            if (count != SIZE_MAX && n != count) {
+                return invalid(at, std::to_string(n) + " instances where another attribute has " + std::to_string(count));
+            }
+            count = n;
+        }
+        for (size_t i = 0; count != SIZE_MAX && i < count; i++) {
+            double t[3] = {0, 0, 0}, q[4] = {0, 0, 0, 1}, s[3] = {1, 1, 1};
+            for (int c = 0; c < 3 && !values[0].empty(); c++) t[c] = values[0][3 * i + size_t(c)];
+            for (int c = 0; c < 4 && !values[1].empty(); c++) q[c] = values[1][4 * i + size_t(c)];
+            for (int c = 0; c < 3 && !values[2].empty(); c++) s[c] = values[2][3 * i + size_t(c)];
+            out.push_back(trs(t, q, s));
         }
         return BV_SUCCESS;
     }

@@ -18,7 +18,6 @@ static const known_extension known[] = {
     {"EXT_texture_avif", "AVIF textures are not read: materials use the fallback image, if any"},
     {"EXT_meshopt_compression", "meshopt-compressed buffers are not decoded: only the fallback "
                                 "data, if any, is drawn"},
-    {"EXT_mesh_gpu_instancing", "instances are not drawn: each node draws its mesh once"},
     {"KHR_animation_pointer", "animations are not played (bumpview draws no animation)"},
     {"KHR_xmp_json_ld", "metadata only: no effect on the render"},
     {"KHR_xmp", "metadata only: no effect on the render"},

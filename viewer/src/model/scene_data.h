@@ -149,6 +149,9 @@ typedef struct bvi_draw {
     uint32_t primitive;
     float world[16]; /* column-major */
     int node;        /* the node that draws it (bvi_scene_data.nodes); -1: none (the sample) */
+    /* EXT_mesh_gpu_instancing: one draw per instance, world = the node's world * instance. */
+    bool instanced;
+    float instance[16]; /* column-major */
     /* What the last pose gave this draw to deform its primitive with (pose/), owned by the draw,
      * so that the vertex shader can skin and morph the rest mesh: the skin's joint matrices (16
      * floats each) and the node's morph weights. 0 and NULL when the draw neither skins nor

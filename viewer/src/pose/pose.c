@@ -4,6 +4,7 @@
 #include "node_pose.h"
 #include "skin.h"
 #include "util/error.h"
+#include "util/math3d.h"
 
 #include <ctype.h>
 #include <stdlib.h>
@@ -119,6 +120,9 @@ static bv_result pose_draw(pose_pass *pass, bvi_draw *draw)
     const bvi_node *node = &data->nodes[draw->node];
     const float *world = &pass->nodes.world[16 * draw->node];
     memcpy(draw->world, world, 16 * sizeof(float)); /* as authored too: a NULL pose undoes a timed one */
+    if (draw->instanced) { /* EXT_mesh_gpu_instancing: the instance's transform, then the node's */
+        bvi_mat4_multiply(world, draw->instance, draw->world);
+    }
     bvi_primitive *p = &data->primitives[draw->primitive];
     bool skinned = node->skin >= 0 && p->influence_count;
     bool morphed = p->target_count && node->weight_count == p->target_count;
