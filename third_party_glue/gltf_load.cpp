@@ -895,9 +895,8 @@ private:
                                 bvi_primitive &out, bool &skipped)
     {
         int mode = source.mode < 0 ? TINYGLTF_MODE_TRIANGLES : source.mode;
-        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-            mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-            warn(where + ": points and lines (mode " + std::to_string(mode) + ") are not drawn");
+        if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN) {
+            warn(where + ": mode " + std::to_string(mode) + " is not one of glTF's; not drawn");
             skipped = true;
             return BV_SUCCESS;
         }
@@ -955,11 +954,18 @@ private:
                 indices[i] = i;
             }
         }
-        std::vector<uint32_t> triangles = to_triangle_list(indices, mode);
-        if (triangles.size() % 3 != 0) {
-            warn(where + ": " + std::to_string(triangles.size()) +
-                 " indices is not a whole number of triangles; the rest is dropped");
-            triangles.resize(triangles.size() - triangles.size() % 3);
+        out.mode = mode == TINYGLTF_MODE_POINTS ? BVI_MODE_POINTS
+                   : mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP || mode == TINYGLTF_MODE_LINE_STRIP
+                       ? BVI_MODE_LINES
+                       : BVI_MODE_TRIANGLES;
+        std::vector<uint32_t> triangles = out.mode == BVI_MODE_LINES       ? to_line_list(indices, mode)
+                                          : out.mode == BVI_MODE_TRIANGLES ? to_triangle_list(indices, mode)
+                                                                           : std::move(indices);
+        size_t per = out.mode == BVI_MODE_TRIANGLES ? 3 : out.mode == BVI_MODE_LINES ? 2 : 1;
+        if (triangles.size() % per != 0) {
+            warn(where + ": " + std::to_string(triangles.size()) + " indices is not a whole number of " +
+                 (per == 3 ? "triangles" : "lines") + "; the rest is dropped");
+            triangles.resize(triangles.size() - triangles.size() % per);
         }
         out.index_count = uint32_t(triangles.size());
         out.indices = copy_to_c(triangles);
@@ -967,6 +973,22 @@ private:
             return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", file_.c_str());
         }
         return BV_SUCCESS;
+    }
+
+    // glTF 3.7.2.1: a strip joins each index to the next, a loop its last back to its first.
+    static std::vector<uint32_t> to_line_list(std::vector<uint32_t> &indices, int mode)
+    {
+        if (mode == TINYGLTF_MODE_LINE) {
+            return std::move(indices);
+        }
+        std::vector<uint32_t> list;
+        for (size_t i = 1; i < indices.size(); i++) {
+            list.insert(list.end(), {indices[i - 1], indices[i]});
+        }
+        if (mode == TINYGLTF_MODE_LINE_LOOP && indices.size() > 2) {
+            list.insert(list.end(), {indices.back(), indices.front()});
+        }
+        return list;
     }
 
     // glTF 3.7.2.2: strips alternate their winding; fans share their first vertex.

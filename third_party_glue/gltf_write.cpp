@@ -199,7 +199,9 @@ private:
     void add_mesh(const bvi_primitive &p)
     {
         tinygltf::Primitive out;
-        out.mode = TINYGLTF_MODE_TRIANGLES;
+        out.mode = p.mode == BVI_MODE_POINTS  ? TINYGLTF_MODE_POINTS
+                   : p.mode == BVI_MODE_LINES ? TINYGLTF_MODE_LINE
+                                              : TINYGLTF_MODE_TRIANGLES;
         out.material = p.material;
         const int array = TINYGLTF_TARGET_ARRAY_BUFFER;
         const int f = TINYGLTF_COMPONENT_TYPE_FLOAT;

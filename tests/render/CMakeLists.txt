@@ -93,7 +93,7 @@ endforeach()
 
 # KHR_materials_variants, EXT_mesh_gpu_instancing and the points and lines modes, on the shared
 # SheenChair, SimpleInstancing and MeshPrimitiveModes (scene_rest_test.py says what each checks).
-foreach(case variants instancing)
+foreach(case variants instancing modes)
     add_test(NAME render.scene_${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scene_rest_test.py ${case}
                      $<TARGET_FILE:bumpview> ${BV_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene_rest)

@@ -53,7 +53,8 @@ static void count_all(inspection *in)
     }
     c->draws = in->data.draw_count;
     for (uint32_t i = 0; i < in->data.draw_count; i++) {
-        c->triangles_drawn += in->data.primitives[in->data.draws[i].primitive].index_count / 3;
+        const bvi_primitive *p = &in->data.primitives[in->data.draws[i].primitive];
+        c->triangles_drawn += p->mode == BVI_MODE_TRIANGLES ? p->index_count / 3 : 0; /* not lines, points */
     }
     c->samplers = f->samplers;
     c->accessors = f->accessors;

@@ -187,11 +187,6 @@ void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data, cons
 {
     const bv_inspect_report *r = &owner->report;
     find_in_file(owner);
-    if (facts->non_triangle_primitives) {
-        bvi_inspect_add_finding(owner, BV_FINDING_NOTE, BV_FINDING_IGNORED_CONTENT, "meshes",
-                                "%u primitives of the drawn scene are points or lines: not drawn",
-                                facts->non_triangle_primitives);
-    }
     for (uint32_t i = 0; i < r->primitive_count; i++) {
         const bvi_primitive *p = &data->primitives[i];
         int texcoord = p->material >= 0 ? data->materials[p->material].normal_texture.texcoord : 0;

@@ -30,7 +30,7 @@ static float length3(const float *v)
 static void classify_triangles(const bvi_primitive *p, const float *uvs, uint8_t *kind,
                                bv_inspect_primitive *out)
 {
-    uint32_t triangles = p->index_count / 3;
+    uint32_t triangles = p->mode == BVI_MODE_TRIANGLES ? p->index_count / 3 : 0;
     for (uint32_t t = 0; t < triangles; t++) {
         const uint32_t *i = &p->indices[3 * t];
         const float *a = &p->positions[3 * i[0]], *b = &p->positions[3 * i[1]], *c = &p->positions[3 * i[2]];
@@ -163,7 +163,7 @@ typedef struct edge_slot {
 static bool join_across_edges(const bvi_primitive *p, const uint32_t *welded, const uint8_t *kind,
                               uint32_t *parent)
 {
-    uint32_t triangles = p->index_count / 3;
+    uint32_t triangles = p->mode == BVI_MODE_TRIANGLES ? p->index_count / 3 : 0;
     uint32_t size = table_size_for(3 * triangles);
     edge_slot *slots = malloc((size_t)size * sizeof *slots);
     if (!slots) {
@@ -200,7 +200,7 @@ static bool join_across_edges(const bvi_primitive *p, const uint32_t *welded, co
 static bv_result count_islands(const bvi_primitive *p, const float *uvs, const uint8_t *kind,
                                bv_inspect_primitive *out)
 {
-    uint32_t triangles = p->index_count / 3;
+    uint32_t triangles = p->mode == BVI_MODE_TRIANGLES ? p->index_count / 3 : 0;
     uint32_t *welded = malloc(((size_t)p->vertex_count + 1) * sizeof *welded);
     uint32_t *parent = malloc(((size_t)triangles + 1) * sizeof *parent);
     bool ok = welded && parent && weld(p, uvs, welded);
@@ -260,7 +260,7 @@ bv_result bvi_inspect_mesh(const bvi_primitive *p, bool normal_mapped, const flo
                            float tangent_threshold_deg, int threads, bv_inspect_primitive *out)
 {
     out->vertices = p->vertex_count;
-    out->triangles = p->index_count / 3;
+    out->triangles = p->mode == BVI_MODE_TRIANGLES ? p->index_count / 3 : 0;
     out->normal_mapped = normal_mapped;
     out->normals_supplied = p->normals != NULL;
     out->tangents_supplied = p->tangents != NULL;

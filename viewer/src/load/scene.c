@@ -69,7 +69,8 @@ static void renormalize_tangents(bvi_scene_data *data)
 static bv_result add_missing_normals(bvi_scene_data *data)
 {
     for (uint32_t i = 0; i < data->primitive_count; i++) {
-        if (!data->primitives[i].normals) {
+        /* Points and lines have no faces to take a normal from: drawn unlit (render.c). */
+        if (!data->primitives[i].normals && data->primitives[i].mode == BVI_MODE_TRIANGLES) {
             bv_result result = bvi_flat_normals_generate(&data->primitives[i]);
             if (result != BV_SUCCESS) {
                 return result;
@@ -99,7 +100,7 @@ static bv_result add_missing_tangents(bvi_scene_data *data, bool replace_supplie
         bvi_primitive *primitive = &data->primitives[i];
         const bvi_texture_ref *ref = primitive->material >= 0 ? normal_map_of(&data->materials[primitive->material])
                                                               : NULL;
-        if (!ref) {
+        if (!ref || primitive->mode != BVI_MODE_TRIANGLES) {
             continue;
         }
         if (primitive->tangents && !replace_supplied) {
@@ -246,7 +247,7 @@ void bv_scene_get_info(const bv_scene *scene, bv_scene_info *out_info)
     };
     for (uint32_t i = 0; i < data->draw_count; i++) {
         const bvi_primitive *primitive = &data->primitives[data->draws[i].primitive];
-        info.triangle_count += primitive->index_count / 3;
+        info.triangle_count += primitive->mode == BVI_MODE_TRIANGLES ? primitive->index_count / 3 : 0;
         extend_bounds(&data->draws[i], primitive, info.bounds_min, info.bounds_max);
     }
     if (data->draw_count == 0) {

@@ -115,7 +115,15 @@ typedef struct bvi_morph_target {
     float *positions, *normals, *tangents;
 } bvi_morph_target;
 
-/* One triangle list. Attribute arrays hold vertex_count entries; tangents may be NULL. */
+/* What a primitive's indices draw (glTF 3.7.2.1): strips, fans and loops are made lists by the
+ * loader, so three kinds are left. */
+typedef enum bvi_primitive_mode {
+    BVI_MODE_TRIANGLES = 0,
+    BVI_MODE_LINES,  /* two indices per one-pixel line (LINES, LINE_LOOP, LINE_STRIP) */
+    BVI_MODE_POINTS, /* one index per one-pixel point */
+} bvi_primitive_mode;
+
+/* One triangle, line or point list (`mode`). Attribute arrays hold vertex_count entries; tangents may be NULL. */
 typedef struct bvi_primitive {
     uint32_t vertex_count;
     float *positions; /* xyz */
@@ -127,6 +135,7 @@ typedef struct bvi_primitive {
     float *colors;    /* rgba, linear (COLOR_0; vec3 sources get alpha 1) */
     uint32_t index_count;
     uint32_t *indices;
+    bvi_primitive_mode mode;
     int material;
     float bounds_min[3], bounds_max[3]; /* object space */
 

@@ -432,6 +432,9 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
     const bvi_primitive *primitive = &scene->data.primitives[draw->primitive];
     bvi_material material = primitive->material >= 0 ? scene->data.materials[primitive->material]
                                                      : bvi_material_default();
+    if (primitive->mode != BVI_MODE_TRIANGLES && !primitive->normals) {
+        material.unlit = true; /* glTF 3.7.2.1 defines no normal for points and lines without NORMAL */
+    }
     const bvi_program *program = NULL;
     GLuint vertex_array = 0;
     bv_result result = prepare_draw(scene, draw, &material, setup, &program, &vertex_array);
@@ -463,7 +466,11 @@ static bv_result draw_one(bv_scene *scene, const bvi_draw *draw, const view_setu
         glBindVertexArray(0);
         return result;
     }
-    glDrawElements(GL_TRIANGLES, (GLsizei)primitive->index_count, GL_UNSIGNED_INT, NULL);
+    /* Points and lines at OpenGL's default one-pixel size and width (glTF 3.7.2.1). */
+    GLenum mode = primitive->mode == BVI_MODE_POINTS  ? GL_POINTS
+                  : primitive->mode == BVI_MODE_LINES ? GL_LINES
+                                                      : GL_TRIANGLES;
+    glDrawElements(mode, (GLsizei)primitive->index_count, GL_UNSIGNED_INT, NULL);
     if (ignore_tangents) {
         glEnableVertexAttribArray(BVI_ATTRIBUTE_TANGENT); /* the VAO keeps its own state */
     }
