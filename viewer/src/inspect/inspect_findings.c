@@ -17,9 +17,12 @@ static bv_finding_severity by_share(uint64_t part, uint64_t whole, double warnin
 
 /* The primitive's normals and triangles, whether it is normal-mapped or not. */
 static void find_in_geometry(bvi_inspect_owner *owner, const bv_inspect_primitive *p,
-                             const char *subject)
+                             const char *subject, bool triangles)
 {
-    if (!p->normals_supplied) {
+    if (!p->normals_supplied && !triangles) {
+        bvi_inspect_add_finding(owner, BV_FINDING_NOTE, BV_FINDING_MISSING_NORMALS, subject,
+                                "no NORMAL: points or lines, drawn unlit (glTF gives them no normal)");
+    } else if (!p->normals_supplied) {
         bvi_inspect_add_finding(owner, p->normal_mapped || p->tangents_supplied ? BV_FINDING_WARNING : BV_FINDING_NOTE,
                                 BV_FINDING_MISSING_NORMALS, subject,
                                 "no NORMAL: drawn with flat normals (glTF 3.7.2.1), faceted%s",
@@ -94,11 +97,11 @@ static void find_in_tangents(bvi_inspect_owner *owner, const bv_inspect_primitiv
     }
 }
 
-static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primitive *p, int texcoord)
+static void find_in_primitive(bvi_inspect_owner *owner, const bv_inspect_primitive *p, int texcoord, bool triangles)
 {
     char subject[64];
     snprintf(subject, sizeof subject, "meshes[%d].primitives[%d]", p->mesh, p->primitive);
-    find_in_geometry(owner, p, subject);
+    find_in_geometry(owner, p, subject, triangles);
     if (!p->normal_mapped) {
         return;
     }
@@ -190,7 +193,7 @@ void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data, cons
     for (uint32_t i = 0; i < r->primitive_count; i++) {
         const bvi_primitive *p = &data->primitives[i];
         int texcoord = p->material >= 0 ? data->materials[p->material].normal_texture.texcoord : 0;
-        find_in_primitive(owner, &r->primitives[i], texcoord);
+        find_in_primitive(owner, &r->primitives[i], texcoord, p->mode == BVI_MODE_TRIANGLES);
     }
     for (uint32_t i = 0; i < r->normal_map_count; i++) {
         find_in_normal_map(owner, &r->normal_maps[i]);
