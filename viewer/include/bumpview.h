@@ -672,7 +672,7 @@ typedef enum bv_finding_severity {
 
 typedef enum bv_finding_code {
     BV_FINDING_UNSUPPORTED_EXTENSION = 0, /* in extensionsUsed, ignored by the renderer */
-    BV_FINDING_IGNORED_CONTENT,      /* points and lines */
+    BV_FINDING_IGNORED_CONTENT,      /* content not drawn (none is any more: kept for the numbering) */
     BV_FINDING_MISSING_NORMALS,      /* no NORMAL: flat normals are drawn, TANGENT ignored */
     BV_FINDING_BAD_NORMALS,          /* zero or not unit length */
     BV_FINDING_DEGENERATE_TRIANGLES, /* no area in position space */

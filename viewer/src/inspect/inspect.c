@@ -316,7 +316,7 @@ bv_result bv_inspect_file(const bv_inspect_desc *desc, bv_inspect_report **out_r
         result = inspect_primitives(&in);
     }
     if (result == BV_SUCCESS) {
-        bvi_inspect_find(in.owner, &in.data, &in.facts);
+        bvi_inspect_find(in.owner, &in.data);
         if (result == BV_SUCCESS) {
             result = bvi_inspect_animation_data(in.owner, &in.data);
         }

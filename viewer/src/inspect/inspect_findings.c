@@ -186,7 +186,7 @@ static void find_in_file(bvi_inspect_owner *owner)
     }
 }
 
-void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data, const bvi_gltf_facts *facts)
+void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data)
 {
     const bv_inspect_report *r = &owner->report;
     find_in_file(owner);

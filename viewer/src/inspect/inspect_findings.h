@@ -16,6 +16,6 @@
 
 /* Adds the findings of the measured report (`data`: the scene as loaded, for the materials;
  * `facts`: the loader's, for what it does not draw). */
-void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data, const bvi_gltf_facts *facts);
+void bvi_inspect_find(bvi_inspect_owner *owner, const bvi_scene_data *data);
 
 #endif
