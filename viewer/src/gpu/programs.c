@@ -3,6 +3,7 @@
 #include "util/error.h"
 #include "shader_sources.h"
 
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -180,97 +181,75 @@ GLuint bvi_program_link(GLuint vertex, GLuint fragment)
     return program;
 }
 
+/* Every uniform a variant may have, found by name (-1 where the variant lacks it). */
+#define LOCATION(name) {#name, offsetof(bvi_program, name)}
+static const struct {
+    const char *name;
+    size_t offset;
+} uniform_locations[] = {
+    LOCATION(u_model), LOCATION(u_normal_matrix), LOCATION(u_view_projection),
+    LOCATION(u_eye_position), LOCATION(u_base_color), LOCATION(u_metallic),
+    LOCATION(u_roughness), LOCATION(u_normal_scale), LOCATION(u_occlusion_strength),
+    LOCATION(u_emissive), LOCATION(u_alpha_cutoff), LOCATION(u_shininess),
+    LOCATION(u_ambient), LOCATION(u_exposure), LOCATION(u_error_scale),
+    LOCATION(u_green_sign), LOCATION(u_uv_set), LOCATION(u_uv_transform),
+    LOCATION(u_light_count), LOCATION(u_light_type), LOCATION(u_light_position),
+    LOCATION(u_light_direction), LOCATION(u_light_radiance), LOCATION(u_light_range),
+    LOCATION(u_light_cone), LOCATION(u_environment_specular_lod), LOCATION(u_environment_sheen_lod),
+    LOCATION(u_environment_sh), LOCATION(u_environment_intensity), LOCATION(u_environment_rotation),
+    LOCATION(u_transmission_factor), LOCATION(u_transmission_levels), LOCATION(u_thickness_factor),
+    LOCATION(u_attenuation_color), LOCATION(u_attenuation_distance), LOCATION(u_dispersion),
+    LOCATION(u_iridescence_factor), LOCATION(u_iridescence_ior), LOCATION(u_iridescence_thickness),
+    LOCATION(u_anisotropy_strength), LOCATION(u_anisotropy_rotation), LOCATION(u_ior),
+    LOCATION(u_specular_factor), LOCATION(u_specular_color_factor), LOCATION(u_clearcoat_factor),
+    LOCATION(u_clearcoat_roughness), LOCATION(u_clearcoat_normal_scale), LOCATION(u_sheen_color),
+    LOCATION(u_sheen_roughness), LOCATION(u_morph_weights), LOCATION(u_morph_target_count),
+    LOCATION(u_morph_vertex_count),
+};
+#undef LOCATION
+
+/* Samplers never change unit, so they are set once per program rather than per draw. */
+static const struct {
+    const char *name;
+    int unit;
+} sampler_units[] = {
+    {"u_base_color_texture", BVI_UNIT_BASE_COLOR},
+    {"u_normal_texture", BVI_UNIT_NORMAL},
+    {"u_toksvig_texture", BVI_UNIT_TOKSVIG},
+    {"u_metallic_roughness_texture", BVI_UNIT_METALLIC_ROUGHNESS},
+    {"u_occlusion_texture", BVI_UNIT_OCCLUSION},
+    {"u_emissive_texture", BVI_UNIT_EMISSIVE},
+    {"u_reference_normal_texture", BVI_UNIT_REFERENCE_NORMAL},
+    {"u_brdf_lut", BVI_UNIT_BRDF_LUT},
+    {"u_environment_specular", BVI_UNIT_ENVIRONMENT_SPECULAR},
+    {"u_environment_sheen", BVI_UNIT_ENVIRONMENT_SHEEN},
+    {"u_transmission_texture", BVI_UNIT_TRANSMISSION},
+    {"u_thickness_texture", BVI_UNIT_THICKNESS},
+    {"u_iridescence_texture", BVI_UNIT_IRIDESCENCE},
+    {"u_iridescence_thickness_texture", BVI_UNIT_IRIDESCENCE_THICKNESS},
+    {"u_anisotropy_texture", BVI_UNIT_ANISOTROPY},
+    {"u_transmission_framebuffer", BVI_UNIT_TRANSMISSION_FRAMEBUFFER},
+    {"u_specular_texture", BVI_UNIT_SPECULAR},
+    {"u_specular_color_texture", BVI_UNIT_SPECULAR_COLOR},
+    {"u_clearcoat_texture", BVI_UNIT_CLEARCOAT},
+    {"u_clearcoat_roughness_texture", BVI_UNIT_CLEARCOAT_ROUGHNESS},
+    {"u_clearcoat_normal_texture", BVI_UNIT_CLEARCOAT_NORMAL},
+    {"u_sheen_color_texture", BVI_UNIT_SHEEN_COLOR},
+    {"u_sheen_roughness_texture", BVI_UNIT_SHEEN_ROUGHNESS},
+    {"u_joints", BVI_UNIT_JOINTS},
+    {"u_morph_targets", BVI_UNIT_MORPH_TARGETS},
+};
+
 static void find_uniforms(bvi_program *program)
 {
     GLuint id = program->program;
-#define FIND(name) program->name = glGetUniformLocation(id, #name)
-    FIND(u_model);
-    FIND(u_normal_matrix);
-    FIND(u_view_projection);
-    FIND(u_eye_position);
-    FIND(u_base_color);
-    FIND(u_metallic);
-    FIND(u_roughness);
-    FIND(u_normal_scale);
-    FIND(u_occlusion_strength);
-    FIND(u_emissive);
-    FIND(u_alpha_cutoff);
-    FIND(u_shininess);
-    FIND(u_ambient);
-    FIND(u_exposure);
-    FIND(u_error_scale);
-    FIND(u_green_sign);
-    FIND(u_uv_set);
-    FIND(u_uv_transform);
-    FIND(u_light_count);
-    FIND(u_light_type);
-    FIND(u_light_position);
-    FIND(u_light_direction);
-    FIND(u_light_radiance);
-    FIND(u_light_range);
-    FIND(u_light_cone);
-    FIND(u_environment_specular_lod);
-    FIND(u_environment_sheen_lod);
-    FIND(u_environment_sh);
-    FIND(u_environment_intensity);
-    FIND(u_environment_rotation);
-    FIND(u_transmission_factor);
-    FIND(u_transmission_levels);
-    FIND(u_thickness_factor);
-    FIND(u_attenuation_color);
-    FIND(u_attenuation_distance);
-    FIND(u_dispersion);
-    FIND(u_iridescence_factor);
-    FIND(u_iridescence_ior);
-    FIND(u_iridescence_thickness);
-    FIND(u_anisotropy_strength);
-    FIND(u_anisotropy_rotation);
-    FIND(u_ior);
-    FIND(u_specular_factor);
-    FIND(u_specular_color_factor);
-    FIND(u_clearcoat_factor);
-    FIND(u_clearcoat_roughness);
-    FIND(u_clearcoat_normal_scale);
-    FIND(u_sheen_color);
-    FIND(u_sheen_roughness);
-    FIND(u_morph_weights);
-    FIND(u_morph_target_count);
-    FIND(u_morph_vertex_count);
-#undef FIND
-    /* Samplers never change unit, so they are set once here rather than per draw. */
-    static const struct {
-        const char *name;
-        int unit;
-    } samplers[] = {
-        {"u_base_color_texture", BVI_UNIT_BASE_COLOR},
-        {"u_normal_texture", BVI_UNIT_NORMAL},
-        {"u_toksvig_texture", BVI_UNIT_TOKSVIG},
-        {"u_metallic_roughness_texture", BVI_UNIT_METALLIC_ROUGHNESS},
-        {"u_occlusion_texture", BVI_UNIT_OCCLUSION},
-        {"u_emissive_texture", BVI_UNIT_EMISSIVE},
-        {"u_reference_normal_texture", BVI_UNIT_REFERENCE_NORMAL},
-        {"u_brdf_lut", BVI_UNIT_BRDF_LUT},
-        {"u_environment_specular", BVI_UNIT_ENVIRONMENT_SPECULAR},
-        {"u_environment_sheen", BVI_UNIT_ENVIRONMENT_SHEEN},
-        {"u_transmission_texture", BVI_UNIT_TRANSMISSION},
-        {"u_thickness_texture", BVI_UNIT_THICKNESS},
-        {"u_iridescence_texture", BVI_UNIT_IRIDESCENCE},
-        {"u_iridescence_thickness_texture", BVI_UNIT_IRIDESCENCE_THICKNESS},
-        {"u_anisotropy_texture", BVI_UNIT_ANISOTROPY},
-        {"u_transmission_framebuffer", BVI_UNIT_TRANSMISSION_FRAMEBUFFER},
-        {"u_specular_texture", BVI_UNIT_SPECULAR},
-        {"u_specular_color_texture", BVI_UNIT_SPECULAR_COLOR},
-        {"u_clearcoat_texture", BVI_UNIT_CLEARCOAT},
-        {"u_clearcoat_roughness_texture", BVI_UNIT_CLEARCOAT_ROUGHNESS},
-        {"u_clearcoat_normal_texture", BVI_UNIT_CLEARCOAT_NORMAL},
-        {"u_sheen_color_texture", BVI_UNIT_SHEEN_COLOR},
-        {"u_sheen_roughness_texture", BVI_UNIT_SHEEN_ROUGHNESS},
-        {"u_joints", BVI_UNIT_JOINTS},
-        {"u_morph_targets", BVI_UNIT_MORPH_TARGETS},
-    };
+    for (size_t i = 0; i < sizeof uniform_locations / sizeof uniform_locations[0]; i++) {
+        *(GLint *)((char *)program + uniform_locations[i].offset) =
+            glGetUniformLocation(id, uniform_locations[i].name);
+    }
     glUseProgram(id);
-    for (size_t i = 0; i < sizeof samplers / sizeof samplers[0]; i++) {
-        glUniform1i(glGetUniformLocation(id, samplers[i].name), samplers[i].unit);
+    for (size_t i = 0; i < sizeof sampler_units / sizeof sampler_units[0]; i++) {
+        glUniform1i(glGetUniformLocation(id, sampler_units[i].name), sampler_units[i].unit);
     }
     glUseProgram(0);
 }
