@@ -2,6 +2,7 @@
 // give a list for shading, normal_format, view and size; the entry expands into every
 // combination (asset x view x normal format x shading x size), each a job of its own.
 #include "batch_json.h"
+#include "c_array.h"
 
 #include "util/error.h"
 
@@ -434,10 +435,9 @@ extern "C" bv_result bvi_glue_read_batch(const char *path, const char *output_di
 bv_result bvi_batch::hand_over(std::vector<bvi_batch_job> &jobs, std::vector<bvi_skipped_job> &skipped,
                                const char *path, bvi_batch_file *out)
 {
-    out->jobs = static_cast<bvi_batch_job *>(std::malloc((jobs.empty() ? 1 : jobs.size()) * sizeof(bvi_batch_job)));
-    out->skipped = static_cast<bvi_skipped_job *>(
-        std::malloc((skipped.empty() ? 1 : skipped.size()) * sizeof(bvi_skipped_job)));
-    if (!out->jobs || !out->skipped) {
+    out->jobs = bvi_copy_to_c(jobs);
+    out->skipped = bvi_copy_to_c(skipped);
+    if ((!jobs.empty() && !out->jobs) || (!skipped.empty() && !out->skipped)) {
         std::free(out->jobs);
         std::free(out->skipped);
         *out = bvi_batch_file{};
@@ -448,14 +448,7 @@ bv_result bvi_batch::hand_over(std::vector<bvi_batch_job> &jobs, std::vector<bvi
         }
         return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", path);
     }
-    // An empty vector's data() may be null, which memcpy may not be given even for 0 bytes.
-    if (!jobs.empty()) {
-        std::memcpy(out->jobs, jobs.data(), jobs.size() * sizeof(bvi_batch_job));
-    }
     out->job_count = uint32_t(jobs.size());
-    if (!skipped.empty()) {
-        std::memcpy(out->skipped, skipped.data(), skipped.size() * sizeof(bvi_skipped_job));
-    }
     out->skipped_count = uint32_t(skipped.size());
     jobs.clear();
     skipped.clear();

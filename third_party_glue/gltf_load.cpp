@@ -2,6 +2,7 @@
 // then one pass over the drawn scene's node trees converts what they reach into the plain C scene.
 // Nothing they do not reach is converted or decoded.
 #include "glue.h"
+#include "c_array.h"
 #include "gltf_accessor.h"
 #include "gltf_animation.h"
 #include "gltf_draco.h"
@@ -146,18 +147,6 @@ void store_matrix(const mat4 &m, float out[16])
     for (int i = 0; i < 16; i++) {
         out[i] = float(m.m[i]);
     }
-}
-
-template <typename T> T *copy_to_c(const std::vector<T> &values)
-{
-    if (values.empty()) {
-        return nullptr;
-    }
-    T *copy = static_cast<T *>(std::malloc(values.size() * sizeof(T)));
-    if (copy) {
-        std::memcpy(copy, values.data(), values.size() * sizeof(T));
-    }
-    return copy;
 }
 
 double number(const tinygltf::Value &object, const char *key, double fallback)
@@ -862,7 +851,7 @@ private:
                            std::to_string(count) + " elements where POSITION has " +
                                std::to_string(vertex_count));
         }
-        out = copy_to_c(values);
+        out = bvi_copy_to_c(values);
         if (!out) {
             return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: %s: out of memory", file_.c_str(), where.c_str());
         }
@@ -968,7 +957,7 @@ private:
             triangles.resize(triangles.size() - triangles.size() % per);
         }
         out.index_count = uint32_t(triangles.size());
-        out.indices = copy_to_c(triangles);
+        out.indices = bvi_copy_to_c(triangles);
         if (!out.indices && !triangles.empty()) {
             return bvi_fail(BV_ERROR_OUT_OF_MEMORY, "%s: out of memory", file_.c_str());
         }
@@ -1382,12 +1371,12 @@ private:
     bv_result hand_over(bvi_scene_data &out)
     {
         out = bvi_scene_data{};
-        out.primitives = copy_to_c(primitives_);
-        out.materials = copy_to_c(materials_);
-        out.images = copy_to_c(images_);
-        out.draws = copy_to_c(draws_);
-        out.cameras = copy_to_c(cameras_);
-        out.lights = copy_to_c(lights_);
+        out.primitives = bvi_copy_to_c(primitives_);
+        out.materials = bvi_copy_to_c(materials_);
+        out.images = bvi_copy_to_c(images_);
+        out.draws = bvi_copy_to_c(draws_);
+        out.cameras = bvi_copy_to_c(cameras_);
+        out.lights = bvi_copy_to_c(lights_);
         if ((!primitives_.empty() && !out.primitives) || (!materials_.empty() && !out.materials) ||
             (!images_.empty() && !out.images) || (!draws_.empty() && !out.draws) ||
             (!cameras_.empty() && !out.cameras) || (!lights_.empty() && !out.lights)) {
