@@ -18,11 +18,19 @@ uniform float u_environment_intensity;
 uniform mat3 u_environment_rotation;      // world direction -> the environment's own
 #endif
 
+#ifdef ENVIRONMENT
+// A prefiltered chain's radiance along r at a roughness (level roughness x (levels - 1)).
+vec3 bv_ibl_chain(samplerCube chain, float lod_max, vec3 r, float roughness)
+{
+    float lod = clamp(roughness, 0.0, 1.0) * lod_max;
+    return u_environment_intensity * textureLod(chain, u_environment_rotation * r, lod).rgb;
+}
+#endif
+
 vec3 bv_ibl_specular(vec3 r, float perceptual_roughness)
 {
 #ifdef ENVIRONMENT
-    float lod = clamp(perceptual_roughness, 0.0, 1.0) * u_environment_specular_lod;
-    return u_environment_intensity * textureLod(u_environment_specular, u_environment_rotation * r, lod).rgb;
+    return bv_ibl_chain(u_environment_specular, u_environment_specular_lod, r, perceptual_roughness);
 #else
     return vec3(u_ambient);
 #endif
@@ -31,8 +39,7 @@ vec3 bv_ibl_specular(vec3 r, float perceptual_roughness)
 vec3 bv_ibl_sheen(vec3 r, float sheen_roughness)
 {
 #ifdef ENVIRONMENT
-    float lod = clamp(sheen_roughness, 0.0, 1.0) * u_environment_sheen_lod;
-    return u_environment_intensity * textureLod(u_environment_sheen, u_environment_rotation * r, lod).rgb;
+    return bv_ibl_chain(u_environment_sheen, u_environment_sheen_lod, r, sheen_roughness);
 #else
     return vec3(u_ambient);
 #endif
